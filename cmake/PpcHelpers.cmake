@@ -1,0 +1,42 @@
+# ppc_add_library(NAME SRCS a.cc b.cc PUBLIC_LINK_LIBS x y PRIVATE_LINK_LIBS z)
+# Creates a static library with the repository root as include root, so headers are included as
+# "core/geometry/rigid3.h". Warnings are errors (PPC_WERROR).
+function(ppc_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+  if(PPC_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+function(ppc_add_library NAME)
+  cmake_parse_arguments(ARG "" "" "SRCS;PUBLIC_LINK_LIBS;PRIVATE_LINK_LIBS" ${ARGN})
+  add_library(${NAME} STATIC ${ARG_SRCS})
+  target_include_directories(${NAME} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${NAME} PUBLIC ${ARG_PUBLIC_LINK_LIBS} PRIVATE ${ARG_PRIVATE_LINK_LIBS})
+  set_target_properties(${NAME} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  ppc_set_warnings(${NAME})
+endfunction()
+
+# ppc_add_executable(NAME SRCS main.cc LINK_LIBS ...)
+function(ppc_add_executable NAME)
+  cmake_parse_arguments(ARG "" "" "SRCS;LINK_LIBS" ${ARGN})
+  add_executable(${NAME} ${ARG_SRCS})
+  target_link_libraries(${NAME} PRIVATE ${ARG_LINK_LIBS})
+  ppc_set_warnings(${NAME})
+endfunction()
+
+# ppc_add_test(NAME geometry/rigid3_test SRCS rigid3_test.cc LINK_LIBS ppc_geometry [LABELS slow])
+# The CTest name mirrors the source tree: "geometry/rigid3_test".
+function(ppc_add_test)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;LINK_LIBS;LABELS" ${ARGN})
+  string(REPLACE "/" "_" target ${ARG_NAME})
+  add_executable(${target} ${ARG_SRCS})
+  target_link_libraries(${target} PRIVATE ppc_test_main ${ARG_LINK_LIBS})
+  ppc_set_warnings(${target})
+  add_test(NAME ${ARG_NAME} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${ARG_NAME} PROPERTIES ENVIRONMENT
+    "PPC_SOURCE_DIR=${PROJECT_SOURCE_DIR};PPC_BINARY_DIR=${PROJECT_BINARY_DIR};OMP_NUM_THREADS=2")
+  if(ARG_LABELS)
+    set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}")
+  endif()
+endfunction()

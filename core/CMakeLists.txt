@@ -1,0 +1,16 @@
+# libppc_core: the layers, acyclic: util <- geometry <- io <- {render, model, metrics} <- refine.
+add_subdirectory(util)
+add_subdirectory(geometry)
+add_subdirectory(io)
+add_subdirectory(render)
+add_subdirectory(model)
+add_subdirectory(metrics)
+add_subdirectory(refine)
+
+add_library(ppc_core INTERFACE)
+target_link_libraries(ppc_core INTERFACE ppc_util ppc_geometry ppc_io)
+foreach(lib ppc_render ppc_model ppc_metrics ppc_refine)
+  if(TARGET ${lib})
+    target_link_libraries(ppc_core INTERFACE ${lib})
+  endif()
+endforeach()

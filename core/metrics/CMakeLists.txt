@@ -1,0 +1,1 @@
+# ppc_metrics: see the sources in this folder.

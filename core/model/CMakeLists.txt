@@ -1,0 +1,1 @@
+# ppc_model: see the sources in this folder.

@@ -1,0 +1,1 @@
+# ppc_refine: see the sources in this folder.

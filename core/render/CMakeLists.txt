@@ -1,0 +1,1 @@
+# ppc_render: see the sources in this folder.

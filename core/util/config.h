@@ -1,0 +1,183 @@
+// YAML configuration bound to options structs. An options struct lists its fields once:
+//
+//   struct ZoomOptions {
+//     double scale = 1.2;  // patch side / projected diameter
+//     void Check() const;
+//     template <class V> void VisitFields(V& v) { v("scale", scale); }
+//   };
+//
+// and gets reading (unknown keys and wrong types rejected with file and key path), writing
+// (resolved_config.yaml) and `key.path=value` overrides from the command line for free.
+// Supported field types: bool, int, int64_t, uint64_t, double, std::string, std::vector of those,
+// and nested structs that have VisitFields.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <set>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "core/util/errors.h"
+
+namespace ppc {
+
+// Loads a YAML file (an IoError if unreadable, ConfigError if malformed) and applies overrides of
+// the form "section.key=value" (value parsed as YAML). An empty path gives an empty map.
+YAML::Node LoadConfigYaml(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Writes `node` to `path` atomically (temporary name, then rename).
+void WriteYamlFile(const YAML::Node& node, const std::string& path);
+
+namespace internal {
+
+template <typename T, typename = void>
+struct HasVisitFields : std::false_type {};
+template <typename T>
+struct HasVisitFields<T, std::void_t<decltype(std::declval<T&>().VisitFields(
+                             std::declval<int&>()))>> : std::true_type {};
+
+template <typename T>
+struct IsVector : std::false_type {};
+template <typename T>
+struct IsVector<std::vector<T>> : std::true_type {};
+
+template <typename T>
+T DecodeScalar(const YAML::Node& node, const std::string& where) {
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(where + ": expected a value of type " +
+                      (std::is_same_v<T, bool>            ? std::string("bool")
+                       : std::is_integral_v<T>            ? std::string("integer")
+                       : std::is_floating_point_v<T>      ? std::string("number")
+                                                          : std::string("string")) +
+                      ", got '" + YAML::Dump(node) + "'");
+  }
+}
+
+class YamlReader {
+ public:
+  YamlReader(const YAML::Node& node, std::string where) : node_(node), where_(std::move(where)) {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) throw ConfigError(where_ + ": expected a map");
+  }
+
+  template <typename T>
+  void operator()(const char* key, T& value) {
+    seen_.insert(key);
+    if (!node_ || node_.IsNull()) return;
+    const YAML::Node child = node_[key];
+    if (!child) return;
+    Read(child, Join(key), value);
+  }
+
+  // Rejects keys that no field claimed.
+  void CheckNoUnknownKeys() const {
+    if (!node_ || !node_.IsMap()) return;
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!seen_.count(key)) {
+        std::string known;
+        for (const auto& k : seen_) known += (known.empty() ? "" : ", ") + k;
+        throw ConfigError(Join(key) + ": unknown key (known here: " + known + ")");
+      }
+    }
+  }
+
+ private:
+  std::string Join(const std::string& key) const {
+    return where_.empty() ? key : (where_.back() == ':' ? where_ + " " + key : where_ + "." + key);
+  }
+
+  template <typename T>
+  static void Read(const YAML::Node& node, const std::string& where, T& value) {
+    if constexpr (HasVisitFields<T>::value) {
+      YamlReader reader(node, where);
+      value.VisitFields(reader);
+      reader.CheckNoUnknownKeys();
+    } else if constexpr (IsVector<T>::value) {
+      if (!node.IsSequence()) throw ConfigError(where + ": expected a list");
+      value.clear();
+      for (size_t i = 0; i < node.size(); ++i) {
+        typename T::value_type item{};
+        Read(node[i], where + "[" + std::to_string(i) + "]", item);
+        value.push_back(item);
+      }
+    } else {
+      value = DecodeScalar<T>(node, where);
+    }
+  }
+
+  YAML::Node node_;
+  std::string where_;
+  std::set<std::string> seen_;
+};
+
+class YamlWriter {
+ public:
+  explicit YamlWriter(YAML::Node& node) : node_(node) {}
+
+  template <typename T>
+  void operator()(const char* key, T& value) {
+    node_[key] = Encode(value);
+  }
+
+ private:
+  template <typename T>
+  static YAML::Node Encode(T& value) {
+    if constexpr (HasVisitFields<T>::value) {
+      YAML::Node child(YAML::NodeType::Map);
+      YamlWriter writer(child);
+      value.VisitFields(writer);
+      return child;
+    } else if constexpr (IsVector<T>::value) {
+      YAML::Node list(YAML::NodeType::Sequence);
+      for (auto& item : value) list.push_back(Encode(item));
+      return list;
+    } else {
+      return YAML::Node(value);
+    }
+  }
+
+  YAML::Node& node_;
+};
+
+}  // namespace internal
+
+// Fills `options` from `node` (missing keys keep their defaults) and calls options->Check().
+// `where` prefixes error messages, e.g. "configs/train/demo.yaml:".
+template <typename T>
+void ReadOptions(const YAML::Node& node, const std::string& where, T* options) {
+  internal::YamlReader reader(node, where);
+  options->VisitFields(reader);
+  reader.CheckNoUnknownKeys();
+  try {
+    options->Check();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(where + " " + e.what());
+  }
+}
+
+// The options as a YAML map, e.g. for resolved_config.yaml.
+template <typename T>
+YAML::Node OptionsToYaml(T options) {
+  YAML::Node node(YAML::NodeType::Map);
+  internal::YamlWriter writer(node);
+  options.VisitFields(writer);
+  return node;
+}
+
+// Hex digest (FNV-1a 64) of the options' YAML dump: a config hash for shards and checkpoints.
+template <typename T>
+std::string OptionsHash(const T& options);
+
+std::string YamlHash(const YAML::Node& node);
+
+template <typename T>
+std::string OptionsHash(const T& options) {
+  return YamlHash(OptionsToYaml(options));
+}
+
+}  // namespace ppc

@@ -1,0 +1,29 @@
+// Exception types for failures outside the program's control: files, GL, configuration.
+// Messages name the path, what was expected, and a hint (COLMAP file.h style), e.g.
+//   "no scene_gt.json in <dir>; is --dataset the BOP split root?"
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace ppc {
+
+// A file or directory is missing, unreadable, or holds bad data.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// EGL/OpenGL could not be set up or a draw failed.
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A configuration file or command-line value is invalid.
+class ConfigError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+}  // namespace ppc

@@ -1,0 +1,1 @@
+# ppc_datagen

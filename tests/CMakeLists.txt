@@ -1,0 +1,14 @@
+# Catch2 (v2, Debian's catch2 package) tests mirroring core/ and the executables.
+find_package(Catch2 REQUIRED)
+add_library(ppc_test_main STATIC support/test_main.cc support/temp_dir.cc)
+target_include_directories(ppc_test_main PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ppc_test_main PUBLIC Catch2::Catch2 ppc_util Eigen3::Eigen)
+
+
+add_subdirectory(util)
+add_subdirectory(geometry)
+foreach(dir io render model metrics refine datagen train eval)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+ppc_add_test(NAME util/config_test SRCS config_test.cc LINK_LIBS ppc_util)

@@ -1,0 +1,78 @@
+#include "core/util/config.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/util/check.h"
+#include "tests/support/temp_dir.h"
+
+namespace ppc {
+namespace {
+
+struct InnerOptions {
+  double step = 0.5;
+  std::vector<int> ids = {1, 2};
+  void Check() const { PPC_CHECK_GT(step, 0.0); }
+  template <class V>
+  void VisitFields(V& v) {
+    v("step", step);
+    v("ids", ids);
+  }
+};
+
+struct OuterOptions {
+  int iterations = 100;
+  std::string name = "x";
+  bool flag = false;
+  InnerOptions inner;
+  void Check() const {
+    PPC_CHECK_GE(iterations, 0);
+    inner.Check();
+  }
+  template <class V>
+  void VisitFields(V& v) {
+    v("iterations", iterations);
+    v("name", name);
+    v("flag", flag);
+    v("inner", inner);
+  }
+};
+
+TEST_CASE("Config.Nominal", "[util]") {
+  testing::TempDir dir;
+  WriteYamlFile(YAML::Load("iterations: 7\ninner: {step: 0.25, ids: [3]}\n"), dir.File("c.yaml"));
+  const YAML::Node node = LoadConfigYaml(dir.File("c.yaml"), {"name=abc", "inner.step=2"});
+  OuterOptions o;
+  ReadOptions(node, "c.yaml:", &o);
+  CHECK(o.iterations == 7);
+  CHECK(o.name == "abc");
+  CHECK(o.inner.step == 2.0);
+  CHECK(o.inner.ids == std::vector<int>{3});
+  CHECK_FALSE(o.flag);
+}
+
+TEST_CASE("Config.RoundTrip", "[util]") {
+  OuterOptions o;
+  o.iterations = 3;
+  o.inner.ids = {4, 5, 6};
+  OuterOptions back;
+  ReadOptions(OptionsToYaml(o), "", &back);
+  CHECK(back.iterations == 3);
+  CHECK(back.inner.ids == o.inner.ids);
+  CHECK(OptionsHash(o) == OptionsHash(back));
+  CHECK(OptionsHash(o) != OptionsHash(OuterOptions{}));
+}
+
+TEST_CASE("Config.Errors", "[util]") {
+  OuterOptions o;
+  REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("inner: {stepp: 1}"), "f.yaml:", &o),
+                      Catch::Contains("f.yaml: inner.stepp: unknown key"));
+  REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("iterations: many"), "f.yaml:", &o),
+                      Catch::Contains("f.yaml: iterations: expected a value of type integer"));
+  REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("inner: {step: -1}"), "f.yaml:", &o),
+                      Catch::Contains("step > 0.0"));
+  REQUIRE_THROWS_AS(LoadConfigYaml("/nonexistent.yaml"), IoError);
+  REQUIRE_THROWS_AS(LoadConfigYaml("", {"novalue"}), ConfigError);
+}
+
+}  // namespace
+}  // namespace ppc

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs every Debian package ppc needs to build, test and run the demo.
+# Idempotent: quiet and fast when everything is present; runs `apt-get update` first otherwise.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config
+  libtorch-dev
+  libopencv-dev
+  libeigen3-dev
+  libassimp-dev
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libepoxy-dev
+  libyaml-cpp-dev
+  libhdf5-dev
+  libcli11-dev
+  catch2
+  nlohmann-json3-dev
+  libspdlog-dev libfmt-dev
+  python3 python3-numpy
+)
+# Optional helpers (weight conversion, h5py cross-checks); installed with --with-python.
+PYTHON_PACKAGES=(python3-torch python3-h5py)
+
+want=("${PACKAGES[@]}")
+if [[ "${1:-}" == "--with-python" ]]; then want+=("${PYTHON_PACKAGES[@]}"); fi
+
+missing=()
+for p in "${want[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [[ ${#missing[@]} -eq 0 ]]; then
+  exit 0
+fi
+
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+echo "install_deps: installing ${#missing[@]} package(s): ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install_deps: done"
