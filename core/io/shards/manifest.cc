@@ -1,0 +1,110 @@
+#include "core/io/shards/manifest.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/io/shards/shard_reader.h"
+#include "core/util/errors.h"
+#include "core/util/fs.h"
+
+namespace ppc {
+namespace {
+
+std::string ManifestPath(const std::string& dir) { return dir + "/manifest.json"; }
+
+// An exclusive flock held for the object's lifetime.
+class DirLock {
+ public:
+  explicit DirLock(const std::string& path) {
+    fd_ = ::open(path.c_str(), O_CREAT | O_RDWR, 0644);
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) {
+      throw IoError("cannot lock " + path + "; is the shard directory writable?");
+    }
+  }
+  ~DirLock() {
+    ::flock(fd_, LOCK_UN);
+    ::close(fd_);
+  }
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
+
+std::vector<ManifestEntry> ReadManifest(const std::string& dir) {
+  const std::string path = ManifestPath(dir);
+  std::vector<ManifestEntry> entries;
+  if (!std::filesystem::exists(path)) return entries;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(ReadFile(path));
+    for (const auto& s : j.at("shards")) {
+      ManifestEntry e;
+      e.file = s.at("file").get<std::string>();
+      e.shard_index = s.at("shard_index").get<int>();
+      e.count = s.at("count").get<int>();
+      e.obj_id = s.at("obj_id").get<int>();
+      e.config_hash = s.at("config_hash").get<std::string>();
+      e.base_seed = s.at("base_seed").get<uint64_t>();
+      entries.push_back(e);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(path + ": malformed manifest (" + e.what() + "); delete it and rerun ppc_datagen");
+  }
+  return entries;
+}
+
+void AddToManifest(const std::string& dir, const ManifestEntry& entry) {
+  EnsureDirectory(dir);
+  DirLock lock(ManifestPath(dir) + ".lock");
+  std::vector<ManifestEntry> entries = ReadManifest(dir);
+  entries.erase(std::remove_if(entries.begin(), entries.end(),
+                               [&](const ManifestEntry& e) { return e.file == entry.file; }),
+                entries.end());
+  entries.push_back(entry);
+  std::sort(entries.begin(), entries.end(), [](const ManifestEntry& a, const ManifestEntry& b) {
+    return a.shard_index != b.shard_index ? a.shard_index < b.shard_index : a.file < b.file;
+  });
+  nlohmann::json shards = nlohmann::json::array();
+  for (const ManifestEntry& e : entries) {
+    shards.push_back({{"file", e.file}, {"shard_index", e.shard_index}, {"count", e.count},
+                      {"obj_id", e.obj_id}, {"config_hash", e.config_hash}, {"base_seed", e.base_seed}});
+  }
+  const nlohmann::json j = {{"schema_version", 1}, {"shards", shards}};
+  WriteFileAtomic(ManifestPath(dir), j.dump(2) + "\n");
+}
+
+std::vector<std::string> ListCompleteShards(const std::string& dir) {
+  if (!std::filesystem::exists(ManifestPath(dir))) {
+    throw IoError("no manifest.json in " + dir + "; is it a shard folder of ppc_datagen (one per object: "
+                  "OUT/obj_000001)?");
+  }
+  std::vector<std::string> paths;
+  for (const ManifestEntry& e : ReadManifest(dir)) {
+    const std::string path = dir + "/" + e.file;
+    if (IsCompleteShard(path)) paths.push_back(path);
+  }
+  return paths;
+}
+
+std::string ShardDirForObject(const std::string& out_dir, int obj_id) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "obj_%06d", obj_id);
+  return out_dir + "/" + name;
+}
+
+std::string ShardFileName(int shard_index) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "shard_%05d.h5", shard_index);
+  return name;
+}
+
+}  // namespace ppc

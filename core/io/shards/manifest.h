@@ -1,0 +1,41 @@
+// The manifest of a shard directory: DIR/manifest.json lists the finished shards,
+//   {"schema_version": 1, "shards": [{"file": "shard_00000.h5", "shard_index": 0, "count": 250,
+//    "obj_id": 1, "config_hash": "...", "base_seed": 1}, ...]}
+// sorted by shard index, so the same set of shards gives the same bytes whatever the build order.
+// Updates are atomic (temporary file + rename) under an exclusive lock on DIR/manifest.json.lock, so
+// array jobs finishing at the same time do not lose each other's entries.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ppc {
+
+struct ManifestEntry {
+  std::string file;   // file name inside the shard directory
+  int shard_index = 0;
+  int count = 0;      // samples in the shard
+  int obj_id = 0;     // target object of its samples
+  std::string config_hash;
+  uint64_t base_seed = 0;
+};
+
+// The entries of DIR/manifest.json (empty if there is none); IoError if it is malformed.
+std::vector<ManifestEntry> ReadManifest(const std::string& dir);
+
+// Adds or replaces (same file name) `entry` in DIR/manifest.json, atomically and under the lock.
+void AddToManifest(const std::string& dir, const ManifestEntry& entry);
+
+// Full paths of the shards that DIR/manifest.json lists and that exist with `complete` set, in shard
+// order. IoError with a hint if DIR has no manifest.json (ppc_datagen writes one folder per object:
+// pass OUT/obj_000001, see ShardDirForObject).
+std::vector<std::string> ListCompleteShards(const std::string& dir);
+
+// The shard folder of one object under a ppc_datagen --out folder: OUT/obj_XXXXXX (six digits).
+std::string ShardDirForObject(const std::string& out_dir, int obj_id);
+
+// The file name of shard `index`: shard_XXXXX.h5 (five digits).
+std::string ShardFileName(int shard_index);
+
+}  // namespace ppc

@@ -1,0 +1,3 @@
+# Tests of ppc_datagen, its shards (core/io/shards) and background sources (core/io/backgrounds).
+ppc_add_test(NAME datagen/shards_test SRCS shards_test.cc LINK_LIBS ppc_shards)
+ppc_add_test(NAME datagen/backgrounds_test SRCS backgrounds_test.cc LINK_LIBS ppc_shards)
