@@ -100,7 +100,9 @@ class Renderer {
   // range, near >= far, instance_id out of 1..65535), RenderError on a GL failure.
   RenderOutput Render(const RenderRequest& request);
   // Renders many requests with one framebuffer set-up and as few read-backs as the atlas allows
-  // (see RendererOptions::atlas_max_pixels); outputs in request order, each equal to Render(request).
+  // (see RendererOptions::atlas_max_pixels); outputs in request order. Each equals Render(request) up
+  // to float rounding of the atlas offset: instance ids/colours may differ at a few edge pixels, depth
+  // by ~1e-4 mm (tests/render/renderer_batch_test.cc). Results do not depend on threads or history.
   std::vector<RenderOutput> RenderBatch(const std::vector<RenderRequest>& requests);
 
   // GL_RENDERER string of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
