@@ -1,0 +1,123 @@
+#include "core/model/checkpoint.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "core/util/config.h"
+#include "core/util/errors.h"
+#include "core/util/fs.h"
+
+namespace ppc {
+namespace {
+
+std::string ReadString(torch::serialize::InputArchive& archive, const std::string& key, const std::string& path) {
+  c10::IValue value;
+  if (!archive.try_read(key, value) || !value.isString())
+    throw IoError(path + ": checkpoint has no '" + key + "'; is it a ppc_train checkpoint?");
+  return value.toStringRef();
+}
+
+int64_t ReadInt(torch::serialize::InputArchive& archive, const std::string& key, const std::string& path) {
+  c10::IValue value;
+  if (!archive.try_read(key, value) || !value.isInt())
+    throw IoError(path + ": checkpoint has no integer '" + key + "'");
+  return value.toInt();
+}
+
+}  // namespace
+
+void SaveCheckpoint(const std::string& path,
+                    Critic& critic,
+                    torch::optim::Optimizer* optimizer,
+                    const CheckpointState& state) {
+  torch::serialize::OutputArchive root, model_archive;
+  critic->save(model_archive);
+  root.write("model", model_archive);
+  if (optimizer) {
+    torch::serialize::OutputArchive optimizer_archive;
+    optimizer->save(optimizer_archive);
+    root.write("optimizer", optimizer_archive);
+  }
+  root.write("epoch", c10::IValue(state.epoch));
+  root.write("step", c10::IValue(state.step));
+  root.write("rng_state", c10::IValue(state.rng_state));
+  root.write("config_yaml", c10::IValue(state.config_yaml));
+  root.write("critic_options_yaml", c10::IValue(YAML::Dump(OptionsToYaml(critic->options()))));
+  root.write("torch_cpu_rng", at::detail::getDefaultCPUGenerator().get_state());
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) EnsureDirectory(parent.string());
+  const std::string tmp = TempPathFor(path);
+  try {
+    root.save_to(tmp);
+  } catch (const c10::Error& e) {
+    std::remove(tmp.c_str());
+    throw IoError(path + ": cannot write checkpoint: " + e.what_without_backtrace());
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw IoError(path + ": cannot rename the temporary checkpoint into place");
+  }
+}
+
+CheckpointState LoadCheckpoint(const std::string& path, Critic& critic, torch::optim::Optimizer* optimizer) {
+  if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
+  torch::serialize::InputArchive root;
+  try {
+    root.load_from(path);
+    torch::serialize::InputArchive model_archive;
+    root.read("model", model_archive);
+    // Module::load adopts the stored shapes silently; compare them to the critic's own.
+    std::vector<std::vector<int64_t>> shapes;
+    for (const auto& p : critic->named_parameters()) shapes.push_back(p.value().sizes().vec());
+    critic->load(model_archive);
+    size_t i = 0;
+    for (const auto& p : critic->named_parameters()) {
+      if (p.value().sizes().vec() != shapes[i++])
+        throw IoError(path + ": checkpoint parameter " + p.key() +
+                      " has another shape than this critic's; was it trained with other model options?");
+    }
+    if (optimizer) {
+      torch::serialize::InputArchive optimizer_archive;
+      root.read("optimizer", optimizer_archive);
+      optimizer->load(optimizer_archive);
+    }
+    torch::Tensor rng;
+    if (root.try_read("torch_cpu_rng", rng)) {
+      at::Generator generator = at::detail::getDefaultCPUGenerator();
+      generator.set_state(rng);
+    }
+  } catch (const c10::Error& e) {
+    throw IoError(path + ": checkpoint does not fit this critic (" + e.what_without_backtrace() +
+                  "); was it trained with other model options?");
+  }
+  CheckpointState state;
+  state.epoch = ReadInt(root, "epoch", path);
+  state.step = ReadInt(root, "step", path);
+  state.rng_state = ReadString(root, "rng_state", path);
+  state.config_yaml = ReadString(root, "config_yaml", path);
+  return state;
+}
+
+Critic LoadCriticForInference(const std::string& path, CriticOptions* options_out) {
+  if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
+  CriticOptions options;
+  {
+    torch::serialize::InputArchive root;
+    try {
+      root.load_from(path);
+    } catch (const c10::Error& e) {
+      throw IoError(path + ": not a libtorch archive (" + e.what_without_backtrace() + ")");
+    }
+    ReadOptions(YAML::Load(ReadString(root, "critic_options_yaml", path)), path + ": critic_options_yaml:", &options);
+  }
+  Critic critic(options);
+  LoadCheckpoint(path, critic, nullptr);
+  critic->eval();
+  if (options_out) *options_out = options;
+  return critic;
+}
+
+}  // namespace ppc

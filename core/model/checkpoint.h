@@ -1,0 +1,37 @@
+// Critic checkpoints (ARCHITECTURE.md "Formats"): the weights, the optimiser state, epoch and step,
+// the RNG states (the trainer's Rng and torch's CPU generator), the critic's options and the
+// resolved run configuration, in one libtorch archive written to a temporary name and renamed.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <string>
+
+#include "core/model/critic.h"
+
+namespace ppc {
+
+struct CheckpointState {
+  int64_t epoch = 0;        // epochs completed
+  int64_t step = 0;         // optimiser steps completed
+  std::string rng_state;    // the trainer's Rng (mt19937_64 text state), "" if none
+  std::string config_yaml;  // the resolved configuration of the run
+};
+
+// Writes model + optimiser + state to `path` atomically. `optimizer` may be null (weights only).
+void SaveCheckpoint(const std::string& path,
+                    Critic& critic,
+                    torch::optim::Optimizer* optimizer,
+                    const CheckpointState& state);
+
+// Restores weights (and the optimiser state if `optimizer` is non-null, and torch's CPU generator)
+// from `path` into a critic built with the same options. IoError naming the path if it is missing
+// or does not fit (different architecture).
+CheckpointState LoadCheckpoint(const std::string& path, Critic& critic, torch::optim::Optimizer* optimizer);
+
+// Builds the critic a checkpoint was trained with (its stored CriticOptions), loads the weights,
+// and returns it in eval() mode on the CPU; `options_out` (optional) receives the options.
+Critic LoadCriticForInference(const std::string& path, CriticOptions* options_out = nullptr);
+
+}  // namespace ppc

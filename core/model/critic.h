@@ -1,0 +1,91 @@
+// The pose proposal critic f(Z_theta I_obs, P_rend(theta)) of the paper (sec. 3 Part II, appendix
+// A.1): an encoder (FlowNet2-S's FlowNetSimple, or a ResNet-18 siamese trunk for the ablation), its
+// output flattened into three fully connected layers (hidden, hidden, 1; ReLU; dropout) that
+// regress the eq. (1) reprojection error in 512-reference-patch pixels, and an auxiliary 1-channel
+// 3x3 segmentation conv beside FlowNet's predict_flow4 (on the level-4 concatenation).
+//
+// Input normalisation (inside the model): obs and rend are RGB in [0, 1]. As FlowNet2-S's
+// forward() does (it divides 0..255 input by rgb_max = 255 and subtracts the mean of each colour
+// channel over both images of the pair, per sample), the per-sample, per-channel mean over the two
+// patches is subtracted. Keeping FlowNet2-S's own normalisation lets its pretrained weights see
+// the statistics they were trained on, and removing the pair mean makes the critic insensitive to
+// a global brightness offset between the observed image and the Lambertian render.
+//
+// Output: error_px = softplus(last FC). Softplus keeps the estimate >= 0 like the target (an
+// average distance) and, unlike a ReLU, never stops the gradient, so a batch pushed below zero early
+// in training recovers. The last bias starts at softplus^-1(10 px), a typical error.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <string>
+
+#include "core/model/backbones.h"
+#include "core/util/check.h"
+
+namespace ppc {
+
+struct CriticOptions {
+  std::string backbone = "flownets";  // "flownets" (paper) or "resnet18" (ablation, appendix B.1)
+  int input_size = 512;               // S: patch side in px fed to the network (multiple of 64)
+  double width = 1.0;                 // channel multiplier; FlowNet2-S weights load only at 1.0
+  int fc_hidden = 1024;               // neurons of the two hidden FC layers (paper: 1024)
+  double dropout = 0.3;               // dropout probability after each hidden FC layer (paper: 0.3)
+
+  void Check() const {
+    PPC_CHECK_MSG(backbone == "flownets" || backbone == "resnet18",
+                  "model.backbone must be flownets or resnet18, got '" << backbone << "'");
+    PPC_CHECK_GE(input_size, 64);
+    PPC_CHECK_MSG(input_size % 64 == 0, "model.input_size must be a multiple of 64, got " << input_size);
+    PPC_CHECK_GT(width, 0.0);
+    PPC_CHECK_LE(width, 4.0);
+    PPC_CHECK_GE(fc_hidden, 1);
+    PPC_CHECK_GE(dropout, 0.0);
+    PPC_CHECK_LT(dropout, 1.0);
+  }
+  template <class V>
+  void VisitFields(V& v) {
+    v("backbone", backbone);
+    v("input_size", input_size);
+    v("width", width);
+    v("fc_hidden", fc_hidden);
+    v("dropout", dropout);
+  }
+};
+
+// The critic's outputs for a batch of N (observed, rendered) pairs.
+struct CriticOutput {
+  torch::Tensor error_px;    // N, estimated eq. (1) error in 512-reference-patch pixels, >= 0
+  torch::Tensor seg_logits;  // N x 1 x S/16 x S/16, foreground logits of the observed patch
+};
+
+class CriticImpl : public torch::nn::Module {
+ public:
+  // Calls options.Check().
+  explicit CriticImpl(const CriticOptions& options);
+
+  // @param obs  N x 3 x S x S float RGB in [0, 1], the observed patch Z_theta I_obs
+  // @param rend N x 3 x S x S float RGB in [0, 1], the rendered patch P_rend(theta)
+  CriticOutput forward(const torch::Tensor& obs, const torch::Tensor& rend);
+
+  const CriticOptions& options() const { return options_; }
+  // The encoder's parameters under FlowNet2-S names ("conv1.0.weight", ...); empty for resnet18.
+  torch::OrderedDict<std::string, torch::Tensor> FlowNetParameters() const;
+  // The seg-head resolution S/16.
+  int seg_size() const { return options_.input_size / 16; }
+
+ private:
+  CriticOptions options_;
+  FlowNetSEncoder flownets_{nullptr};
+  ResNet18Siamese resnet_{nullptr};
+  torch::nn::Conv2d seg_head_{nullptr};
+  torch::nn::Linear fc1_{nullptr}, fc2_{nullptr}, fc3_{nullptr};
+  torch::nn::Dropout dropout_{nullptr};
+};
+TORCH_MODULE(Critic);
+
+// The 6-channel normalised input (see the file comment): cat(obs, rend) minus the per-sample,
+// per-channel mean over both patches. Exposed for tests and for the Python cross-check.
+torch::Tensor NormalizeCriticInput(const torch::Tensor& obs, const torch::Tensor& rend);
+
+}  // namespace ppc

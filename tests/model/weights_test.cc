@@ -1,0 +1,148 @@
+#include "core/model/weights.h"
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/model/checkpoint.h"
+#include "core/util/errors.h"
+#include "core/util/fs.h"
+#include "tests/support/temp_dir.h"
+
+namespace ppc {
+namespace {
+
+CriticOptions WidthOneOptions() {
+  CriticOptions o;
+  o.input_size = 64;
+  o.fc_hidden = 8;
+  return o;
+}
+
+// A FlowNet2-S-shaped state dict: the encoder's own names and shapes, random values, plus the
+// decoder levels the critic does not use.
+NamedTensors FlowNet2SLikeTensors(Critic& critic) {
+  NamedTensors t;
+  for (const auto& item : critic->FlowNetParameters())
+    t.emplace_back(item.key(), torch::randn(item.value().sizes()));
+  t.emplace_back("deconv3.0.weight", torch::randn({770, 128, 4, 4}));
+  t.emplace_back("predict_flow2.weight", torch::randn({2, 194, 3, 3}));
+  return t;
+}
+
+TEST_CASE("Weights.ImportNominal", "[model]") {
+  torch::manual_seed(5);
+  testing::TempDir dir;
+  Critic critic(WidthOneOptions());
+  const NamedTensors tensors = FlowNet2SLikeTensors(critic);
+  WriteWeightFile(tensors, dir.File("w.ppcw"));
+  const NamedTensors back = ReadWeightFile(dir.File("w.ppcw"));
+  REQUIRE(back.size() == tensors.size());
+  CHECK(back[3].first == tensors[3].first);
+  CHECK(torch::equal(back[3].second, tensors[3].second));
+  const WeightImportStats stats = ImportFlowNet2SWeights(dir.File("w.ppcw"), critic);
+  CHECK(stats.loaded == 30);
+  CHECK(stats.ignored.size() == 2);
+  const auto p = critic->FlowNetParameters();
+  for (const auto& [name, t] : tensors)
+    if (p.contains(name)) CHECK(torch::equal(p[name], t));
+}
+
+TEST_CASE("Weights.ReportsMissingUnexpectedAndMismatched", "[model]") {
+  torch::manual_seed(6);
+  testing::TempDir dir;
+  Critic critic(WidthOneOptions());
+  const torch::Tensor before = critic->FlowNetParameters()["conv3.0.weight"].clone();
+  NamedTensors t = FlowNet2SLikeTensors(critic);
+  for (auto& [name, tensor] : t)
+    if (name == "conv1.0.weight") tensor = torch::randn({64, 6, 5, 5});
+  t.erase(std::find_if(t.begin(), t.end(), [](const auto& e) { return e.first == "conv2.0.bias"; }));
+  t.emplace_back("fc_extra.weight", torch::randn({3}));
+  WriteWeightFile(t, dir.File("bad.ppcw"));
+  REQUIRE_THROWS_AS(ImportFlowNet2SWeights(dir.File("bad.ppcw"), critic), IoError);
+  REQUIRE_THROWS_WITH(ImportFlowNet2SWeights(dir.File("bad.ppcw"), critic),
+                      Catch::Contains("missing: conv2.0.bias;") &&
+                          Catch::Contains("unexpected: fc_extra.weight;") &&
+                          Catch::Contains("shape mismatch: conv1.0.weight (file [64, 6, 5, 5], model [64, 6, 7, 7])"));
+  // Nothing was copied.
+  CHECK(torch::equal(critic->FlowNetParameters()["conv3.0.weight"], before));
+  // A narrow critic cannot take pretrained weights, and says why.
+  CriticOptions narrow = WidthOneOptions();
+  narrow.width = 0.5;
+  Critic small(narrow);
+  WriteWeightFile(FlowNet2SLikeTensors(critic), dir.File("good.ppcw"));
+  REQUIRE_THROWS_WITH(ImportFlowNet2SWeights(dir.File("good.ppcw"), small),
+                      Catch::Contains("pretrained weights need width 1.0"));
+  WriteFileAtomic(dir.File("junk.ppcw"), "PPCW0001\x05");
+  REQUIRE_THROWS_WITH(ReadWeightFile(dir.File("junk.ppcw")), Catch::Contains("truncated"));
+}
+
+TEST_CASE("Checkpoint.RoundTripWithOptimizer", "[model]") {
+  torch::manual_seed(7);
+  testing::TempDir dir;
+  CriticOptions o;
+  o.input_size = 64;
+  o.width = 0.25;
+  o.fc_hidden = 8;
+  Critic a(o);
+  torch::optim::Adam adam_a(a->parameters(), torch::optim::AdamOptions(1e-3).weight_decay(5e-4));
+  const CriticOutput out = a->forward(torch::rand({2, 3, 64, 64}), torch::rand({2, 3, 64, 64}));
+  out.error_px.sum().backward();
+  adam_a.step();
+  CheckpointState state{3, 42, "rng text", "train: {epochs: 3}\n"};
+  SaveCheckpoint(dir.File("ck/last.pt"), a, &adam_a, state);
+  CHECK(std::distance(std::filesystem::directory_iterator(dir.File("ck")), {}) == 1);  // no temp left
+  const torch::Tensor after_save = torch::rand({4});
+
+  Critic b(o);
+  torch::optim::Adam adam_b(b->parameters(), torch::optim::AdamOptions(1e-3).weight_decay(5e-4));
+  const CheckpointState s = LoadCheckpoint(dir.File("ck/last.pt"), b, &adam_b);
+  CHECK(s.epoch == 3);
+  CHECK(s.step == 42);
+  CHECK(s.rng_state == "rng text");
+  CHECK(s.config_yaml == state.config_yaml);
+  CHECK(torch::equal(torch::rand({4}), after_save));  // torch's generator restored
+  const auto pa = a->named_parameters(), pb = b->named_parameters();
+  for (const auto& item : pa) CHECK(torch::equal(item.value(), pb[item.key()]));
+  // Equal optimiser state: one more identical step keeps the weights identical.
+  for (auto* m : {&a, &b}) {
+    (*m)->eval();
+    (*m)->zero_grad();
+    const CriticOutput o2 = (*m)->forward(torch::ones({2, 3, 64, 64}) * 0.5, torch::zeros({2, 3, 64, 64}));
+    o2.error_px.sum().backward();
+  }
+  adam_a.step();
+  adam_b.step();
+  for (const auto& item : a->named_parameters()) CHECK(torch::allclose(item.value(), b->named_parameters()[item.key()]));
+
+  CriticOptions got;
+  Critic c = LoadCriticForInference(dir.File("ck/last.pt"), &got);
+  CHECK(got.width == 0.25);
+  CHECK_FALSE(c->is_training());
+  REQUIRE_THROWS_WITH(LoadCheckpoint(dir.File("nope.pt"), b, nullptr), Catch::Contains("no such checkpoint"));
+  CriticOptions other = o;
+  other.fc_hidden = 9;
+  Critic d(other);
+  REQUIRE_THROWS_AS(LoadCheckpoint(dir.File("ck/last.pt"), d, nullptr), IoError);
+}
+
+#ifdef PPC_CONVERTER
+TEST_CASE("Weights.PythonConverterOutputLoads", "[model]") {
+  // tools/convert_flownet2s.py on a FlowNet2-S-shaped checkpoint it writes itself.
+  testing::TempDir dir;
+  const std::string tool = "/usr/bin/python3 " + testing::SourceDir() + "/tools/convert_flownet2s.py";
+  REQUIRE(std::system((tool + " --synthetic-checkpoint " + dir.File("fn.pth")).c_str()) == 0);
+  REQUIRE(std::system((tool + " " + dir.File("fn.pth") + " " + dir.File("fn.ppcw")).c_str()) == 0);
+  Critic critic(WidthOneOptions());
+  const WeightImportStats stats = ImportFlowNet2SWeights(dir.File("fn.ppcw"), critic);
+  CHECK(stats.loaded == 30);
+  CHECK(stats.ignored.size() == 12);  // deconv3, deconv2, predict_flow4/3/2, two upsamplings
+  const NamedTensors file = ReadWeightFile(dir.File("fn.ppcw"));
+  CHECK(file.size() == 42);
+  for (const auto& [name, t] : file)
+    if (name == "conv6_1.0.weight") CHECK(torch::equal(critic->FlowNetParameters()[name], t));
+}
+#endif
+
+}  // namespace
+}  // namespace ppc
