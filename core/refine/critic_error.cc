@@ -1,0 +1,161 @@
+#include "core/refine/critic_error.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+
+#include "core/model/checkpoint.h"
+#include "core/util/check.h"
+#include "core/util/errors.h"
+#include "core/util/logging.h"
+#include "core/util/progress.h"
+
+namespace ppc {
+namespace fs = std::filesystem;
+
+void CriticErrorOptions::Check() const {
+  PPC_CHECK_GT(zoom_scale, 0.0);
+  PPC_CHECK_GE(render_size, 0);
+  PPC_CHECK_GT(max_batch, 0);
+  PPC_CHECK_MSG(device == "cpu" || device == "cuda" || device == "auto",
+                "critic device must be cpu, cuda or auto, got '" << device << "'");
+}
+
+std::string FindCriticCheckpoint(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw IoError("no critic folder " + dir + "; is --critics the folder of obj_XXXXXX/ ppc_train outputs?");
+  for (const char* name : {"critic.pt", "final.pt", "last.pt"}) {
+    if (fs::is_regular_file(fs::path(dir) / name)) return (fs::path(dir) / name).string();
+  }
+  for (const fs::path& sub : {fs::path(dir) / "checkpoints", fs::path(dir)}) {
+    if (!fs::is_directory(sub)) continue;
+    std::vector<std::string> found;
+    for (const auto& e : fs::directory_iterator(sub)) {
+      if (e.is_regular_file() && e.path().extension() == ".pt") found.push_back(e.path().string());
+    }
+    if (!found.empty()) return *std::max_element(found.begin(), found.end());
+  }
+  throw IoError("no critic checkpoint (*.pt) in " + dir + " or " + dir + "/checkpoints; did ppc_train finish?");
+}
+
+struct CriticBackend::Impl {
+  Critic critic{nullptr};
+  CriticOptions critic_options;
+  torch::Device device{torch::kCPU};
+};
+
+CriticBackend::CriticBackend(const std::string& checkpoint,
+                             Renderer* renderer,
+                             const Mesh& mesh,
+                             double diameter_mm,
+                             const CriticErrorOptions& options)
+    : impl_(std::make_unique<Impl>()), renderer_(renderer), diameter_mm_(diameter_mm) {
+  options.Check();
+  PPC_CHECK(renderer != nullptr);
+  PPC_CHECK_GT(diameter_mm, 0.0);
+  impl_->critic = LoadCriticForInference(checkpoint, &impl_->critic_options);
+  const bool cuda = options.device == "cuda" || (options.device == "auto" && torch::cuda::is_available());
+  if (cuda) impl_->device = torch::Device(torch::kCUDA);
+  impl_->critic->to(impl_->device);
+  impl_->critic->eval();
+  mesh_id_ = renderer->AddMesh(mesh);
+  patch_options_.zoom_scale = options.zoom_scale;
+  patch_options_.patch_size = impl_->critic_options.input_size;
+  patch_options_.render_size = options.render_size > 0 ? options.render_size : patch_options_.patch_size / 2;
+  patch_options_.Check();
+  max_batch_ = options.max_batch;
+  PPC_LOG_INFO("critic {}: input {} px, rendered at {} px, device {}", checkpoint, patch_options_.patch_size,
+               patch_options_.render_size, device());
+}
+
+CriticBackend::~CriticBackend() = default;
+
+int CriticBackend::input_size() const { return patch_options_.patch_size; }
+
+std::string CriticBackend::device() const { return impl_->device.str(); }
+
+std::vector<PatchPair> CriticBackend::Patches(const cv::Mat& rgb, const Intrinsics& k, const std::vector<Rigid3d>& poses) {
+  const double t0 = NowSeconds();
+  std::vector<PatchPair> pairs = MakePatches(*renderer_, mesh_id_, diameter_mm_, rgb, k, poses, patch_options_);
+  timing_.patch_s += NowSeconds() - t0;
+  return pairs;
+}
+
+namespace {
+
+// N x 3 x S x S float in [0, 1] from S x S CV_8UC3 RGB patches.
+torch::Tensor ToTensor(const std::vector<PatchPair>& pairs, size_t begin, size_t end, bool observed) {
+  const int s = pairs[begin].observed.rows;
+  torch::Tensor t = torch::empty({static_cast<int64_t>(end - begin), s, s, 3}, torch::kUInt8);
+  for (size_t i = begin; i < end; ++i) {
+    const cv::Mat m = (observed ? pairs[i].observed : pairs[i].rendered);
+    const cv::Mat c = m.isContinuous() ? m : m.clone();
+    std::memcpy(t[static_cast<int64_t>(i - begin)].data_ptr(), c.data, static_cast<size_t>(s) * s * 3);
+  }
+  return t.permute({0, 3, 1, 2}).to(torch::kFloat32).div_(255.0f);
+}
+
+}  // namespace
+
+std::vector<double> CriticBackend::Forward(const std::vector<PatchPair>& pairs) {
+  const double t0 = NowSeconds();
+  torch::NoGradGuard no_grad;
+  impl_->critic->eval();
+  std::vector<double> errors;
+  errors.reserve(pairs.size());
+  for (size_t begin = 0; begin < pairs.size(); begin += max_batch_) {
+    const size_t end = std::min(pairs.size(), begin + static_cast<size_t>(max_batch_));
+    const torch::Tensor obs = ToTensor(pairs, begin, end, true).to(impl_->device);
+    const torch::Tensor rend = ToTensor(pairs, begin, end, false).to(impl_->device);
+    const torch::Tensor e = impl_->critic->forward(obs, rend).error_px.to(torch::kCPU).to(torch::kFloat64).contiguous();
+    const double* p = e.data_ptr<double>();
+    errors.insert(errors.end(), p, p + e.numel());
+    ++timing_.forwards;
+  }
+  timing_.poses += static_cast<long long>(pairs.size());
+  timing_.forward_s += NowSeconds() - t0;
+  return errors;
+}
+
+std::vector<std::vector<double>> CriticBackend::EvaluateMany(const std::vector<ErrorFunction*>& functions,
+                                                             const std::vector<std::vector<Rigid3d>>& poses) {
+  PPC_CHECK_EQ(functions.size(), poses.size());
+  std::vector<PatchPair> all;
+  for (size_t i = 0; i < functions.size(); ++i) {
+    auto* f = dynamic_cast<CriticErrorFunction*>(functions[i]);
+    PPC_CHECK_MSG(f != nullptr && f->backend() == this, "EvaluateMany got a function of another backend");
+    std::vector<PatchPair> p = Patches(f->rgb(), f->k(), poses[i]);
+    std::move(p.begin(), p.end(), std::back_inserter(all));
+  }
+  const std::vector<double> flat = all.empty() ? std::vector<double>{} : Forward(all);
+  std::vector<std::vector<double>> out(functions.size());
+  size_t at = 0;
+  for (size_t i = 0; i < functions.size(); ++i) {
+    out[i].assign(flat.begin() + at, flat.begin() + at + poses[i].size());
+    at += poses[i].size();
+  }
+  return out;
+}
+
+CriticErrorFunction::CriticErrorFunction(CriticBackend* backend, const cv::Mat& rgb, const Intrinsics& k)
+    : backend_(backend), rgb_(rgb), k_(k) {
+  PPC_CHECK(backend != nullptr);
+  PPC_CHECK_EQ(rgb.type(), CV_8UC3);
+}
+
+std::vector<double> CriticErrorFunction::Evaluate(const std::vector<Rigid3d>& cam_from_model) {
+  return backend_->EvaluateMany({this}, {cam_from_model}).front();
+}
+
+RefineResult RefinePose(const cv::Mat& rgb,
+                        const Intrinsics& k,
+                        const Rigid3d& proposal,
+                        const ObjectModel& object,
+                        CriticBackend& critic,
+                        const RefineOptions& options) {
+  CriticErrorFunction error(&critic, rgb, k);
+  return RefinePose(proposal, k, rgb.cols, rgb.rows, object, error, options);
+}
+
+}  // namespace ppc

@@ -1,0 +1,118 @@
+// The learned objective J(theta) = f(Z_theta I_obs, P_rend(theta)) of the paper (sec. 3): for every
+// candidate pose its own zoom-in and rendering (MakePatches), all candidates of an iteration in
+// ONE render batch and ONE forward pass of the critic (NoGradGuard, eval()). The critic of an object
+// is shared by all its observations through a CriticBackend, so Refiner::RefineMany batches the
+// stencils of several instances / frames of that object together.
+// No torch types in this header: the network lives behind a pimpl.
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/refine/error_function.h"
+#include "core/refine/patches.h"
+#include "core/refine/refiner.h"
+#include "core/render/renderer.h"
+
+namespace ppc {
+
+struct CriticErrorOptions {
+  double zoom_scale = 1.2;  // window side / projected diameter
+  int render_size = 0;      // rendering side before the upsampling; 0: S/2 (paper)
+  int max_batch = 64;       // candidates per forward pass (larger batches are split)
+  std::string device = "auto";  // "cpu", "cuda" or "auto" (CUDA when available)
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("zoom_scale", zoom_scale);
+    v("render_size", render_size);
+    v("max_batch", max_batch);
+    v("device", device);
+  }
+};
+
+// Seconds spent per stage since construction, and counts.
+struct CriticTiming {
+  double patch_s = 0.0;     // zoom-in warps, render batch and resizes
+  double render_s = 0.0;    // of which in Renderer::RenderBatch
+  double forward_s = 0.0;   // tensor conversion + critic forward (incl. device transfer)
+  long long poses = 0;      // candidates evaluated
+  long long forwards = 0;   // forward passes
+};
+
+// The checkpoint file of a ppc_train --out folder: DIR/critic.pt, DIR/final.pt or DIR/last.pt if
+// present, else the name-wise last *.pt in DIR/checkpoints/ or DIR. IoError naming DIR otherwise.
+std::string FindCriticCheckpoint(const std::string& dir);
+
+class CriticErrorFunction;
+
+// One object's critic, renderer mesh and timing; the ErrorBackend of its error functions.
+class CriticBackend : public ErrorBackend {
+ public:
+  // @param checkpoint   a critic checkpoint (core/model/checkpoint.h)
+  // @param renderer     renderer to use (not owned; outlives this), the mesh is uploaded to it
+  // @param mesh         the object's mesh (mm, colours = albedo)
+  // @param diameter_mm  models_info diameter
+  CriticBackend(const std::string& checkpoint,
+                Renderer* renderer,
+                const Mesh& mesh,
+                double diameter_mm,
+                const CriticErrorOptions& options);
+  ~CriticBackend() override;
+
+  std::vector<std::vector<double>> EvaluateMany(const std::vector<ErrorFunction*>& functions,
+                                                const std::vector<std::vector<Rigid3d>>& poses) override;
+
+  // The critic's input patches for `poses` in one observation (for montages and tests).
+  std::vector<PatchPair> Patches(const cv::Mat& rgb, const Intrinsics& k, const std::vector<Rigid3d>& poses);
+  // Critic estimates for prepared patch pairs, in chunks of max_batch.
+  std::vector<double> Forward(const std::vector<PatchPair>& pairs);
+
+  int input_size() const;
+  double diameter_mm() const { return diameter_mm_; }
+  const CriticTiming& timing() const { return timing_; }
+  std::string device() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  Renderer* renderer_;
+  int mesh_id_;
+  double diameter_mm_;
+  PatchOptions patch_options_;
+  int max_batch_ = 64;
+  CriticTiming timing_;
+};
+
+// J for one observation (image + intrinsics) of the backend's object.
+class CriticErrorFunction : public ErrorFunction {
+ public:
+  // `rgb` (CV_8UC3 RGB) is referenced, not copied: it must outlive this.
+  CriticErrorFunction(CriticBackend* backend, const cv::Mat& rgb, const Intrinsics& k);
+  std::vector<double> Evaluate(const std::vector<Rigid3d>& cam_from_model) override;
+  ErrorBackend* backend() override { return backend_; }
+  const cv::Mat& rgb() const { return rgb_; }
+  const Intrinsics& k() const { return k_; }
+
+ private:
+  CriticBackend* backend_;
+  cv::Mat rgb_;
+  Intrinsics k_;
+};
+
+// Refines one pose in one image with a trained critic (for a robot or an AR app; docs/refine_api.md).
+// @param rgb       observed image, CV_8UC3 RGB
+// @param k         its intrinsics
+// @param proposal  cam_from_model (mm) from another estimator
+// @param object    diameter and symmetric twin
+// @param critic    the object's CriticBackend
+RefineResult RefinePose(const cv::Mat& rgb,
+                        const Intrinsics& k,
+                        const Rigid3d& proposal,
+                        const ObjectModel& object,
+                        CriticBackend& critic,
+                        const RefineOptions& options);
+
+}  // namespace ppc

@@ -1,0 +1,52 @@
+#include "core/refine/patches.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/geometry/zoom_in.h"
+#include "core/util/check.h"
+
+namespace ppc {
+
+void PatchOptions::Check() const {
+  PPC_CHECK_GT(zoom_scale, 0.0);
+  PPC_CHECK_GT(patch_size, 0);
+  PPC_CHECK_GT(render_size, 0);
+  PPC_CHECK_LE(render_size, patch_size);
+}
+
+std::vector<PatchPair> MakePatches(Renderer& renderer,
+                                   int mesh_id,
+                                   double diameter_mm,
+                                   const cv::Mat& rgb,
+                                   const Intrinsics& k,
+                                   const std::vector<Rigid3d>& poses,
+                                   const PatchOptions& options) {
+  options.Check();
+  PPC_CHECK_EQ(rgb.type(), CV_8UC3);
+  std::vector<PatchPair> pairs(poses.size());
+  std::vector<RenderRequest> requests(poses.size());
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const ZoomWindow window = ComputeZoomWindow(k, poses[i], diameter_mm, options.zoom_scale);
+    pairs[i].observed = WarpToPatch(rgb, window, options.patch_size);
+    RenderRequest& r = requests[i];
+    r.items = {RenderItem{mesh_id, poses[i], 1}};
+    r.k = PatchIntrinsics(k, window, options.render_size);
+    r.width = r.height = options.render_size;
+    // The object spans ~1/1.2 of the window: clip planes around its centre depth.
+    r.near_mm = static_cast<float>(std::max(1.0, poses[i].translation.z() - diameter_mm));
+    r.far_mm = static_cast<float>(poses[i].translation.z() + diameter_mm);
+    r.shading = Shading::kLambertian;
+  }
+  std::vector<RenderOutput> outputs = renderer.RenderBatch(requests);
+  for (size_t i = 0; i < poses.size(); ++i) {
+    if (options.render_size == options.patch_size) {
+      pairs[i].rendered = outputs[i].rgb;
+    } else {
+      cv::resize(outputs[i].rgb, pairs[i].rendered, cv::Size(options.patch_size, options.patch_size), 0, 0,
+                 cv::INTER_LINEAR);
+    }
+  }
+  return pairs;
+}
+
+}  // namespace ppc

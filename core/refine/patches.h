@@ -1,0 +1,50 @@
+// The two inputs of the critic for candidate poses (paper sec. 3, Part I): for each pose its own
+// zoom window (ComputeZoomWindow, scale 1.2), the observed patch Z_theta I_obs = WarpToPatch(image,
+// window, S) (bilinear), and the Lambertian rendering (light at the camera, black background) in
+// PatchIntrinsics at the render size (S/2 in the paper) bilinearly resized to S. All renderings of
+// one call go through ONE Renderer::RenderBatch.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/geometry/intrinsics.h"
+#include "core/geometry/rigid3.h"
+#include "core/render/renderer.h"
+
+namespace ppc {
+
+struct PatchOptions {
+  double zoom_scale = 1.2;   // window side / projected diameter
+  int patch_size = 512;      // S: side of both patches, px
+  int render_size = 256;     // side of the rendering before the resize to S, px (paper: S/2)
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("zoom_scale", zoom_scale);
+    v("patch_size", patch_size);
+    v("render_size", render_size);
+  }
+};
+
+struct PatchPair {
+  cv::Mat observed;  // S x S CV_8UC3 RGB, zero outside the frame
+  cv::Mat rendered;  // S x S CV_8UC3 RGB, black background
+};
+
+// Patches of `poses` of the object uploaded as `mesh_id` in `renderer`.
+// @param renderer     renderer holding the mesh (render size within its maxima)
+// @param mesh_id      the object's mesh id in `renderer`
+// @param diameter_mm  object diameter
+// @param rgb          observed image, CV_8UC3 RGB
+// @param k            its intrinsics
+// @param poses        cam_from_model candidates (z > 0)
+std::vector<PatchPair> MakePatches(Renderer& renderer,
+                                   int mesh_id,
+                                   double diameter_mm,
+                                   const cv::Mat& rgb,
+                                   const Intrinsics& k,
+                                   const std::vector<Rigid3d>& poses,
+                                   const PatchOptions& options);
+
+}  // namespace ppc
