@@ -129,10 +129,8 @@ BackgroundSource::BackgroundSource(const std::string& dir, const std::string& im
   }
   if (fs::is_directory(root / "VOC2012" / "JPEGImages")) root = root / "VOC2012";
   const bool voc = fs::is_directory(root / "JPEGImages");
-  if (!image_set.empty() && !voc) {
-    throw IoError("background image set '" + image_set + "' given but " + dir + " is not a VOC2012 root");
-  }
-  paths_ = !image_set.empty() ? ReadImageSet(root, image_set) : ListImages(voc ? root / "JPEGImages" : root);
+  // An image set selects VOC images; a plain photo folder uses all its photos.
+  paths_ = !image_set.empty() && voc ? ReadImageSet(root, image_set) : ListImages(voc ? root / "JPEGImages" : root);
   if (paths_.empty()) {
     throw IoError("no .jpg/.jpeg/.png images in background folder " + dir +
                   "; leave --backgrounds out for procedural backgrounds");

@@ -17,7 +17,7 @@ class BackgroundSource {
  public:
   // @param dir        photo folder (see above); empty for procedural backgrounds
   // @param image_set  VOC image-set name ("train", "trainval", ...) or a path to such a list (one
-  //                   image id per line); empty for every image. Only for VOC roots.
+  //                   image id per line); empty for every image. Ignored for a plain photo folder.
   // IoError naming the folder if it holds no images or the image set is missing.
   explicit BackgroundSource(const std::string& dir = "", const std::string& image_set = "");
 

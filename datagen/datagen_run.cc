@@ -1,0 +1,105 @@
+#include "datagen/datagen_run.h"
+
+#include <cstdlib>
+#include <memory>
+
+#include "core/io/backgrounds.h"
+#include "core/io/bop/dataset.h"
+#include "core/util/config.h"
+#include "core/util/errors.h"
+#include "core/util/fs.h"
+#include "core/util/logging.h"
+#include "core/util/progress.h"
+#include "datagen/datagen_options.h"
+#include "datagen/frame_generator.h"
+#include "datagen/shard_plan.h"
+
+namespace ppc {
+namespace {
+
+void CheckArgs(const DatagenArgs& a) {
+  if (a.dataset.empty()) throw ConfigError("--dataset is required (a BOP root with models/models_info.json)");
+  if (a.out.empty()) throw ConfigError("--out is required");
+  if (a.obj_ids.empty()) throw ConfigError("--obj is required (one or more object ids, e.g. --obj 1,2)");
+  if (a.format != "hdf5" && a.format != "bop") throw ConfigError("--format must be hdf5 or bop, got " + a.format);
+  if (a.num_shards < 0) throw ConfigError("--num-shards must be positive");
+  if (a.frames < 0) throw ConfigError("--frames must be positive");
+}
+
+// The whole configuration as written to resolved_config.yaml; its hash identifies the shards.
+YAML::Node ResolvedConfig(const DatagenOptions& options, const DatagenArgs& a, const ShardPlan& plan) {
+  YAML::Node root = OptionsToYaml(options);
+  YAML::Node run(YAML::NodeType::Map);
+  run["format"] = a.format;
+  run["seed"] = a.seed;
+  run["num_shards"] = plan.num_shards;
+  YAML::Node ids(YAML::NodeType::Sequence);
+  for (int id : a.obj_ids) ids.push_back(id);
+  run["obj_ids"] = ids;
+  root["run"] = run;
+  return root;
+}
+
+std::function<void()> AbortHook() {
+  const char* env = std::getenv("PPC_DATAGEN_ABORT_AFTER_FRAMES");
+  if (!env) return {};
+  const long limit = std::strtol(env, nullptr, 10);
+  auto count = std::make_shared<long>(0);
+  return [limit, count] {
+    if (++*count >= limit) std::_Exit(75);
+  };
+}
+
+}  // namespace
+
+DatagenSummary RunDatagen(const DatagenArgs& args) {
+  CheckArgs(args);
+  const YAML::Node node = LoadConfigYaml(args.config, args.overrides);
+  DatagenOptions options;
+  ReadOptions(node, args.config.empty() ? "config:" : args.config + ":", &options);
+  if (args.frames > 0) options.output.frames = args.frames;
+  const BopDataset dataset(args.dataset);
+  const BackgroundSource backgrounds(args.backgrounds, options.output.background_image_set);
+  const ShardPlan plan = MakeShardPlan(options.output.frames, options.output.frames_per_shard, args.num_shards);
+  if (args.shard_index >= plan.num_shards) {
+    throw ConfigError("--shard-index " + std::to_string(args.shard_index) + " is out of range: there are " +
+                      std::to_string(plan.num_shards) + " shards");
+  }
+  const YAML::Node resolved = ResolvedConfig(options, args, plan);
+  EnsureDirectory(args.out);
+  WriteYamlFile(resolved, args.out + "/resolved_config.yaml");
+
+  FrameGenerator generator(options, dataset, args.obj_ids, backgrounds, args.format == "bop");
+  PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, {} frames in {} shards{}", generator.gl_renderer(),
+               backgrounds.Describe(), plan.frames, plan.num_shards,
+               args.format == "hdf5" ? " per object" : "");
+  OutputContext context;
+  context.options = &options;
+  context.generator = &generator;
+  context.obj_ids = args.obj_ids;
+  context.plan = plan;
+  for (int s = 0; s < plan.num_shards; ++s) {
+    if (args.shard_index < 0 || s == args.shard_index) context.shards.push_back(s);
+  }
+  context.seed = args.seed;
+  context.out = args.out;
+  context.config_hash = YamlHash(resolved);
+  int64_t total = 0;
+  for (int s : context.shards) total += plan.End(s) - plan.Begin(s);
+  if (args.format == "hdf5") total *= static_cast<int64_t>(args.obj_ids.size());
+  Progress progress("datagen frames", total);
+  context.progress = &progress;
+  context.on_frame = AbortHook();
+  const OutputStats stats = args.format == "hdf5" ? WriteHdf5Shards(context) : WriteBopSplit(context);
+  DatagenSummary summary;
+  summary.shards_built = stats.shards_built;
+  summary.shards_skipped = stats.shards_skipped;
+  summary.frames = stats.frames;
+  summary.occluded_frames = stats.occluded_frames;
+  summary.seconds = progress.ElapsedSeconds();
+  summary.frames_per_s = summary.seconds > 0 ? stats.frames / summary.seconds : 0.0;
+  summary.gl_renderer = generator.gl_renderer();
+  return summary;
+}
+
+}  // namespace ppc

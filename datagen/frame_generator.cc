@@ -1,0 +1,244 @@
+#include "datagen/frame_generator.h"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "core/geometry/so3.h"
+#include "core/io/mesh.h"
+#include "core/util/check.h"
+#include "core/util/errors.h"
+#include "core/util/logging.h"
+#include "datagen/compositor.h"
+
+namespace ppc {
+
+void MaskStats(const cv::Mat& mask, std::array<int, 4>* bbox, int* px_count) {
+  *px_count = cv::countNonZero(mask);
+  if (*px_count == 0) {
+    *bbox = {-1, -1, -1, -1};
+    return;
+  }
+  const cv::Rect r = cv::boundingRect(mask);
+  *bbox = {r.x, r.y, r.width, r.height};
+}
+
+namespace {
+
+void Annotate(FrameObject* o) {
+  MaskStats(o->mask, &o->bbox_obj, &o->px_count_all);
+  MaskStats(o->mask_visib, &o->bbox_visib, &o->px_count_visib);
+  o->visib_fract = o->px_count_all > 0 ? static_cast<double>(o->px_count_visib) / o->px_count_all : 0.0;
+}
+
+cv::Mat InstanceMask(const cv::Mat& instance, int id) { return instance == id; }
+
+PhongParams SamplePhong(const ShadingOptions& s, Rng& rng) {
+  PhongParams p;
+  p.ambient = static_cast<float>(Uniform(rng, s.ambient_min, s.ambient_max));
+  p.diffuse = 1.0f - p.ambient;
+  p.specular = static_cast<float>(Uniform(rng, s.specular_min, s.specular_max));
+  p.specular_whiteness = static_cast<float>(Uniform(rng, s.whiteness_min, s.whiteness_max));
+  p.shininess = static_cast<float>(Uniform(rng, s.shininess_min, s.shininess_max));
+  const double l = s.light_offset_mm;
+  p.light_in_cam = Eigen::Vector3d(Uniform(rng, -l, l), Uniform(rng, -l, l), Uniform(rng, -l, l)).cast<float>();
+  return p;
+}
+
+}  // namespace
+
+FrameGenerator::FrameGenerator(const DatagenOptions& options,
+                               const BopDataset& dataset,
+                               const std::vector<int>& target_ids,
+                               const BackgroundSource& backgrounds,
+                               bool annotate_occluders)
+    : options_(options), backgrounds_(backgrounds), annotate_occluders_(annotate_occluders) {
+  options_.Check();
+  renderer_ = std::make_unique<Renderer>(options_.renderer);
+  gl_renderer_ = renderer_->gl_renderer();
+  for (const auto& [obj_id, info] : dataset.models_info()) {
+    const Mesh mesh = LoadMesh(dataset.ModelPath(obj_id));
+    Model m;
+    m.mesh_id = renderer_->AddMesh(mesh);
+    m.center_mm = info.min_mm + 0.5 * info.size_mm;
+    const Eigen::Vector3f c = m.center_mm.cast<float>();
+    m.radius_mm = (mesh.vertices.colwise() - c).colwise().norm().maxCoeff();
+    models_[obj_id] = m;
+    all_ids_.push_back(obj_id);
+  }
+  for (int id : target_ids) {
+    if (!models_.count(id)) {
+      throw IoError("--obj " + std::to_string(id) + " is not in " + dataset.root() +
+                    "/models/models_info.json; check the dataset's object ids");
+    }
+    if (options_.placement.rotation != "split") continue;
+    auto& rotations = split_rotations_[id];
+    for (int scene_id : dataset.SceneIds(options_.placement.rotation_split)) {
+      for (const auto& [im_id, gts] : dataset.LoadScene(options_.placement.rotation_split, scene_id).gt) {
+        for (const GtInstance& gt : gts) {
+          if (gt.obj_id == id) rotations.push_back(gt.cam_from_model.rotation);
+        }
+      }
+    }
+    if (rotations.empty()) {
+      throw IoError("placement.rotation is 'split' but split '" + options_.placement.rotation_split + "' of " +
+                    dataset.root() + " has no pose of object " + std::to_string(id) +
+                    "; use rotation: uniform or another rotation_split");
+    }
+  }
+}
+
+FrameGenerator::~FrameGenerator() = default;
+
+Rigid3d FrameGenerator::PlaceAt(int obj_id, const Eigen::Matrix3d& rotation, double u, double v, double z) const {
+  const Model& m = models_.at(obj_id);
+  const Eigen::Vector3d center_in_cam = options_.camera.K().Backproject({u, v}, z);
+  return Rigid3d(rotation, center_in_cam - rotation * m.center_mm);
+}
+
+Rigid3d FrameGenerator::SampleTargetPose(int obj_id, Rng& rng) const {
+  const PlacementOptions& p = options_.placement;
+  const CameraOptions& cam = options_.camera;
+  Eigen::Matrix3d rotation;
+  if (p.rotation == "split") {
+    const auto& list = split_rotations_.at(obj_id);
+    rotation = list[UniformInt(rng, 0, static_cast<int>(list.size()) - 1)];
+  } else {
+    rotation = RandomRotation(rng);
+  }
+  const double z = Uniform(rng, p.depth_min_mm, p.depth_max_mm);
+  const double radius = models_.at(obj_id).radius_mm;
+  const double keep = 1.0 - 2.0 * p.max_outside_fraction;  // share of the radius kept inside
+  auto coordinate = [&](double f, int size) {
+    const double margin = keep * f * radius / z;
+    return margin <= size - 1 - margin ? Uniform(rng, margin, size - 1 - margin) : 0.5 * (size - 1);
+  };
+  const double u = coordinate(cam.fx, cam.width);
+  const double v = coordinate(cam.fy, cam.height);
+  return PlaceAt(obj_id, rotation, u, v, z);
+}
+
+Rigid3d FrameGenerator::SampleOccluderPose(int obj_id, const Rigid3d& target, int target_id, Rng& rng) const {
+  const OcclusionOptions& o = options_.occlusion;
+  const Model& t = models_.at(target_id);
+  const Eigen::Vector3d target_center = target * t.center_mm;
+  const Eigen::Vector2d uv = options_.camera.K().Project(target_center);
+  const double r_px = options_.camera.fx * t.radius_mm / target_center.z();
+  const double min_z = models_.at(obj_id).radius_mm + 20.0;  // in front of the near plane (10 mm)
+  const double z = std::max(min_z, target_center.z() * Uniform(rng, o.depth_factor_min, o.depth_factor_max));
+  const double du = Uniform(rng, -1, 1) * o.offset_factor * r_px;
+  const double dv = Uniform(rng, -1, 1) * o.offset_factor * r_px;
+  return PlaceAt(obj_id, RandomRotation(rng), uv.x() + du, uv.y() + dv, z);
+}
+
+RenderRequest FrameGenerator::Request(const std::vector<RenderItem>& items, bool rgb) const {
+  RenderRequest r;
+  r.items = items;
+  r.k = options_.camera.K();
+  r.width = options_.camera.width;
+  r.height = options_.camera.height;
+  r.shading = Shading::kPhong;
+  r.phong = phong_;
+  r.want_rgb = rgb;
+  r.want_instance = true;
+  return r;
+}
+
+bool FrameGenerator::PlaceOccluders(const std::vector<int>& targets,
+                                    Frame* frame,
+                                    std::vector<RenderItem>* items,
+                                    Rng& rng,
+                                    RenderOutput* out) {
+  std::vector<int> candidates;
+  for (int id : all_ids_) {
+    if (std::find(targets.begin(), targets.end(), id) == targets.end()) candidates.push_back(id);
+  }
+  const size_t num_targets = targets.size();
+  for (int attempt = 0; attempt < options_.occlusion.max_tries; ++attempt) {
+    items->resize(num_targets);
+    frame->objects.resize(num_targets);
+    const int anchor = UniformInt(rng, 0, static_cast<int>(num_targets) - 1);
+    for (int i = 0; i < options_.occlusion.count; ++i) {
+      const int id = candidates[UniformInt(rng, 0, static_cast<int>(candidates.size()) - 1)];
+      const Rigid3d pose = SampleOccluderPose(id, (*items)[anchor].cam_from_model, targets[anchor], rng);
+      items->push_back({models_.at(id).mesh_id, pose, static_cast<int>(items->size()) + 1});
+      FrameObject o;
+      o.obj_id = id;
+      o.cam_from_model = pose;
+      frame->objects.push_back(o);
+    }
+    *out = renderer_->Render(Request(*items, true));
+    bool ok = true;
+    for (size_t i = 0; i < num_targets && ok; ++i) {
+      ok = cv::countNonZero(InstanceMask(out->instance, static_cast<int>(i) + 1)) >= options_.occlusion.min_visible_px;
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
+Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
+  PPC_CHECK(!targets.empty());
+  Rng rng(seed);
+  Frame frame;
+  frame.seed = seed;
+  frame.k = options_.camera.K();
+  frame.num_targets = static_cast<int>(targets.size());
+  const cv::Mat background = backgrounds_.Sample(rng, options_.camera.width, options_.camera.height);
+  phong_ = SamplePhong(options_.shading, rng);
+  const bool can_occlude = options_.occlusion.count > 0 && all_ids_.size() > targets.size();
+  frame.occluded = Bernoulli(rng, options_.occlusion.share) && can_occlude;
+  frame.transparent_occluders = frame.occluded && !annotate_occluders_ &&
+                                Bernoulli(rng, options_.occlusion.transparent_share);
+  const int min_px = options_.occlusion.min_visible_px;
+  for (int attempt = 0; attempt < options_.placement.max_tries; ++attempt) {
+    std::vector<RenderItem> items;
+    std::vector<RenderRequest> solo;
+    frame.objects.clear();
+    for (size_t i = 0; i < targets.size(); ++i) {
+      FrameObject o;
+      o.obj_id = targets[i];
+      o.cam_from_model = SampleTargetPose(targets[i], rng);
+      items.push_back({models_.at(targets[i]).mesh_id, o.cam_from_model, static_cast<int>(i) + 1});
+      solo.push_back(Request({items.back()}, false));
+      frame.objects.push_back(o);
+    }
+    RenderOutput out;
+    if (frame.occluded) {
+      if (!PlaceOccluders(targets, &frame, &items, rng, &out)) continue;
+    } else {
+      out = renderer_->Render(Request(items, true));
+    }
+    bool ok = true;
+    for (size_t i = 0; i < items.size(); ++i) {
+      FrameObject& o = frame.objects[i];
+      if (i >= targets.size()) solo.push_back(Request({items[i]}, false));
+      if (i >= targets.size() && !annotate_occluders_) continue;
+      o.mask_visib = InstanceMask(out.instance, items[i].instance_id);
+    }
+    const std::vector<RenderOutput> alone = renderer_->RenderBatch(
+        annotate_occluders_ ? solo : std::vector<RenderRequest>(solo.begin(), solo.begin() + targets.size()));
+    for (size_t i = 0; i < alone.size(); ++i) {
+      FrameObject& o = frame.objects[i];
+      o.mask = alone[i].instance > 0;
+      Annotate(&o);
+      ok = ok && (i >= targets.size() || o.px_count_visib >= min_px);
+    }
+    if (!ok) continue;
+    const cv::Mat layer = frame.transparent_occluders
+                              ? (out.instance > 0) & (out.instance <= static_cast<int>(targets.size()))
+                              : out.instance > 0;
+    const auto& box = frame.objects[0].bbox_obj;
+    const double object_sigma = Uniform(rng, options_.blur.object_sigma_min, options_.blur.object_sigma_max) *
+                                std::max(box[2], box[3]) / options_.blur.object_reference_px;
+    frame.rgb = CompositeOverBackground(out.rgb, layer, background, object_sigma, options_.blur.border_sigma_px);
+    ApplyHsvNoise(options_.hsv_noise, rng, &frame.rgb);
+    return frame;
+  }
+  throw std::runtime_error("no placement of objects " + std::to_string(targets[0]) +
+                           "... keeps every target at >= " + std::to_string(min_px) + " visible pixels after " +
+                           std::to_string(options_.placement.max_tries) +
+                           " tries; widen placement.depth_* or lower occlusion.min_visible_px");
+}
+
+}  // namespace ppc

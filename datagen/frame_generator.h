@@ -1,0 +1,87 @@
+// One synthetic frame (paper appendix "Rendering Synthetic Training Data"): target objects under
+// sampled poses, Phong-shaded with random light and material weights, optional occluders in
+// front (resampled until every target keeps min_visible_px visible pixels, in some frames shown as
+// background), composited over a background with object and border blur, optional HSV noise.
+#pragma once
+
+#include <array>
+#include <map>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/geometry/rigid3.h"
+#include "core/io/backgrounds.h"
+#include "core/io/bop/dataset.h"
+#include "core/render/renderer.h"
+#include "datagen/datagen_options.h"
+
+namespace ppc {
+
+// One object of a frame with its annotation (BOP scene_gt / scene_gt_info semantics).
+struct FrameObject {
+  int obj_id = 0;
+  Rigid3d cam_from_model;  // mm, OpenCV camera
+  cv::Mat mask;            // CV_8UC1 0/255: full silhouette (the object alone)
+  cv::Mat mask_visib;      // CV_8UC1 0/255: its visible pixels in the frame
+  std::array<int, 4> bbox_obj{{-1, -1, -1, -1}}, bbox_visib{{-1, -1, -1, -1}};  // x, y, w, h
+  int px_count_all = 0, px_count_visib = 0;
+  double visib_fract = 0.0;
+};
+
+struct Frame {
+  cv::Mat rgb;                       // CV_8UC3 RGB observation
+  Intrinsics k;                      // its camera
+  std::vector<FrameObject> objects;  // the targets first, then the occluders
+  int num_targets = 0;
+  bool occluded = false;             // occluders were rendered
+  bool transparent_occluders = false;  // their pixels show the background (no masks then)
+  uint64_t seed = 0;
+};
+
+// The rectangle and counts of a 0/255 mask (x, y, w, h; -1s when empty).
+void MaskStats(const cv::Mat& mask, std::array<int, 4>* bbox, int* px_count);
+
+class FrameGenerator {
+ public:
+  // Loads the models of every object in `dataset` (occluder candidates) and, for rotation "split",
+  // the training rotations of `target_ids`. Calls options.Check().
+  // @param annotate_occluders  compute occluders' masks and never make them transparent (BOP splits)
+  FrameGenerator(const DatagenOptions& options,
+                 const BopDataset& dataset,
+                 const std::vector<int>& target_ids,
+                 const BackgroundSource& backgrounds,
+                 bool annotate_occluders);
+  ~FrameGenerator();
+
+  // The frame drawn from `seed` with the objects `targets` (ids among target_ids; deterministic).
+  // Throws std::runtime_error if no placement keeps every target visible within the tries.
+  Frame Generate(const std::vector<int>& targets, uint64_t seed);
+
+  const std::string& gl_renderer() const { return gl_renderer_; }
+
+ private:
+  struct Model {
+    int mesh_id = 0;
+    Eigen::Vector3d center_mm;  // bounding-box centre
+    double radius_mm = 0.0;     // largest vertex distance from the centre
+  };
+  Rigid3d SampleTargetPose(int obj_id, Rng& rng) const;
+  Rigid3d SampleOccluderPose(int obj_id, const Rigid3d& target, int target_id, Rng& rng) const;
+  Rigid3d PlaceAt(int obj_id, const Eigen::Matrix3d& rotation, double u, double v, double z) const;
+  RenderRequest Request(const std::vector<RenderItem>& items, bool rgb) const;
+  bool PlaceOccluders(const std::vector<int>& targets, Frame* frame, std::vector<RenderItem>* items, Rng& rng,
+                      RenderOutput* out);
+
+  DatagenOptions options_;
+  BackgroundSource backgrounds_;
+  bool annotate_occluders_;
+  std::unique_ptr<Renderer> renderer_;
+  std::map<int, Model> models_;
+  std::vector<int> all_ids_;
+  std::map<int, std::vector<Eigen::Matrix3d>> split_rotations_;
+  PhongParams phong_;
+  std::string gl_renderer_;
+};
+
+}  // namespace ppc

@@ -1,0 +1,104 @@
+// HDF5 output of ppc_datagen (see shard_plan.h).
+#include <filesystem>
+
+#include "core/io/shards/manifest.h"
+#include "core/io/shards/shard_reader.h"
+#include "core/io/shards/shard_writer.h"
+#include "core/util/errors.h"
+#include "core/util/logging.h"
+#include "datagen/shard_plan.h"
+
+namespace ppc {
+namespace {
+
+ShardSample ToSample(const Frame& frame) {
+  const FrameObject& target = frame.objects.at(0);
+  ShardSample s;
+  s.rgb = frame.rgb;
+  s.mask = target.mask;
+  s.mask_visib = target.mask_visib;
+  s.k = frame.k;
+  s.obj_id = target.obj_id;
+  s.cam_from_model = target.cam_from_model;
+  for (size_t i = 1; i < frame.objects.size(); ++i) {
+    s.occluder_ids.push_back(frame.objects[i].obj_id);
+    s.occluder_poses.push_back(frame.objects[i].cam_from_model);
+  }
+  s.bbox_obj = target.bbox_obj;
+  s.bbox_visib = target.bbox_visib;
+  s.px_count_all = target.px_count_all;
+  s.px_count_visib = target.px_count_visib;
+  s.seed = frame.seed;
+  return s;
+}
+
+// Removes temporary files of `path` left by killed runs.
+void RemoveStaleTemps(const std::string& path) {
+  const std::filesystem::path p(path);
+  if (!std::filesystem::is_directory(p.parent_path())) return;
+  const std::string prefix = p.filename().string() + ".tmp.";
+  for (const auto& entry : std::filesystem::directory_iterator(p.parent_path())) {
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) std::filesystem::remove(entry.path());
+  }
+}
+
+// True if a finished shard is already at `path` (made with the same configuration).
+bool AlreadyFinished(const std::string& path, const OutputContext& c) {
+  if (!IsCompleteShard(path)) return false;
+  const ShardReader reader(path);
+  if (reader.header().config_hash != c.config_hash || reader.header().base_seed != c.seed) {
+    throw IoError("shard " + path + " was made with another configuration or seed (config_hash " +
+                  reader.header().config_hash + ", seed " + std::to_string(reader.header().base_seed) +
+                  "); finished shards are never rewritten: use another --out or delete it");
+  }
+  return true;
+}
+
+}  // namespace
+
+OutputStats WriteHdf5Shards(const OutputContext& c) {
+  OutputStats stats;
+  for (int obj_id : c.obj_ids) {
+    const std::string dir = ShardDirForObject(c.out, obj_id);
+    for (int shard : c.shards) {
+      const std::string path = dir + "/" + ShardFileName(shard);
+      const int count = c.plan.End(shard) - c.plan.Begin(shard);
+      const ManifestEntry entry{ShardFileName(shard), shard, count, obj_id, c.config_hash, c.seed};
+      if (AlreadyFinished(path, c)) {
+        AddToManifest(dir, entry);  // in case a run died between rename and manifest update
+        ++stats.shards_skipped;
+        continue;
+      }
+      RemoveStaleTemps(path);
+      ShardHeader header;
+      header.shard_index = shard;
+      header.base_seed = c.seed;
+      header.config_hash = c.config_hash;
+      header.rgb_format = c.options->output.rgb_format;
+      header.jpeg_quality = c.options->output.jpeg_quality;
+      ShardWriter writer(path, header);
+      for (int f = c.plan.Begin(shard); f < c.plan.End(shard); ++f) {
+        const Frame frame = c.generator->Generate({obj_id}, DeriveSeed(c.seed, obj_id, f));
+        writer.Add(ToSample(frame));
+        ++stats.frames;
+        stats.occluded_frames += frame.occluded;
+        c.progress->Add();
+        if (c.on_frame) c.on_frame();
+      }
+      writer.Finish();
+      AddToManifest(dir, entry);
+      ++stats.shards_built;
+    }
+  }
+  return stats;
+}
+
+ShardPlan MakeShardPlan(int frames, int frames_per_shard, int num_shards_override) {
+  ShardPlan plan;
+  plan.frames = frames;
+  plan.num_shards = num_shards_override > 0 ? num_shards_override : (frames + frames_per_shard - 1) / frames_per_shard;
+  if (plan.num_shards > frames) plan.num_shards = frames;
+  return plan;
+}
+
+}  // namespace ppc

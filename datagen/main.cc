@@ -1,0 +1,41 @@
+// ppc_datagen: domain-randomised synthetic observations (paper appendix) as HDF5 shards or a BOP
+// split. Usage (ARCHITECTURE.md):
+//   ppc_datagen --config FILE --dataset DIR --obj ID[,ID...] --out DIR [--backgrounds DIR]
+//               [--shard-index I --num-shards N] [--format hdf5|bop] [--frames N] [--seed S]
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+
+#include "core/util/logging.h"
+#include "datagen/datagen_run.h"
+
+int main(int argc, char** argv) {
+  ppc::InitLogging();
+  ppc::DatagenArgs args;
+  CLI::App app{"ppc_datagen: synthetic training observations (HDF5 shards) or BOP test splits"};
+  app.add_option("--config", args.config, "datagen YAML (configs/datagen/*.yaml)")->required();
+  app.add_option("--dataset", args.dataset, "BOP dataset root (models/models_info.json)")->required();
+  app.add_option("--obj", args.obj_ids, "target object id(s), comma separated")->required()->delimiter(',');
+  app.add_option("--out", args.out, "output folder")->required();
+  app.add_option("--backgrounds", args.backgrounds, "VOCdevkit/VOC2012 root or photo folder (default: procedural)");
+  app.add_option("--shard-index", args.shard_index, "build only this shard (array jobs)");
+  app.add_option("--num-shards", args.num_shards, "number of shards (default: frames / output.frames_per_shard)");
+  app.add_option("--format", args.format, "hdf5 (training shards) or bop (a BOP split)")
+      ->check(CLI::IsMember({"hdf5", "bop"}));
+  app.add_option("--frames", args.frames, "frames (per object for hdf5), overrides output.frames");
+  app.add_option("--seed", args.seed, "base seed");
+  app.add_option("--set", args.overrides, "config override key.path=value (repeatable)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const ppc::DatagenSummary s = ppc::RunDatagen(args);
+    std::printf("ppc_datagen: %lld frames (%lld occluded) in %d shards built, %d already finished; %.1f s, "
+                "%.2f frames/s; out %s\n",
+                static_cast<long long>(s.frames), static_cast<long long>(s.occluded_frames), s.shards_built,
+                s.shards_skipped, s.seconds, s.frames_per_s, args.out.c_str());
+    return EXIT_SUCCESS;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ppc_datagen: error: %s\n", e.what());
+    return EXIT_FAILURE;
+  }
+}
