@@ -202,10 +202,6 @@ void Renderer::Impl::ValidateRequest(const RenderRequest& r) const {
 }
 
 void Renderer::Impl::DrawRequest(const RenderRequest& r, const Placement& place) {
-  const GLenum draw[] = {r.want_rgb ? GLenum(GL_COLOR_ATTACHMENT0) : GLenum(GL_NONE),
-                         r.want_depth ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE),
-                         r.want_instance ? GLenum(GL_COLOR_ATTACHMENT2) : GLenum(GL_NONE)};
-  glDrawBuffers(3, draw);
   glViewport(place.x, place.y, r.width, r.height);
   glScissor(place.x, place.y, r.width, r.height);
   const Eigen::Matrix4f clip_from_cam = ProjectionFromIntrinsics(r.k, r.width, r.height, r.near_mm, r.far_mm);
@@ -241,6 +237,12 @@ void Renderer::Impl::RenderChunk(const std::vector<RenderRequest>& requests,
   glClearBufferfv(GL_COLOR, 1, zero_f);
   glClearBufferuiv(GL_COLOR, 2, zero_u);
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
+  // Draw buffers are set once per chunk (the union of what its requests want): changing framebuffer
+  // state between requests makes llvmpipe flush and re-process the whole atlas each time.
+  const GLenum draw[] = {chunk.rgb ? GLenum(GL_COLOR_ATTACHMENT0) : GLenum(GL_NONE),
+                         chunk.depth ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE),
+                         chunk.instance ? GLenum(GL_COLOR_ATTACHMENT2) : GLenum(GL_NONE)};
+  glDrawBuffers(3, draw);
   glUseProgram(program.id());
   for (size_t i = chunk.begin; i < chunk.end; ++i) DrawRequest(requests[i], chunk.places[i - chunk.begin]);
   gl::CheckGlError("RenderBatch draw");

@@ -69,7 +69,7 @@ struct RendererOptions {
   int max_height = 1024;     // largest request height, pixels
   // RenderBatch packs requests of a batch side by side and on top of each other into one
   // framebuffer of at most atlas_max_pixels pixels (>= max_width * max_height) and reads it back once.
-  int atlas_max_pixels = 4 * 1024 * 1024;
+  int atlas_max_pixels = 1024 * 1024;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
