@@ -10,6 +10,7 @@
 #include <assimp/Importer.hpp>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "core/util/errors.h"
@@ -44,13 +45,59 @@ void Mesh::ComputeNormals() {
   }
 }
 
+namespace {
+
+// Bytes of a PLY scalar type name; 0 if unknown.
+int PlyTypeBytes(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+      type == "float32") return 4;
+  if (type == "double" || type == "float64") return 8;
+  return 0;
+}
+
+// Assimp loops forever or crashes on some truncated PLY files, so a PLY's header must be complete
+// and a binary body at least as long as its fixed-size part (lists counted as empty) before assimp
+// sees it. Non-PLY files pass through.
+void CheckPlyComplete(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
+  bool binary = false, ended = false;
+  long long min_body = 0, count = 0;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string key, a, b;
+    words >> key >> a >> b;
+    if (key == "format") binary = a != "ascii";
+    if (key == "element") count = std::atoll(b.c_str());
+    if (key == "property") min_body += count * PlyTypeBytes(a == "list" ? b : a);
+    if (key == "end_header") {
+      ended = true;
+      break;
+    }
+  }
+  if (!ended) throw IoError("mesh " + path + ": truncated PLY header (no end_header)");
+  const long long header = static_cast<long long>(in.tellg());
+  const long long size = static_cast<long long>(std::filesystem::file_size(path));
+  if (binary && size - header < min_body) {
+    throw IoError("mesh " + path + ": truncated PLY (" + std::to_string(size - header) +
+                  " body bytes, the header needs at least " + std::to_string(min_body) + ")");
+  }
+}
+
+}  // namespace
+
 Mesh LoadMesh(const std::string& path, float scale) {
   if (!std::filesystem::exists(path)) {
     throw IoError("mesh " + path + " does not exist; is the dataset's models/ folder complete?");
   }
+  CheckPlyComplete(path);
   Assimp::Importer importer;
   // No JoinIdenticalVertices: BOP's PLY vertices are kept one-to-one so model points are exact.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode || scene->mNumMeshes == 0) {
     throw IoError("cannot read mesh " + path + ": " + importer.GetErrorString() +
                   "; is it a complete PLY/OBJ file?");
