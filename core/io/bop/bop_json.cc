@@ -28,6 +28,8 @@ nlohmann::json ReadJsonFile(const std::string& path, const std::string& hint) {
   } catch (const nlohmann::json::parse_error& e) {
     throw IoError(path + ": invalid JSON (truncated or garbled?) at byte " + std::to_string(e.byte) +
                   ": " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(path + ": invalid JSON value: " + e.what());
   }
 }
 
@@ -99,7 +101,7 @@ int ParseIdKey(const std::string& key, const std::string& file, const std::strin
     used = 0;
   }
   if (used != key.size() || key.empty() || id < 0 || id > 2000000000) {
-    throw IoError(file + ": key '" + key + "' is not a " + what + " (a non-negative integer)");
+    throw IoError(file + ": key '" + key + "': expected an " + what + " (a non-negative integer)");
   }
   return static_cast<int>(id);
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cerrno>
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>

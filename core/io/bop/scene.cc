@@ -1,5 +1,6 @@
 #include "core/io/bop/scene.h"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <filesystem>
 

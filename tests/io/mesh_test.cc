@@ -1,0 +1,93 @@
+#include "core/io/mesh.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/util/errors.h"
+#include "core/util/fs.h"
+#include "tests/support/temp_dir.h"
+
+namespace ppc {
+namespace {
+
+using Catch::Matchers::Contains;
+
+// A tetrahedron with distinct vertex colours.
+Mesh Tetrahedron() {
+  Mesh m;
+  m.vertices.resize(3, 4);
+  m.vertices << 0, 100, 0, 0,  //
+      0, 0, 50, 0,             //
+      0, 0, 0, 25;
+  m.faces.resize(3, 4);
+  m.faces << 0, 0, 0, 1,  //
+      2, 1, 3, 2,         //
+      1, 3, 2, 3;
+  m.colors.resize(3, 4);
+  m.colors << 1, 0, 0, 1,  //
+      0, 1, 0, 1,          //
+      0, 0, 1, 1;
+  m.ComputeNormals();
+  return m;
+}
+
+TEST_CASE("Mesh.WritePlyLoadBinary", "[io]") {
+  testing::TempDir dir;
+  const Mesh m = Tetrahedron();
+  WritePly(m, dir.File("obj_000001.ply"));
+  const Mesh back = LoadMesh(dir.File("obj_000001.ply"));
+  REQUIRE(back.NumVertices() == 4);
+  REQUIRE(back.NumFaces() == 4);
+  CHECK(back.vertices == m.vertices);  // float32 binary: exact
+  CHECK(back.faces == m.faces);
+  CHECK((back.colors - m.colors).cwiseAbs().maxCoeff() < 1.0f / 255);
+  CHECK((back.normals - m.normals).cwiseAbs().maxCoeff() < 1e-6f);
+  CHECK(back.ComputeDiameter() == Approx(std::sqrt(100.0 * 100 + 50 * 50)).epsilon(1e-6));
+  const Mesh scaled = LoadMesh(dir.File("obj_000001.ply"), 10.0f);
+  CHECK(scaled.vertices(0, 1) == Approx(1000.0f));
+}
+
+TEST_CASE("Mesh.AsciiPlyWithColoursAndNormals", "[io]") {
+  testing::TempDir dir;
+  WriteFileAtomic(dir.File("a.ply"),
+                  "ply\nformat ascii 1.0\nelement vertex 3\n"
+                  "property float x\nproperty float y\nproperty float z\n"
+                  "property float nx\nproperty float ny\nproperty float nz\n"
+                  "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                  "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                  "0 0 0 0 0 1 255 0 0\n10 0 0 0 0 1 0 255 0\n0 20 0 0 0 1 0 0 255\n3 0 1 2\n");
+  const Mesh m = LoadMesh(dir.File("a.ply"));
+  REQUIRE(m.NumVertices() == 3);
+  REQUIRE(m.NumFaces() == 1);
+  CHECK(m.vertices.col(2) == Eigen::Vector3f(0, 20, 0));
+  CHECK(m.colors.col(0).isApprox(Eigen::Vector3f(1, 0, 0)));
+  CHECK(m.colors.col(2).isApprox(Eigen::Vector3f(0, 0, 1)));
+  CHECK(m.normals.col(1).isApprox(Eigen::Vector3f(0, 0, 1)));
+}
+
+TEST_CASE("Mesh.Obj", "[io]") {
+  testing::TempDir dir;
+  WriteFileAtomic(dir.File("q.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const Mesh m = LoadMesh(dir.File("q.obj"));
+  CHECK(m.NumFaces() == 2);  // the quad is triangulated
+  CHECK(m.vertices.colwise().maxCoeff().maxCoeff() == 1.0f);
+  CHECK(m.colors.col(0).isApprox(Eigen::Vector3f::Constant(0.5f)));  // no colours: mid grey
+  CHECK(std::abs(m.normals.col(0).z()) == Approx(1.0f));              // computed from the face
+}
+
+TEST_CASE("Mesh.TruncatedPlyFails", "[io]") {
+  testing::TempDir dir;
+  WritePly(Tetrahedron(), dir.File("full.ply"));
+  const std::string bytes = ReadFile(dir.File("full.ply"));
+  WriteFileAtomic(dir.File("cut.ply"), bytes.substr(0, bytes.size() - 30));
+  REQUIRE_THROWS_AS(LoadMesh(dir.File("cut.ply")), IoError);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("cut.ply")), Contains("cut.ply"));
+  const size_t body = bytes.find("end_header\n") + 11;
+  WriteFileAtomic(dir.File("body.ply"), bytes.substr(0, body + 20));  // inside the vertex block
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("body.ply")), Contains("body.ply") && Contains("truncated PLY"));
+  WriteFileAtomic(dir.File("header.ply"), bytes.substr(0, 100));
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("header.ply")), Contains("header.ply") && Contains("truncated PLY header"));
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("none.ply")), Contains("does not exist"));
+}
+
+}  // namespace
+}  // namespace ppc
