@@ -1,0 +1,28 @@
+#include "eval/eval_config.h"
+
+#include "core/util/check.h"
+#include "core/util/config.h"
+
+namespace ppc {
+
+void OracleConfig::Check() const { PPC_CHECK_GT(max_points, 0); }
+
+void EvalConfig::Check() const {
+  refine.Check();
+  critic.Check();
+  renderer.Check();
+  oracle.Check();
+  PPC_CHECK_GT(montage_patch_size, 0);
+}
+
+EvalConfig LoadEvalConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  EvalConfig config;
+  ReadOptions(LoadConfigYaml(path, overrides), path.empty() ? "config:" : path + ":", &config);
+  return config;
+}
+
+void WriteResolvedConfig(const EvalConfig& config, const std::string& path) {
+  WriteYamlFile(OptionsToYaml(config), path);
+}
+
+}  // namespace ppc

@@ -1,0 +1,46 @@
+// The configuration of ppc_eval (configs/eval/*.yaml): the refiner, the critic's objective, the
+// renderer and the oracle. Keys mirror the fields: refine.iterations, critic.max_batch, ...
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/refine/critic_error.h"
+#include "core/refine/refine_options.h"
+#include "core/render/renderer.h"
+
+namespace ppc {
+
+struct OracleConfig {
+  int max_points = 1000;  // model vertices used by the oracle's eq. (1) (evenly strided subset)
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("max_points", max_points);
+  }
+};
+
+struct EvalConfig {
+  RefineOptions refine;
+  CriticErrorOptions critic;
+  RendererOptions renderer;
+  OracleConfig oracle;
+  int montage_patch_size = 256;  // patch side of montages in oracle mode (critic mode: its input)
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("refine", refine);
+    v("critic", critic);
+    v("renderer", renderer);
+    v("oracle", oracle);
+    v("montage_patch_size", montage_patch_size);
+  }
+};
+
+// Reads `path` (may be empty: defaults) with `key.path=value` overrides; ConfigError on bad keys.
+EvalConfig LoadEvalConfig(const std::string& path, const std::vector<std::string>& overrides);
+
+// Writes the resolved configuration to `path` (atomic).
+void WriteResolvedConfig(const EvalConfig& config, const std::string& path);
+
+}  // namespace ppc

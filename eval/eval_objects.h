@@ -1,0 +1,36 @@
+// Per-object resources of ppc_eval: the mesh, the refiner's ObjectModel (diameter, symmetric twin
+// from models_info.json), the oracle's model points, and the critic backend when one is loaded.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "core/io/bop/dataset.h"
+#include "core/io/mesh.h"
+#include "core/refine/critic_error.h"
+#include "core/refine/refiner.h"
+#include "eval/eval_config.h"
+
+namespace ppc {
+
+struct EvalObject {
+  int obj_id = 0;
+  Mesh mesh;
+  Eigen::Matrix3Xd points;                  // mesh vertices, mm (oracle)
+  ObjectModel model;                        // diameter + symmetric twin
+  std::unique_ptr<CriticBackend> critic;    // null in oracle mode
+};
+
+// The symmetric twin of an object for the refiner (SymmetricTwin of its models_info symmetries).
+ObjectModel MakeObjectModel(const ObjectInfo& info);
+
+// Loads the objects `obj_ids` of `dataset`; with `critics_dir` != "oracle" also their critics from
+// critics_dir/obj_XXXXXX/ (FindCriticCheckpoint), meshes uploaded to `renderer`.
+std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
+                                          const std::vector<int>& obj_ids,
+                                          const std::string& critics_dir,
+                                          const EvalConfig& config,
+                                          Renderer* renderer);
+
+}  // namespace ppc

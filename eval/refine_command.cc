@@ -1,0 +1,246 @@
+#include "eval/refine_command.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/io/bop/dataset.h"
+#include "core/io/bop/results_csv.h"
+#include "core/io/image.h"
+#include "core/refine/oracle_error.h"
+#include "core/util/check.h"
+#include "core/util/fs.h"
+#include "core/util/logging.h"
+#include "core/util/progress.h"
+#include "eval/eval_objects.h"
+#include "eval/montage.h"
+
+namespace ppc {
+namespace fs = std::filesystem;
+namespace {
+
+using FrameKey = std::pair<int, int>;  // scene_id, im_id
+
+// The ground-truth instance of `obj_id` nearest (in translation) to the proposal; -1 if none.
+int NearestGt(const std::vector<GtInstance>& gts, int obj_id, const Rigid3d& proposal) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < gts.size(); ++i) {
+    if (gts[i].obj_id != obj_id) continue;
+    const double d = proposal.AllFinite() ? (gts[i].cam_from_model.translation - proposal.translation).norm() : 0.0;
+    if (best < 0 || d < best_d) {
+      best = static_cast<int>(i);
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+struct FrameData {
+  FrameKey key;
+  std::vector<size_t> rows;  // indices into the proposals
+  cv::Mat rgb;
+  CameraInfo camera;
+};
+
+struct RunTotals {
+  std::map<std::string, int> status;
+  std::vector<double> frame_times, initial_errors, final_errors;
+  int iterations = 0, frames = 0, twins = 0, depth_corrected = 0;
+  double error_time = 0.0, refine_time = 0.0;
+};
+
+class RefineRun {
+ public:
+  RefineRun(const RefineCommandOptions& args, const EvalConfig& config)
+      : args_(args), config_(config), dataset_(args.dataset), refiner_(config.refine) {}
+
+  int Run();
+
+ private:
+  void RefineFrames(std::vector<FrameData>& frames, uint64_t seed_key);
+  void MaybeWriteMontage(const FrameData& f, size_t row, const RefineResult& r);
+  void WriteSummary(double wall_s) const;
+  Renderer* renderer() {
+    if (!renderer_) renderer_ = std::make_unique<Renderer>(config_.renderer);
+    return renderer_.get();
+  }
+
+  const RefineCommandOptions& args_;
+  const EvalConfig& config_;
+  BopDataset dataset_;
+  Refiner refiner_;
+  std::unique_ptr<Renderer> renderer_;
+  std::map<int, EvalObject> objects_;
+  std::map<int, int> montage_mesh_;
+  std::vector<PoseEstimate> proposals_, refined_;
+  RunTotals totals_;
+  int montages_written_ = 0;
+};
+
+void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineResult& r) {
+  if (args_.montage_dir.empty() || montages_written_ >= args_.montage_count) return;
+  if (r.stats.status != RefineStatus::kOk || r.stats.iterates.empty()) return;
+  const PoseEstimate& p = proposals_[row];
+  const EvalObject& o = objects_.at(p.obj_id);
+  if (!montage_mesh_.count(p.obj_id)) montage_mesh_[p.obj_id] = renderer()->AddMesh(o.mesh);
+  PatchOptions po;
+  po.zoom_scale = config_.refine.zoom_scale;
+  po.patch_size = o.critic ? o.critic->input_size() : config_.montage_patch_size;
+  po.render_size = std::max(1, po.patch_size / 2);
+  const std::string path = fmt::format("{}/montage_{:06d}_{:06d}_{:06d}_{}.png", args_.montage_dir, p.scene_id,
+                                       p.im_id, p.obj_id, row);
+  WriteRefineMontage(*renderer(), montage_mesh_[p.obj_id], o.model.diameter_mm, f.rgb, f.camera.k, r.stats, po, path);
+  ++montages_written_;
+}
+
+void RefineRun::RefineFrames(std::vector<FrameData>& frames, uint64_t seed_key) {
+  std::vector<std::unique_ptr<ErrorFunction>> fns;
+  std::vector<RefineProblem> problems;
+  std::vector<std::pair<size_t, size_t>> where;  // (frame, row)
+  for (size_t fi = 0; fi < frames.size(); ++fi) {
+    FrameData& f = frames[fi];
+    const Scene& scene = dataset_.LoadScene(args_.split, f.key.first);
+    f.camera = scene.camera.at(f.key.second);
+    f.rgb = ReadImageRgb(dataset_.RgbPath(args_.split, f.key.first, f.key.second));
+    const auto gt_it = scene.gt.find(f.key.second);
+    for (const size_t row : f.rows) {
+      const PoseEstimate& p = proposals_[row];
+      const EvalObject& o = objects_.at(p.obj_id);
+      if (o.critic) {
+        fns.push_back(std::make_unique<CriticErrorFunction>(o.critic.get(), f.rgb, f.camera.k));
+      } else {
+        const int gi = gt_it == scene.gt.end() ? -1 : NearestGt(gt_it->second, p.obj_id, p.cam_from_model);
+        if (gi < 0) PPC_LOG_WARN("oracle: no ground truth of object {} in scene {} image {}", p.obj_id, f.key.first, f.key.second);
+        fns.push_back(gi < 0 ? nullptr
+                             : std::make_unique<OracleErrorFunction>(f.camera.k, o.points, o.model.diameter_mm,
+                                                                     gt_it->second[gi].cam_from_model,
+                                                                     std::vector<Rigid3d>{},
+                                                                     OracleErrorOptions{config_.refine.zoom_scale,
+                                                                                        config_.refine.reference_patch_size,
+                                                                                        config_.oracle.max_points}));
+      }
+      problems.push_back(RefineProblem{p.cam_from_model, f.camera.k, f.rgb.cols, f.rgb.rows, o.model, fns.back().get()});
+      where.emplace_back(fi, row);
+    }
+  }
+  const std::vector<RefineResult> results = refiner_.RefineMany(problems, seed_key);
+  const double t = results.empty() ? 0.0 : results.front().stats.time_s;
+  totals_.frame_times.push_back(t / std::max<size_t>(1, frames.size()));
+  totals_.frames += static_cast<int>(frames.size());
+  for (size_t i = 0; i < results.size(); ++i) {
+    const RefineResult& r = results[i];
+    PoseEstimate& out = refined_[where[i].second];
+    out.cam_from_model = r.cam_from_model;
+    out.time_s = t / std::max<size_t>(1, frames.size());
+    ++totals_.status[RefineStatusName(r.stats.status)];
+    if (r.stats.status != RefineStatus::kOk) continue;
+    totals_.iterations = std::max(totals_.iterations, r.stats.iterations);
+    totals_.twins += r.stats.used_twin;
+    totals_.depth_corrected += r.stats.depth_corrected;
+    totals_.initial_errors.push_back(r.stats.initial_error);
+    totals_.final_errors.push_back(r.stats.final_error);
+    MaybeWriteMontage(frames[where[i].first], where[i].second, r);
+  }
+  if (!results.empty()) totals_.error_time += results.front().stats.error_time_s;
+  totals_.refine_time += t;
+}
+
+double Mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return v.empty() ? 0.0 : s / v.size();
+}
+
+void RefineRun::WriteSummary(double wall_s) const {
+  nlohmann::json j;
+  j["rows"] = refined_.size();
+  j["frames"] = totals_.frames;
+  j["critics"] = args_.critics;
+  j["status"] = totals_.status;
+  j["iterations"] = totals_.iterations;
+  j["wall_s"] = wall_s;
+  j["mean_frame_s"] = Mean(totals_.frame_times);
+  j["mean_iteration_s"] = totals_.iterations > 0 ? Mean(totals_.frame_times) / totals_.iterations : 0.0;
+  j["refine_s"] = totals_.refine_time;
+  j["share_in_error_function"] = totals_.refine_time > 0 ? totals_.error_time / totals_.refine_time : 0.0;
+  j["symmetric_twin_kept"] = totals_.twins;
+  j["depth_corrected"] = totals_.depth_corrected;
+  j["mean_initial_estimated_error_px"] = Mean(totals_.initial_errors);
+  j["mean_final_estimated_error_px"] = Mean(totals_.final_errors);
+  const std::string path = (fs::path(args_.out).replace_extension("").string()) + ".summary.json";
+  WriteFileAtomic(path, j.dump(2) + "\n");
+  PPC_LOG_INFO("refine: {} rows, {} frames, {:.3f} s/frame, {:.4f} s/iteration, est. error {:.2f} -> {:.2f} px; {}",
+               refined_.size(), totals_.frames, j["mean_frame_s"].get<double>(), j["mean_iteration_s"].get<double>(),
+               Mean(totals_.initial_errors), Mean(totals_.final_errors), path);
+}
+
+int RefineRun::Run() {
+  const double t0 = NowSeconds();
+  proposals_ = ReadResultsCsv(args_.proposals);
+  refined_ = proposals_;
+  std::set<int> ids;
+  std::vector<FrameData> frames;
+  std::map<FrameKey, size_t> frame_index;
+  for (size_t i = 0; i < proposals_.size(); ++i) {
+    ids.insert(proposals_[i].obj_id);
+    const FrameKey key{proposals_[i].scene_id, proposals_[i].im_id};
+    if (!frame_index.count(key)) {
+      frame_index[key] = frames.size();
+      frames.push_back(FrameData{key, {}, {}, {}});
+    }
+    frames[frame_index[key]].rows.push_back(i);
+  }
+  Renderer* r = args_.critics == "oracle" ? nullptr : renderer();
+  objects_ = LoadEvalObjects(dataset_, std::vector<int>(ids.begin(), ids.end()), args_.critics, config_, r);
+  if (!args_.montage_dir.empty()) EnsureDirectory(args_.montage_dir);
+  Progress progress("refine frames", static_cast<int64_t>(frames.size()));
+  for (size_t b = 0; b < frames.size(); b += args_.batch_frames) {
+    std::vector<FrameData> batch(frames.begin() + b, frames.begin() + std::min(frames.size(), b + args_.batch_frames));
+    RefineFrames(batch, b);
+    progress.Add(static_cast<int64_t>(batch.size()));
+  }
+  progress.Finish();
+  WriteResultsCsv(refined_, args_.out);
+  WriteSummary(NowSeconds() - t0);
+  return 0;
+}
+
+}  // namespace
+
+void RefineCommandOptions::Check() const {
+  PPC_CHECK_MSG(!dataset.empty(), "--dataset is required");
+  PPC_CHECK_MSG(!proposals.empty(), "--proposals is required");
+  PPC_CHECK_MSG(!out.empty(), "--out is required");
+  PPC_CHECK_MSG(!critics.empty(), "--critics is required (a folder or 'oracle')");
+  PPC_CHECK_GE(montage_count, 0);
+  PPC_CHECK_GE(batch_frames, 1);
+}
+
+int RunRefine(const RefineCommandOptions& options) {
+  options.Check();
+  const EvalConfig config = LoadEvalConfig(options.config, options.overrides);
+  WriteResolvedConfig(config, (fs::path(options.out).parent_path() / "resolved_config.yaml").string());
+  return RefineRun(options, config).Run();
+}
+
+void SetupRefine(CLI::App& app) {
+  auto opt = std::make_shared<RefineCommandOptions>();
+  CLI::App* sub = app.add_subcommand("refine", "refine BOP results CSV proposals with the critic or the oracle");
+  sub->add_option("--config", opt->config, "YAML config (configs/eval/*.yaml)");
+  sub->add_option("--set", opt->overrides, "config override key.path=value (repeatable)");
+  sub->add_option("--dataset", opt->dataset, "BOP dataset root")->required();
+  sub->add_option("--split", opt->split, "split folder, e.g. test");
+  sub->add_option("--proposals", opt->proposals, "proposals, BOP results CSV")->required();
+  sub->add_option("--critics", opt->critics, "folder of obj_XXXXXX/ ppc_train outputs, or 'oracle'")->required();
+  sub->add_option("--out", opt->out, "refined poses, BOP results CSV")->required();
+  sub->add_option("--montage-dir", opt->montage_dir, "write iterate montages (PNG) here");
+  sub->add_option("--montage-count", opt->montage_count, "number of montages");
+  sub->add_option("--batch-frames", opt->batch_frames, "frames refined jointly (batched)");
+  sub->callback([opt]() { RunRefine(*opt); });
+}
+
+}  // namespace ppc

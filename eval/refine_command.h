@@ -1,0 +1,34 @@
+// `ppc_eval refine --config FILE --dataset DIR --split NAME --proposals FILE --critics DIR|oracle
+// --out FILE` (ARCHITECTURE.md): refines every row of a BOP results CSV and writes one row per
+// input row, in the same order, time = the refinement seconds of the row's frame (the BOP
+// convention: one time per image). All instances of a frame are refined jointly (one render batch
+// and one forward pass per object and iteration). Beside the output: <out>.summary.json
+// (per-frame and per-iteration time, status counts, estimated errors) and resolved_config.yaml.
+// `--montage-dir DIR --montage-count K`: PNGs of the observed/rendered patches at the start, at
+// iteration 10 and at the end for the first K refined rows (paper appendix figure).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace ppc {
+
+struct RefineCommandOptions {
+  std::string config;                  // configs/eval/*.yaml (empty: defaults)
+  std::vector<std::string> overrides;  // "refine.iterations=50", ...
+  std::string dataset;                 // BOP root
+  std::string split = "test";
+  std::string proposals;               // BOP results CSV
+  std::string critics = "oracle";      // DIR of obj_XXXXXX/ critic folders, or "oracle"
+  std::string out;                     // refined BOP results CSV
+  std::string montage_dir;             // empty: no montages
+  int montage_count = 4;
+  int batch_frames = 1;                // frames refined jointly
+  void Check() const;
+};
+
+void SetupRefine(CLI::App& app);
+int RunRefine(const RefineCommandOptions& options);
+
+}  // namespace ppc

@@ -1,0 +1,32 @@
+// `ppc_eval sweep --config FILE --dataset DIR --split NAME --critics DIR|oracle --frames S:I:O,...
+// [--axis x|y|z] [--range-deg 30] [--step-deg 1] --out DIR` (the paper's figure 1): for each frame
+// (scene S, image I, object O; its first ground-truth instance) the estimated error J along a
+// rotation of the ground truth about a fixed camera axis through the object centre, from -range to
+// +range degrees, beside the true eq. (1) error. Writes DIR/sweep_S_I_O.csv
+// (angle_deg,estimated_px,true_px) and DIR/sweep_S_I_O.png (both curves, estimated minimum marked).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace ppc {
+
+struct SweepCommandOptions {
+  std::string config;
+  std::vector<std::string> overrides;
+  std::string dataset;
+  std::string split = "test";
+  std::string critics = "oracle";
+  std::vector<std::string> frames;  // "scene:im:obj"
+  std::string axis = "y";           // camera axis of the rotation
+  double range_deg = 30.0;
+  double step_deg = 1.0;
+  std::string out;                  // output folder
+  void Check() const;
+};
+
+void SetupSweep(CLI::App& app);
+int RunSweep(const SweepCommandOptions& options);
+
+}  // namespace ppc
