@@ -1,0 +1,39 @@
+// Options of the critic network (core/model/critic.h); kept free of torch headers so configuration
+// code can include them cheaply.
+#pragma once
+
+#include <string>
+
+#include "core/util/check.h"
+
+namespace ppc {
+
+struct CriticOptions {
+  std::string backbone = "flownets";  // "flownets" (paper) or "resnet18" (ablation, appendix B.1)
+  int input_size = 512;               // S: patch side in px fed to the network (multiple of 64)
+  double width = 1.0;                 // channel multiplier; FlowNet2-S weights load only at 1.0
+  int fc_hidden = 1024;               // neurons of the two hidden FC layers (paper: 1024)
+  double dropout = 0.3;               // dropout probability after each hidden FC layer (paper: 0.3)
+
+  void Check() const {
+    PPC_CHECK_MSG(backbone == "flownets" || backbone == "resnet18",
+                  "model.backbone must be flownets or resnet18, got '" << backbone << "'");
+    PPC_CHECK_GE(input_size, 64);
+    PPC_CHECK_MSG(input_size % 64 == 0, "model.input_size must be a multiple of 64, got " << input_size);
+    PPC_CHECK_GT(width, 0.0);
+    PPC_CHECK_LE(width, 4.0);
+    PPC_CHECK_GE(fc_hidden, 1);
+    PPC_CHECK_GE(dropout, 0.0);
+    PPC_CHECK_LT(dropout, 1.0);
+  }
+  template <class V>
+  void VisitFields(V& v) {
+    v("backbone", backbone);
+    v("input_size", input_size);
+    v("width", width);
+    v("fc_hidden", fc_hidden);
+    v("dropout", dropout);
+  }
+};
+
+}  // namespace ppc

@@ -1,0 +1,80 @@
+#include "train/proposal_sampler.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/geometry/reprojection.h"
+#include "core/geometry/so3.h"
+#include "core/geometry/zoom_in.h"
+#include "tests/support/temp_dir.h"
+#include "train/val_metrics.h"
+
+namespace ppc {
+namespace {
+
+TEST_CASE("ProposalSampler.SharesAndSpreads", "[train]") {
+  Rng rng = testing::SeededRng("ProposalSampler.SharesAndSpreads");
+  const Rigid3d gt(RandomRotation(rng), Eigen::Vector3d(30, -20, 900));
+  const double d = 150;
+  const int n = 20000;
+  int counts[3] = {0, 0, 0};
+  double angle2 = 0, lateral2 = 0, log2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const Proposal p = SampleProposal(gt, d, ProposalOptions{}, rng);
+    const Eigen::Vector3d dt = p.cam_from_model.translation - gt.translation;
+    const double angle = RotationAngleDeg(p.cam_from_model.rotation * gt.rotation.transpose());
+    switch (p.kind) {
+      case ProposalKind::kRotation:
+        ++counts[0];
+        angle2 += p.magnitude * p.magnitude;
+        CHECK(dt.norm() < 1e-9);  // about the object centre
+        CHECK(angle == Approx(std::min(std::abs(std::fmod(p.magnitude, 360.0)), 360 - std::abs(std::fmod(p.magnitude, 360.0)))).margin(1e-4));
+        break;
+      case ProposalKind::kLateral:
+        ++counts[1];
+        lateral2 += dt.x() * dt.x() + dt.y() * dt.y();
+        CHECK(dt.z() == 0.0);
+        CHECK(angle < 1e-6);
+        break;
+      case ProposalKind::kDepth:
+        ++counts[2];
+        log2 += std::pow(std::log(p.cam_from_model.translation.z() / gt.translation.z()), 2);
+        // Depth only: the centre's direction is kept.
+        CHECK(p.cam_from_model.translation.normalized().dot(gt.translation.normalized()) == Approx(1.0));
+        break;
+    }
+  }
+  CHECK(counts[0] / double(n) == Approx(0.3).margin(0.015));
+  CHECK(counts[1] / double(n) == Approx(0.3).margin(0.015));
+  CHECK(counts[2] / double(n) == Approx(0.4).margin(0.015));
+  CHECK(std::sqrt(angle2 / counts[0]) == Approx(45.0).epsilon(0.03));
+  CHECK(std::sqrt(lateral2 / (2 * counts[1])) == Approx(0.1 * d).epsilon(0.03));
+  CHECK(std::sqrt(log2 / counts[2]) == Approx(0.05).epsilon(0.03));
+}
+
+TEST_CASE("TrainTarget.HandComputedLateralShift", "[train]") {
+  // A pure lateral shift dx at depth z moves every point by fx' dx / z' patch pixels... for points
+  // at the centre's depth. A one-point "model" at the origin gives the closed form exactly:
+  // the patch of side 1.2 d f / z maps to 512 px, so the error is dx f / z * 512 / (1.2 d f / z)
+  // = 512 dx / (1.2 d), whatever f and z.
+  const Intrinsics k{600, 600, 320, 240};
+  const Eigen::Matrix3Xd origin = Eigen::Matrix3Xd::Zero(3, 1);
+  const Rigid3d gt(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 800));
+  const Rigid3d est(Eigen::Matrix3d::Identity(), Eigen::Vector3d(12, 0, 800));
+  const double e = PatchReprojectionErrorPx(k, origin, 100.0, 1.2, 512, est, gt);
+  CHECK(e == Approx(512.0 * 12 / (1.2 * 100)));  // 51.2 px, saturated to 50 in training
+}
+
+TEST_CASE("ValMetrics.SpearmanKnownValues", "[train]") {
+  CHECK(SpearmanRho({1, 2, 3, 4}, {10, 20, 30, 40}) == Approx(1.0));
+  CHECK(SpearmanRho({1, 2, 3, 4}, {4, 3, 2, 1}) == Approx(-1.0));
+  CHECK(SpearmanRho({1, 2, 3, 4, 5}, {2, 1, 4, 3, 5}) == Approx(0.8));  // 1 - 6*4/(5*24)
+  CHECK(SpearmanRho({1, 1, 2}, {1, 2, 3}) == Approx(0.8660254));        // ties: mean ranks
+  const ValMetrics m = ComputeValMetrics({1, 5, 30}, {2, 5, 50}, {2, 5, 80});
+  CHECK(m.mae_px == Approx((1 + 0 + 20) / 3.0));
+  CHECK(m.count_near == 2);
+  CHECK(m.spearman_near == Approx(1.0));
+}
+
+}  // namespace
+}  // namespace ppc

@@ -1,0 +1,39 @@
+// ppc_train --config FILE --dataset DIR --obj ID --shards DIR --out DIR
+//           [--real-split NAME --real-list FILE] [--resume] [--set key.path=value ...]
+// Trains one critic for one object (train/trainer.h lists what lands in OUT/).
+#include <CLI/CLI.hpp>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "core/util/config.h"
+#include "core/util/logging.h"
+#include "train/trainer.h"
+
+int main(int argc, char** argv) {
+  ppc::InitLogging();
+  CLI::App app{"ppc_train: train a pose proposal critic for one object"};
+  std::string config;
+  std::vector<std::string> overrides;
+  ppc::TrainPaths paths;
+  app.add_option("--config", config, "YAML config (configs/train/*.yaml)")->required();
+  app.add_option("--dataset", paths.dataset, "BOP dataset root (models/, models_info.json)")->required();
+  app.add_option("--obj", paths.obj_id, "object id")->required();
+  app.add_option("--shards", paths.shards, "shard folder (manifest.json) or ppc_datagen --out")->required();
+  app.add_option("--out", paths.out, "output folder")->required();
+  app.add_option("--real-split", paths.real_split, "real BOP split to mix in (e.g. train)");
+  app.add_option("--real-list", paths.real_list, "image list of the real split: 'scene_id im_id' per line");
+  app.add_flag("--resume", paths.resume, "continue from OUT/checkpoints/last.pt");
+  app.add_option("--set", overrides, "config override key.path=value (repeatable)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    ppc::TrainOptions options;
+    ppc::ReadOptions(ppc::LoadConfigYaml(config, overrides), config + ":", &options);
+    const ppc::TrainSummary summary = ppc::RunTraining(options, paths);
+    std::cout << ppc::SummaryLine(summary, paths.obj_id) << std::endl;
+    return EXIT_SUCCESS;
+  } catch (const std::exception& e) {
+    std::cerr << "ppc_train: " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  }
+}

@@ -1,0 +1,46 @@
+// One training sample (sec. 3 Parts I-II, appendix A.2): the observed patch by the PROPOSAL's
+// zoom-in (S x S, bilinear), the proposal rendered Lambertian on black at S/2 directly in patch
+// intrinsics and bilinearly upsampled to S, the target = eq. (1) in pixels of the reference patch
+// (512) saturated at 50, and the segmentation target = the visible mask warped by the same window
+// and area-averaged to the seg-head resolution S/16 (values in [0, 1]).
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "core/render/renderer.h"
+#include "train/proposal_sampler.h"
+#include "train/sample_sources.h"
+#include "train/train_options.h"
+
+namespace ppc {
+
+struct TrainingSample {
+  cv::Mat obs;          // CV_8UC3 RGB, S x S
+  cv::Mat rend;         // CV_8UC3 RGB, S x S
+  cv::Mat seg;          // CV_32FC1 in [0, 1], S/16 x S/16
+  float target_px = 0;  // saturated eq. (1) error, reference-patch pixels
+  float true_px = 0;    // unsaturated eq. (1) error
+  Proposal proposal;
+};
+
+// The object the samples are of.
+struct SampleObject {
+  Eigen::Matrix3Xd points_in_model;  // model points for eq. (1), mm
+  double diameter_mm = 0;
+  int mesh_id = 0;                   // in the Renderer passed to BuildSample
+};
+
+// Evenly subsampled mesh vertices (at most `max_points`), as a 3 x M matrix in mm.
+Eigen::Matrix3Xd SubsampleVertices(const Eigen::Matrix3Xf& vertices, int max_points);
+
+// Builds the sample for `observation` under `proposal`.
+// @param input_size S, the critic's input size (multiple of 64)
+TrainingSample BuildSample(const Observation& observation,
+                           const Proposal& proposal,
+                           const SampleObject& object,
+                           const SampleOptions& options,
+                           int input_size,
+                           Renderer& renderer);
+
+}  // namespace ppc

@@ -1,0 +1,53 @@
+#include "train/train_options.h"
+
+namespace ppc {
+
+void ProposalOptions::Check() const {
+  PPC_CHECK_GE(rotation_share, 0.0);
+  PPC_CHECK_GE(lateral_share, 0.0);
+  PPC_CHECK_LE(rotation_share + lateral_share, 1.0);
+  PPC_CHECK_GE(rotation_sigma_deg, 0.0);
+  PPC_CHECK_GE(lateral_sigma_diam, 0.0);
+  PPC_CHECK_GE(depth_log_sigma, 0.0);
+}
+
+void SampleOptions::Check() const {
+  PPC_CHECK_GT(zoom_scale, 0.0);
+  PPC_CHECK_GT(reference_patch, 0);
+  PPC_CHECK_GT(target_saturation_px, 0.0);
+  PPC_CHECK_GE(model_points, 1);
+}
+
+void DataOptions::Check() const {
+  PPC_CHECK_GE(real_share, 0.0);
+  PPC_CHECK_LE(real_share, 1.0);
+  PPC_CHECK_GT(val_fraction, 0.0);
+  PPC_CHECK_LT(val_fraction, 1.0);
+  PPC_CHECK_GE(val_samples, 2);
+  PPC_CHECK_GE(workers, 1);
+  PPC_CHECK_GE(prefetch_batches, 1);
+}
+
+void ScheduleOptions::Check() const {
+  PPC_CHECK_GE(epochs, 1);
+  PPC_CHECK_GE(batches_per_epoch, 1);
+  PPC_CHECK_GE(batch_size, 1);
+  PPC_CHECK_GT(lr, 0.0);
+  PPC_CHECK_GT(lr_gamma, 0.0);
+  PPC_CHECK_GE(lr_step_epochs, 1);
+  PPC_CHECK_GE(weight_decay, 0.0);
+  PPC_CHECK_MSG(device == "auto" || device == "cpu" || device == "cuda",
+                "train.device must be auto, cpu or cuda, got '" << device << "'");
+  PPC_CHECK_GE(intra_op_threads, 0);
+  PPC_CHECK_GE(stop_after_epochs, 0);
+}
+
+void TrainOptions::Check() const {
+  model.Check();
+  proposals.Check();
+  sample.Check();
+  data.Check();
+  train.Check();
+}
+
+}  // namespace ppc

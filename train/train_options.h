@@ -1,0 +1,129 @@
+// Options of ppc_train (configs/train/*.yaml), one struct per section; paper values as defaults
+// (ARCHITECTURE.md "Defaults", paper appendix A.2-A.3).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/model/critic_options.h"
+#include "core/util/check.h"
+
+namespace ppc {
+
+// Proposal sampling from the ground truth (appendix A.3): one perturbation kind per proposal.
+struct ProposalOptions {
+  double rotation_share = 0.3;       // probability of a rotation about a random axis through the centre
+  double lateral_share = 0.3;        // probability of a lateral translation (the rest: depth)
+  double rotation_sigma_deg = 45.0;  // angle ~ N(0, sigma), degrees
+  double lateral_sigma_diam = 0.1;   // lateral offset (x, y) ~ N(0, sigma * diameter), mm
+  double depth_log_sigma = 0.05;     // t scaled by exp(N(0, sigma)) (log-normal depth)
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("rotation_share", rotation_share);
+    v("lateral_share", lateral_share);
+    v("rotation_sigma_deg", rotation_sigma_deg);
+    v("lateral_sigma_diam", lateral_sigma_diam);
+    v("depth_log_sigma", depth_log_sigma);
+  }
+};
+
+// How one training sample is built (sec. 3 Part I and II).
+struct SampleOptions {
+  double zoom_scale = 1.2;          // patch side / projected diameter
+  int reference_patch = 512;        // eq. (1) is measured in pixels of this patch size
+  double target_saturation_px = 50; // the regression target is min(error, this)
+  int model_points = 1000;          // model vertices used for eq. (1) (evenly subsampled)
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("zoom_scale", zoom_scale);
+    v("reference_patch", reference_patch);
+    v("target_saturation_px", target_saturation_px);
+    v("model_points", model_points);
+  }
+};
+
+// Where samples come from and how they are produced.
+struct DataOptions {
+  double real_share = 0.0;     // share of samples from --real-split frames (0 = shards only)
+  double val_fraction = 0.1;   // held-out tail of the shard samples used for validation
+  int val_samples = 200;       // validation proposals (fixed seed, drawn once)
+  int workers = 2;             // batch-building threads, each with its own Renderer/EGL context
+  int prefetch_batches = 4;    // batches built ahead of the trainer
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("real_share", real_share);
+    v("val_fraction", val_fraction);
+    v("val_samples", val_samples);
+    v("workers", workers);
+    v("prefetch_batches", prefetch_batches);
+  }
+};
+
+// Optimisation schedule and loss (appendix A.2).
+struct ScheduleOptions {
+  int epochs = 75;
+  int batches_per_epoch = 42;
+  int batch_size = 12;
+  double lr = 5e-5;             // Adam learning rate
+  double lr_gamma = 0.3;        // lr multiplied by this every lr_step_epochs
+  int lr_step_epochs = 10;
+  double weight_decay = 5e-4;   // L2 regularisation (Adam weight_decay)
+  double reproj_weight = 0.01;  // weight of the L1 reprojection loss
+  double seg_weight = 0.3;      // weight of the per-pixel BCE segmentation loss
+  uint64_t seed = 1;            // every random choice derives from it
+  std::string pretrained;       // PPCW file of FlowNet2-S weights ("" = random init)
+  std::string device = "auto";  // auto (CUDA when available) | cpu | cuda
+  int intra_op_threads = 0;     // torch CPU threads (0 = torch's default)
+  int stop_after_epochs = 0;    // > 0: stop (as if killed) after this many epochs; for tests
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("epochs", epochs);
+    v("batches_per_epoch", batches_per_epoch);
+    v("batch_size", batch_size);
+    v("lr", lr);
+    v("lr_gamma", lr_gamma);
+    v("lr_step_epochs", lr_step_epochs);
+    v("weight_decay", weight_decay);
+    v("reproj_weight", reproj_weight);
+    v("seg_weight", seg_weight);
+    v("seed", seed);
+    v("pretrained", pretrained);
+    v("device", device);
+    v("intra_op_threads", intra_op_threads);
+    v("stop_after_epochs", stop_after_epochs);
+  }
+};
+
+struct TrainOptions {
+  CriticOptions model;
+  ProposalOptions proposals;
+  SampleOptions sample;
+  DataOptions data;
+  ScheduleOptions train;
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("model", model);
+    v("proposals", proposals);
+    v("sample", sample);
+    v("data", data);
+    v("train", train);
+  }
+};
+
+// The command line's paths and ids.
+struct TrainPaths {
+  std::string dataset;     // BOP root (models/, models_info.json, real splits)
+  int obj_id = 0;
+  std::string shards;      // shard folder (with manifest.json) or ppc_datagen --out (obj_XXXXXX inside)
+  std::string out;         // output folder
+  std::string real_split;  // "" = shards only
+  std::string real_list;   // "scene_id im_id" per line
+  bool resume = false;
+};
+
+}  // namespace ppc

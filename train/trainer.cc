@@ -1,0 +1,189 @@
+#include "train/trainer.h"
+
+#include <torch/torch.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/io/mesh.h"
+#include "core/model/checkpoint.h"
+#include "core/model/critic.h"
+#include "core/model/weights.h"
+#include "core/util/config.h"
+#include "core/util/fs.h"
+#include "core/util/logging.h"
+#include "core/util/progress.h"
+#include "train/batch_loader.h"
+#include "train/curves.h"
+#include "train/run_files.h"
+#include "train/training_data.h"
+#include "train/val_metrics.h"
+
+namespace ppc {
+namespace {
+
+struct Batch {
+  torch::Tensor obs, rend, seg, target;
+  std::vector<double> target_px, true_px;
+};
+
+torch::Tensor ImagesToTensor(const std::vector<TrainingSample>& samples, bool rendered) {
+  const int s = (rendered ? samples[0].rend : samples[0].obs).rows;
+  torch::Tensor t = torch::empty({static_cast<long>(samples.size()), s, s, 3}, torch::kUInt8);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const cv::Mat& m = rendered ? samples[i].rend : samples[i].obs;
+    std::memcpy(t[static_cast<long>(i)].data_ptr(), m.data, static_cast<size_t>(s) * s * 3);
+  }
+  return t.permute({0, 3, 1, 2}).to(torch::kFloat32).div_(255.0);
+}
+
+Batch ToBatch(const std::vector<TrainingSample>& samples, const torch::Device& device) {
+  Batch b;
+  const int g = samples[0].seg.rows;
+  b.seg = torch::empty({static_cast<long>(samples.size()), 1, g, g}, torch::kFloat32);
+  b.target = torch::empty({static_cast<long>(samples.size())}, torch::kFloat32);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const cv::Mat seg = samples[i].seg.isContinuous() ? samples[i].seg : samples[i].seg.clone();
+    std::memcpy(b.seg[static_cast<long>(i)].data_ptr(), seg.data, static_cast<size_t>(g) * g * sizeof(float));
+    b.target[static_cast<long>(i)] = samples[i].target_px;
+    b.target_px.push_back(samples[i].target_px);
+    b.true_px.push_back(samples[i].true_px);
+  }
+  b.obs = ImagesToTensor(samples, false).to(device);
+  b.rend = ImagesToTensor(samples, true).to(device);
+  b.seg = b.seg.to(device);
+  b.target = b.target.to(device);
+  return b;
+}
+
+torch::Device PickDevice(const std::string& wanted) {
+  if (wanted == "cuda" && !torch::cuda::is_available())
+    throw ConfigError("train.device = cuda but no CUDA device is available (libtorch CPU build?)");
+  if (wanted == "cpu" || !torch::cuda::is_available()) return torch::kCPU;
+  return torch::kCUDA;
+}
+
+ValMetrics Evaluate(Critic& critic, const std::vector<Batch>& val) {
+  torch::NoGradGuard no_grad;
+  critic->eval();
+  std::vector<double> pred, target, truth;
+  for (const Batch& b : val) {
+    const torch::Tensor e = critic->forward(b.obs, b.rend).error_px.to(torch::kCPU).to(torch::kDouble).contiguous();
+    for (long i = 0; i < e.size(0); ++i) pred.push_back(e[i].item<double>());
+    target.insert(target.end(), b.target_px.begin(), b.target_px.end());
+    truth.insert(truth.end(), b.true_px.begin(), b.true_px.end());
+  }
+  critic->train();
+  return ComputeValMetrics(pred, target, truth);
+}
+
+}  // namespace
+
+TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
+  options.Check();
+  const ScheduleOptions& sch = options.train;
+  if (sch.intra_op_threads > 0) torch::set_num_threads(sch.intra_op_threads);
+  const torch::Device device = PickDevice(sch.device);
+  TrainingData data(options, paths);
+  EnsureDirectory(paths.out);
+  const std::string config_yaml = YAML::Dump(OptionsToYaml(options));
+  WriteFileAtomic(paths.out + "/resolved_config.yaml", config_yaml + "\n");
+
+  torch::manual_seed(DeriveSeed(sch.seed, 1));
+  Critic critic(options.model);
+  if (!sch.pretrained.empty()) {
+    const WeightImportStats st = ImportFlowNet2SWeights(sch.pretrained, critic);
+    PPC_LOG_INFO("loaded {} FlowNet2-S tensors from {} ({} unused)", st.loaded, sch.pretrained, st.ignored.size());
+  }
+  critic->to(device);
+  torch::optim::Adam adam(critic->parameters(), torch::optim::AdamOptions(sch.lr).weight_decay(sch.weight_decay));
+  RunFiles files(paths.out);
+  int start_epoch = 0;
+  int64_t step = 0;
+  if (paths.resume && std::filesystem::exists(files.LastCheckpoint())) {
+    const CheckpointState st = LoadCheckpoint(files.LastCheckpoint(), critic, &adam);
+    start_epoch = static_cast<int>(st.epoch);
+    step = st.step;
+    files.TruncateTo(start_epoch, step);
+    PPC_LOG_INFO("resuming {} after epoch {} (step {})", files.LastCheckpoint(), start_epoch, step);
+  } else {
+    files.Reset();
+  }
+
+  std::vector<Batch> val;
+  for (const auto& samples : data.ValidationBatches(sch.batch_size)) val.push_back(ToBatch(samples, device));
+
+  const int end_epoch = sch.stop_after_epochs > 0 ? std::min(sch.epochs, sch.stop_after_epochs) : sch.epochs;
+  const int64_t first_seq = static_cast<int64_t>(start_epoch) * sch.batches_per_epoch;
+  const int64_t count = static_cast<int64_t>(end_epoch) * sch.batches_per_epoch - first_seq;
+  BatchLoader loader(std::max<int64_t>(count, 0), options.data.workers, options.data.prefetch_batches,
+                     [&data] { return data.MakeRenderer(); },
+                     [&data, &sch, first_seq](Renderer& r, int64_t seq) {
+                       const int64_t global = first_seq + seq;
+                       return data.TrainBatch(r, global / sch.batches_per_epoch, global % sch.batches_per_epoch);
+                     });
+  Progress progress("train batches", count);
+  const double t0 = NowSeconds();
+  TrainSummary summary;
+  summary.device = device.str();
+  for (int epoch = start_epoch; epoch < end_epoch; ++epoch) {
+    const double lr = sch.lr * std::pow(sch.lr_gamma, epoch / sch.lr_step_epochs);
+    for (auto& group : adam.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+    double loss_sum = 0;
+    for (int b = 0; b < sch.batches_per_epoch; ++b) {
+      const Batch batch = ToBatch(loader.Next(), device);
+      torch::manual_seed(DeriveSeed(sch.seed, 2, static_cast<uint64_t>(epoch), static_cast<uint64_t>(b)));
+      const CriticOutput out = critic->forward(batch.obs, batch.rend);
+      const torch::Tensor l1 = torch::l1_loss(out.error_px, batch.target);
+      const torch::Tensor bce = torch::binary_cross_entropy_with_logits(out.seg_logits, batch.seg);
+      const torch::Tensor loss = sch.reproj_weight * l1 + sch.seg_weight * bce;
+      const double loss_v = loss.item<double>();
+      if (!std::isfinite(loss_v))
+        throw std::runtime_error(fmt::format("non-finite loss at epoch {} batch {}; lower train.lr", epoch + 1, b));
+      adam.zero_grad();
+      loss.backward();
+      adam.step();
+      ++step;
+      loss_sum += loss_v;
+      files.AppendStep(step, epoch + 1, b, lr, loss_v, l1.item<double>(), bce.item<double>());
+      progress.Add();
+    }
+    const ValMetrics m = Evaluate(critic, val);
+    files.AppendEpoch({epoch + 1, lr, loss_sum / sch.batches_per_epoch, m.mae_px, m.spearman, m.spearman_near});
+    SaveCheckpoint(files.LastCheckpoint(), critic, &adam, {epoch + 1, step, "", config_yaml});
+    WriteTrainingCurves(files.epochs(), paths.out + "/training_curves.png");
+    PPC_LOG_INFO("epoch {}/{}: loss {:.4f}, val MAE {:.2f} px, Spearman {:.3f}, near {:.3f} ({} samples < 10 px)",
+                 epoch + 1, sch.epochs, loss_sum / sch.batches_per_epoch, m.mae_px, m.spearman, m.spearman_near,
+                 m.count_near);
+    summary.epochs_done = epoch + 1;
+  }
+  progress.Finish();
+  summary.seconds = NowSeconds() - t0;
+  summary.steps_done = step;
+  summary.completed = summary.epochs_done == sch.epochs || start_epoch == sch.epochs;
+  if (!files.epochs().empty()) {
+    const EpochRecord& last = files.epochs().back();
+    summary.val_mae_px = last.val_mae_px;
+    summary.val_spearman = last.val_spearman;
+    summary.val_spearman_near = last.val_spearman_near;
+  }
+  summary.samples_per_s = summary.seconds > 0 ? count * sch.batch_size / summary.seconds : 0;
+  summary.data_wait_share = summary.seconds > 0 ? loader.wait_seconds() / summary.seconds : 0;
+  if (summary.completed) SaveCheckpoint(paths.out + "/critic.pt", critic, nullptr, {sch.epochs, step, "", config_yaml});
+  files.WriteSummary(summary.completed, summary.val_mae_px, summary.val_spearman, summary.val_spearman_near,
+                     summary.samples_per_s, summary.data_wait_share, summary.seconds, summary.device);
+  return summary;
+}
+
+std::string SummaryLine(const TrainSummary& s, int obj_id) {
+  return fmt::format(
+      "ppc_train obj {}: {} epochs ({}), val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f}, "
+      "{:.1f} samples/s, data wait {:.0f} %, {:.0f} s on {}",
+      obj_id, s.epochs_done, s.completed ? "complete" : "stopped", s.val_mae_px, s.val_spearman,
+      s.val_spearman_near, s.samples_per_s, 100 * s.data_wait_share, s.seconds, s.device);
+}
+
+}  // namespace ppc

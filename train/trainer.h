@@ -1,0 +1,31 @@
+// ppc_train's library entry point: trains one critic per object (paper appendix A.2) on synthetic
+// shards, optionally mixed with real BOP frames, and writes into OUT/:
+//   resolved_config.yaml, train_log.csv (per step), epochs.csv (per epoch), checkpoints/last.pt
+//   (every epoch, for --resume), critic.pt (final), training_curves.png, summary.json.
+#pragma once
+
+#include <string>
+
+#include "train/train_options.h"
+
+namespace ppc {
+
+struct TrainSummary {
+  int epochs_done = 0;
+  int64_t steps_done = 0;
+  bool completed = false;      // false when stopped by train.stop_after_epochs
+  double val_mae_px = 0, val_spearman = 0, val_spearman_near = 0;
+  double samples_per_s = 0;    // training samples per second of wall time (this process)
+  double data_wait_share = 0;  // share of the training loop's time spent waiting for batches
+  double seconds = 0;
+  std::string device;
+};
+
+// Runs (or, with paths.resume, continues) a training run. Calls options.Check() first.
+// IoError/ConfigError on bad inputs, std::runtime_error on a NaN loss.
+TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths);
+
+// One line: "ppc_train obj 1: 10 epochs, val MAE 3.1 px, Spearman 0.91 / 0.72 (<10 px), ...".
+std::string SummaryLine(const TrainSummary& summary, int obj_id);
+
+}  // namespace ppc

@@ -1,0 +1,68 @@
+#include "train/val_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/util/check.h"
+
+namespace ppc {
+namespace {
+
+std::vector<double> Ranks(const std::vector<double>& v) {
+  std::vector<size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&v](size_t a, size_t b) { return v[a] < v[b]; });
+  std::vector<double> rank(v.size());
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    const double mean_rank = 0.5 * static_cast<double>(i + j);
+    for (size_t k = i; k <= j; ++k) rank[order[k]] = mean_rank;
+    i = j + 1;
+  }
+  return rank;
+}
+
+}  // namespace
+
+double SpearmanRho(const std::vector<double>& a, const std::vector<double>& b) {
+  PPC_CHECK_EQ(a.size(), b.size());
+  PPC_CHECK_GE(a.size(), 2u);
+  const std::vector<double> ra = Ranks(a), rb = Ranks(b);
+  const double n = static_cast<double>(a.size());
+  const double ma = std::accumulate(ra.begin(), ra.end(), 0.0) / n;
+  const double mb = std::accumulate(rb.begin(), rb.end(), 0.0) / n;
+  double sab = 0, saa = 0, sbb = 0;
+  for (size_t i = 0; i < ra.size(); ++i) {
+    sab += (ra[i] - ma) * (rb[i] - mb);
+    saa += (ra[i] - ma) * (ra[i] - ma);
+    sbb += (rb[i] - mb) * (rb[i] - mb);
+  }
+  if (saa <= 0 || sbb <= 0) return 0.0;
+  return sab / std::sqrt(saa * sbb);
+}
+
+ValMetrics ComputeValMetrics(const std::vector<double>& predicted,
+                             const std::vector<double>& target,
+                             const std::vector<double>& truth,
+                             double near_px) {
+  PPC_CHECK_EQ(predicted.size(), target.size());
+  PPC_CHECK_EQ(predicted.size(), truth.size());
+  ValMetrics m;
+  m.count = static_cast<int>(predicted.size());
+  for (size_t i = 0; i < predicted.size(); ++i) m.mae_px += std::abs(predicted[i] - target[i]);
+  m.mae_px /= std::max(1, m.count);
+  if (m.count >= 2) m.spearman = SpearmanRho(predicted, truth);
+  std::vector<double> p_near, t_near;
+  for (size_t i = 0; i < predicted.size(); ++i)
+    if (truth[i] < near_px) {
+      p_near.push_back(predicted[i]);
+      t_near.push_back(truth[i]);
+    }
+  m.count_near = static_cast<int>(p_near.size());
+  if (m.count_near >= 2) m.spearman_near = SpearmanRho(p_near, t_near);
+  return m;
+}
+
+}  // namespace ppc

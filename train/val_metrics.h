@@ -1,0 +1,30 @@
+// Validation scores of a critic: mean absolute error of the predicted error and the Spearman rank
+// correlation between predicted and true error, over all samples and over those with a true error
+// below a threshold (10 px: the range refinement works in).
+#pragma once
+
+#include <vector>
+
+namespace ppc {
+
+// Spearman's rho: the Pearson correlation of the ranks (ties get their mean rank). 0 when either
+// side is constant. Precondition: equal sizes >= 2.
+double SpearmanRho(const std::vector<double>& a, const std::vector<double>& b);
+
+struct ValMetrics {
+  double mae_px = 0;         // mean |predicted - target| (targets saturated as in training)
+  double spearman = 0;       // rho(predicted, true) over all samples
+  double spearman_near = 0;  // rho over samples with true error < near_px
+  int count = 0, count_near = 0;
+};
+
+// @param predicted critic outputs, px
+// @param target    saturated targets, px
+// @param truth     unsaturated eq. (1) errors, px
+// @param near_px   threshold of the "near" subset
+ValMetrics ComputeValMetrics(const std::vector<double>& predicted,
+                             const std::vector<double>& target,
+                             const std::vector<double>& truth,
+                             double near_px = 10.0);
+
+}  // namespace ppc
