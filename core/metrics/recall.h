@@ -1,0 +1,106 @@
+// Recall aggregation of the paper's tables (section 4.2; ARCHITECTURE.md "Metric definitions").
+// Scored instances: every ground-truth instance of a scored object in the target frames (the
+// (frame, object) pairs of a targets file when given, else every frame of the split). An
+// instance without an estimate fails. Matching, per (frame, object) with n instances and m
+// estimates, and separately for each metric: the k = min(n, m) highest-scored estimates (ties: the
+// earlier line of the results file first) are taken in score order, each is assigned to the
+// still-unassigned instance with the lowest error of that metric (ties: the lowest GT index), and
+// the instance passes if that error meets the threshold. Recall = 100 passed / instances; the
+// mean is over objects (in ascending obj_id).
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/io/bop/dataset.h"
+#include "core/io/bop/results_csv.h"
+#include "core/io/bop/targets.h"
+#include "core/metrics/pose_error.h"
+
+namespace ppc {
+
+// The six metrics, in the order of the JSON and the tables.
+enum class Metric { kAddS, kAdd, kReproj, kReprojS, kCm5Deg5, kCm5Deg5S };
+constexpr int kNumMetrics = 6;
+constexpr std::array<Metric, kNumMetrics> kAllMetrics = {Metric::kAddS, Metric::kAdd, Metric::kReproj,
+                                                         Metric::kReprojS, Metric::kCm5Deg5, Metric::kCm5Deg5S};
+// JSON key: add_s_0.1d (ADD-S for symmetric objects, ADD otherwise), add_0.1d, reproj_5px,
+// reproj_s_5px, cm5_deg5, cm5_deg5_s.
+const char* MetricKey(Metric metric);
+// Table caption, e.g. "ADD(-S)-0.1d".
+const char* MetricTitle(Metric metric);
+
+struct MetricOptions {
+  double add_fraction_of_diameter = 0.1;  // ADD(-S) passes if error < fraction * diameter
+  double reproj_px = 5.0;                 // reproj(-s) passes if error < this (px)
+  double rot_deg = 5.0;                   // 5cm/5deg: rotation error <= this (deg)
+  double trans_mm = 50.0;                 // 5cm/5deg: translation error <= this (mm)
+  double continuous_symmetry_step_deg = 1.0;  // sampling of continuous symmetries (deg)
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("add_fraction_of_diameter", add_fraction_of_diameter);
+    v("reproj_px", reproj_px);
+    v("rot_deg", rot_deg);
+    v("trans_mm", trans_mm);
+    v("continuous_symmetry_step_deg", continuous_symmetry_step_deg);
+  }
+};
+
+// The ground truth to score, grouped by (scene_id, im_id, obj_id).
+struct GtGroup {
+  Intrinsics k;               // the frame's cam_K
+  std::vector<Rigid3d> gts;   // the object's instances in the frame, in scene_gt order
+};
+using GroupKey = std::tuple<int, int, int>;  // scene_id, im_id, obj_id
+struct ScoringSet {
+  std::map<GroupKey, GtGroup> groups;
+  std::set<int> obj_ids;  // scored objects
+};
+
+// Collects the instances to score. `targets`: the (frame, object) pairs (nullptr: every frame of
+// the split and every object in it). `objects`: restricts the scored objects (empty: all). IoError
+// for a target frame or object not in the split, or a listed object with no instance there.
+ScoringSet BuildScoringSet(const BopDataset& dataset,
+                           const std::string& split,
+                           const std::vector<Target>* targets,
+                           const std::vector<int>& objects);
+
+// Loads the model vertices, symmetry sets and (for symmetric objects) KD-trees of `obj_ids`.
+// `symmetric_override`: when set, exactly these ids use ADD-S; otherwise those models_info
+// declares symmetric.
+std::map<int, MetricObject> LoadMetricObjects(const BopDataset& dataset,
+                                              const std::set<int>& obj_ids,
+                                              const std::optional<std::set<int>>& symmetric_override,
+                                              const MetricOptions& options);
+
+struct ObjectRecall {
+  int obj_id = 0;
+  bool symmetric = false;
+  int instances = 0;
+  std::array<int, kNumMetrics> passed{};
+  double Recall(Metric metric) const;  // percent; 0 when instances == 0
+};
+
+struct RecallTable {
+  std::vector<ObjectRecall> objects;  // ascending obj_id
+  int used_estimates = 0;             // estimates of scored (frame, object) pairs
+  int ignored_estimates = 0;          // estimates outside the scored set
+  double MeanRecall(Metric metric) const;  // mean over objects
+  int TotalInstances() const;
+};
+
+// Scores one results file. IoError naming `source` for an estimate whose obj_id has no model.
+RecallTable ScoreEstimates(const ScoringSet& set,
+                           const std::map<int, MetricObject>& objects,
+                           const ModelsInfo& models_info,
+                           const std::vector<PoseEstimate>& estimates,
+                           const MetricOptions& options,
+                           const std::string& source);
+
+}  // namespace ppc

@@ -1,0 +1,35 @@
+// Recall tables laid out like the paper's (Tables 1-3): objects as rows (symmetric objects marked
+// with a star), one column per results file, the mean over objects last; one table per metric.
+// Recalls in percent with one decimal. And the JSON of ARCHITECTURE.md.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/metrics/recall.h"
+
+namespace ppc {
+
+enum class TableFormat { kMarkdown, kLatex, kCsv };
+
+// "md" | "latex" | "csv"; ConfigError otherwise.
+TableFormat ParseTableFormat(const std::string& name);
+// File extension without the dot: md, tex, csv.
+const char* TableExtension(TableFormat format);
+
+// The tables of every metric. `tables[i]` is the result of the results file named `names[i]`.
+// Precondition: tables non-empty, names.size() == tables.size(), all tables list the same objects.
+std::string FormatTables(const std::vector<RecallTable>& tables,
+                         const std::vector<std::string>& names,
+                         TableFormat format);
+
+// {"<obj_id>": {"add_s_0.1d": .., "add_0.1d": .., "reproj_5px": .., "reproj_s_5px": ..,
+//  "cm5_deg5": .., "cm5_deg5_s": .., "instances": n, "symmetric": bool}, ..., "mean": {...}}
+// (recall in percent; the mean's "instances" is the total).
+nlohmann::json RecallJson(const RecallTable& table);
+
+// RecallJson of the single table, or for several {"<name>": RecallJson, ...}.
+nlohmann::json ScoresJson(const std::vector<RecallTable>& tables, const std::vector<std::string>& names);
+
+}  // namespace ppc
