@@ -17,7 +17,7 @@ cv::Mat Tile(const ppc::ShardSample& s, int tile_width) {
   cv::Mat rgb = s.rgb.clone();
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(s.mask_visib.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  cv::drawContours(rgb, contours, -1, cv::Scalar(0, 255, 0), 1);
+  cv::drawContours(rgb, contours, -1, cv::Scalar(0, 255, 0), 2);
   const double scale = static_cast<double>(tile_width) / rgb.cols;
   cv::resize(rgb, rgb, cv::Size(), scale, scale, cv::INTER_AREA);
   const cv::Scalar border = s.occluder_ids.empty() ? cv::Scalar(128, 128, 128) : cv::Scalar(255, 140, 0);

@@ -5,8 +5,8 @@
 camera: {width: 640, height: 480, fx: 572.4114, fy: 573.57043, cx: 325.2611, cy: 242.04899}
 placement:
   rotation: uniform
-  depth_min_mm: 500
-  depth_max_mm: 900
+  depth_min_mm: 400
+  depth_max_mm: 750
   max_outside_fraction: 0.0
 occlusion:
   share: 0.5

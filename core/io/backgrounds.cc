@@ -47,8 +47,21 @@ std::vector<std::string> ReadImageSet(const fs::path& voc_root, const std::strin
   return paths;
 }
 
-cv::Scalar RandomColor(Rng& rng) {
-  return cv::Scalar(UniformInt(rng, 0, 255), UniformInt(rng, 0, 255), UniformInt(rng, 0, 255));
+// A per-image palette of a few colours, so a background looks like one scene rather than a rainbow.
+using Palette = std::vector<cv::Vec3d>;
+
+Palette RandomPalette(Rng& rng) {
+  Palette palette(UniformInt(rng, 3, 6));
+  for (auto& c : palette) c = cv::Vec3d(Uniform(rng, 0, 255), Uniform(rng, 0, 255), Uniform(rng, 0, 255));
+  return palette;
+}
+
+cv::Scalar RandomColor(Rng& rng, const Palette& palette) {
+  const cv::Vec3d& c = palette[UniformInt(rng, 0, static_cast<int>(palette.size()) - 1)];
+  const double shade = Uniform(rng, 0.5, 1.2);
+  return cv::Scalar(std::clamp(c[0] * shade + Normal(rng, 0, 20), 0.0, 255.0),
+                    std::clamp(c[1] * shade + Normal(rng, 0, 20), 0.0, 255.0),
+                    std::clamp(c[2] * shade + Normal(rng, 0, 20), 0.0, 255.0));
 }
 
 cv::Mat Gradient(Rng& rng, int width, int height) {
@@ -80,10 +93,10 @@ void NoisePatch(Rng& rng, cv::Mat* image) {
   cv::addWeighted(roi, 0.3, patch, 0.7, 0.0, roi);
 }
 
-void RandomShape(Rng& rng, cv::Mat* image) {
+void RandomShape(Rng& rng, const Palette& palette, cv::Mat* image) {
   const int w = image->cols, h = image->rows, extent = std::max(w, h);
   const cv::Point c(UniformInt(rng, 0, w - 1), UniformInt(rng, 0, h - 1));
-  const cv::Scalar color = RandomColor(rng);
+  const cv::Scalar color = RandomColor(rng, palette);
   switch (UniformInt(rng, 0, 4)) {
     case 0: {  // axis-aligned rectangle, filled or outlined
       const cv::Point d(UniformInt(rng, 4, extent / 4), UniformInt(rng, 4, extent / 4));
@@ -160,10 +173,11 @@ cv::Mat TileAndCrop(const cv::Mat& image, Rng& rng, int width, int height) {
 cv::Mat ProceduralBackground(Rng& rng, int width, int height) {
   PPC_CHECK(width > 0 && height > 0);
   cv::Mat image = Gradient(rng, width, height);
-  const int patches = UniformInt(rng, 2, 6), shapes = UniformInt(rng, 25, 70);
+  const Palette palette = RandomPalette(rng);
+  const int patches = UniformInt(rng, 1, 4), shapes = UniformInt(rng, 12, 40);
   for (int i = 0; i < patches; ++i) NoisePatch(rng, &image);
   for (int i = 0; i < shapes; ++i) {
-    RandomShape(rng, &image);
+    RandomShape(rng, palette, &image);
     if (i == shapes / 2) cv::GaussianBlur(image, image, cv::Size(0, 0), Uniform(rng, 1.0, 4.0));  // depth cue
   }
   cv::GaussianBlur(image, image, cv::Size(0, 0), Uniform(rng, 0.3, 1.2));
