@@ -177,6 +177,40 @@ bool FrameGenerator::PlaceOccluders(const std::vector<int>& targets,
   return false;
 }
 
+bool FrameGenerator::TryPlace(const std::vector<int>& targets, Rng& rng, Frame* frame, RenderOutput* out) {
+  std::vector<RenderItem> items;
+  std::vector<RenderRequest> solo;
+  frame->objects.clear();
+  for (size_t i = 0; i < targets.size(); ++i) {
+    FrameObject o;
+    o.obj_id = targets[i];
+    o.cam_from_model = SampleTargetPose(targets[i], rng);
+    items.push_back({models_.at(targets[i]).mesh_id, o.cam_from_model, static_cast<int>(i) + 1});
+    solo.push_back(Request({items.back()}, false));
+    frame->objects.push_back(o);
+  }
+  if (frame->occluded) {
+    if (!PlaceOccluders(targets, frame, &items, rng, out)) return false;
+  } else {
+    *out = renderer_->Render(Request(items, true));
+  }
+  // Visible masks from the frame, full masks from each object rendered alone.
+  const size_t annotated = annotate_occluders_ ? items.size() : targets.size();
+  for (size_t i = 0; i < annotated; ++i) {
+    if (i >= targets.size()) solo.push_back(Request({items[i]}, false));
+    frame->objects[i].mask_visib = InstanceMask(out->instance, items[i].instance_id);
+  }
+  const std::vector<RenderOutput> alone = renderer_->RenderBatch(solo);
+  bool ok = true;
+  for (size_t i = 0; i < alone.size(); ++i) {
+    FrameObject& o = frame->objects[i];
+    o.mask = alone[i].instance > 0;
+    Annotate(&o);
+    ok = ok && (i >= targets.size() || o.px_count_visib >= options_.occlusion.min_visible_px);
+  }
+  return ok;
+}
+
 Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
   PPC_CHECK(!targets.empty());
   Rng rng(seed);
@@ -190,41 +224,10 @@ Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
   frame.occluded = Bernoulli(rng, options_.occlusion.share) && can_occlude;
   frame.transparent_occluders = frame.occluded && !annotate_occluders_ &&
                                 Bernoulli(rng, options_.occlusion.transparent_share);
-  const int min_px = options_.occlusion.min_visible_px;
   for (int attempt = 0; attempt < options_.placement.max_tries; ++attempt) {
-    std::vector<RenderItem> items;
-    std::vector<RenderRequest> solo;
-    frame.objects.clear();
-    for (size_t i = 0; i < targets.size(); ++i) {
-      FrameObject o;
-      o.obj_id = targets[i];
-      o.cam_from_model = SampleTargetPose(targets[i], rng);
-      items.push_back({models_.at(targets[i]).mesh_id, o.cam_from_model, static_cast<int>(i) + 1});
-      solo.push_back(Request({items.back()}, false));
-      frame.objects.push_back(o);
-    }
     RenderOutput out;
-    if (frame.occluded) {
-      if (!PlaceOccluders(targets, &frame, &items, rng, &out)) continue;
-    } else {
-      out = renderer_->Render(Request(items, true));
-    }
-    bool ok = true;
-    for (size_t i = 0; i < items.size(); ++i) {
-      FrameObject& o = frame.objects[i];
-      if (i >= targets.size()) solo.push_back(Request({items[i]}, false));
-      if (i >= targets.size() && !annotate_occluders_) continue;
-      o.mask_visib = InstanceMask(out.instance, items[i].instance_id);
-    }
-    const std::vector<RenderOutput> alone = renderer_->RenderBatch(
-        annotate_occluders_ ? solo : std::vector<RenderRequest>(solo.begin(), solo.begin() + targets.size()));
-    for (size_t i = 0; i < alone.size(); ++i) {
-      FrameObject& o = frame.objects[i];
-      o.mask = alone[i].instance > 0;
-      Annotate(&o);
-      ok = ok && (i >= targets.size() || o.px_count_visib >= min_px);
-    }
-    if (!ok) continue;
+    if (!TryPlace(targets, rng, &frame, &out)) continue;
+    // Transparent occluders: only the targets are pasted, the occluded pixels keep the background.
     const cv::Mat layer = frame.transparent_occluders
                               ? (out.instance > 0) & (out.instance <= static_cast<int>(targets.size()))
                               : out.instance > 0;
@@ -235,9 +238,9 @@ Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
     ApplyHsvNoise(options_.hsv_noise, rng, &frame.rgb);
     return frame;
   }
-  throw std::runtime_error("no placement of objects " + std::to_string(targets[0]) +
-                           "... keeps every target at >= " + std::to_string(min_px) + " visible pixels after " +
-                           std::to_string(options_.placement.max_tries) +
+  throw std::runtime_error("no placement of object(s) starting with " + std::to_string(targets[0]) +
+                           " keeps every target at >= " + std::to_string(options_.occlusion.min_visible_px) +
+                           " visible pixels after " + std::to_string(options_.placement.max_tries) +
                            " tries; widen placement.depth_* or lower occlusion.min_visible_px");
 }
 

@@ -70,6 +70,8 @@ class FrameGenerator {
   Rigid3d SampleOccluderPose(int obj_id, const Rigid3d& target, int target_id, Rng& rng) const;
   Rigid3d PlaceAt(int obj_id, const Eigen::Matrix3d& rotation, double u, double v, double z) const;
   RenderRequest Request(const std::vector<RenderItem>& items, bool rgb) const;
+  // One placement attempt (poses, occluders, renders, masks); false if a target stays hidden.
+  bool TryPlace(const std::vector<int>& targets, Rng& rng, Frame* frame, RenderOutput* out);
   bool PlaceOccluders(const std::vector<int>& targets, Frame* frame, std::vector<RenderItem>* items, Rng& rng,
                       RenderOutput* out);
 

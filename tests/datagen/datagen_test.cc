@@ -100,6 +100,44 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
   CHECK(checked > 40);
   CHECK(occluded > 5);
   CHECK(occluded < 35);
+
+  // Several targets per frame (test sets): each annotated and visible.
+  args.out = dir.File("multi");
+  args.frames = 4;
+  args.overrides = {"output.targets_per_frame=2", "occlusion.share=0"};
+  RunDatagen(args);
+  const auto multi = ReadTargets(args.out + "/test_targets_bop19.json");
+  REQUIRE(multi.size() == 8);
+  CHECK(multi[0].obj_id == 1);
+  CHECK(multi[1].obj_id == 2);
+  const Scene& scene = BopDataset(dir.path()).LoadScene("multi", 0);
+  for (const auto& [im_id, infos] : scene.gt_info) {
+    REQUIRE(infos.size() == 2);
+    for (const GtInfo& info : infos) CHECK(info.px_count_visib >= 200);
+  }
+
+  // Rotations drawn from a split's ground truth (the training pose distribution).
+  std::vector<Eigen::Matrix3d> split_rotations;
+  for (int scene_id : dataset.SceneIds("test_synth")) {
+    for (const auto& [im_id, gts] : dataset.LoadScene("test_synth", scene_id).gt) {
+      for (const GtInstance& gt : gts) {
+        if (gt.obj_id == 2) split_rotations.push_back(gt.cam_from_model.rotation);
+      }
+    }
+  }
+  args.format = "hdf5";
+  args.obj_ids = {2};
+  args.out = dir.File("split_rot");
+  args.frames = 6;
+  args.overrides = {"placement.rotation=split", "placement.rotation_split=test_synth"};
+  RunDatagen(args);
+  const ShardReader reader(ListCompleteShards(ShardDirForObject(args.out, 2)).at(0));
+  for (int i = 0; i < reader.size(); ++i) {
+    const Eigen::Matrix3d r = reader.ReadMeta(i).cam_from_model.rotation;
+    double best = 1e9;
+    for (const auto& s : split_rotations) best = std::min(best, (s - r).norm());
+    CHECK(best < 1e-6);  // the JSON round trip keeps ~1e-8
+  }
 }
 
 TEST_CASE("Datagen.OccludedShareAndVisibility", "[datagen]") {
