@@ -1,0 +1,30 @@
+# CPU profile (2-core machine, llvmpipe): the paper's optimiser, fewer iterations; the critic's
+# input size comes from its checkpoint (the CPU training profile), rendered at half of it.
+refine:
+  iterations: 40
+  gradient: forward_random_sign
+  rotation:
+    step: 0.13
+    beta1: 0.6
+    beta2: 0.9
+    schedule: {iterations: [0, 20], multipliers: [1.0, 0.03]}
+  lateral:
+    step: 1.0
+    momentum: 0.5
+  depth:
+    step: 0.03
+    beta1: 0.4
+    beta2: 0.9
+    schedule: {iterations: [0, 20, 40], multipliers: [0.5, 0.5, 0.01]}
+  result: last
+critic:
+  render_size: 0
+  max_batch: 32
+  device: cpu
+renderer:
+  require_gpu: false
+  max_width: 512
+  max_height: 512
+oracle:
+  max_points: 500
+montage_patch_size: 128
