@@ -133,6 +133,14 @@ TEST_CASE("Shards.Manifest", "[datagen]") {
   AddToManifest(other.path(), {ShardFileName(2), 2, 2, 3, "abc123", 1});
   CHECK(ReadFile(other.File("manifest.json")) == bytes);
   CHECK(ShardDirForObject("/x", 12) == "/x/obj_000012");
+  CHECK(ListCompleteShardsForObject(dir.path(), 3).size() == 2);  // a shard folder itself
+  CHECK(ListCompleteShardsForObject(dir.path(), 4).empty());
+  testing::TempDir out;  // a ppc_datagen --out folder
+  std::filesystem::create_directories(ShardDirForObject(out.path(), 3));
+  WriteShard(ShardDirForObject(out.path(), 3) + "/" + ShardFileName(0), 1, 2);
+  AddToManifest(ShardDirForObject(out.path(), 3), {ShardFileName(0), 0, 2, 3, "abc123", 1});
+  CHECK(ListCompleteShardsForObject(out.path(), 3).size() == 1);
+  CHECK_THROWS_WITH(ListCompleteShardsForObject(out.path(), 5), Catch::Contains("--obj 5"));
 }
 
 TEST_CASE("Shards.OpensInH5py", "[datagen]") {

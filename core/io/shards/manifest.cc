@@ -95,6 +95,22 @@ std::vector<std::string> ListCompleteShards(const std::string& dir) {
   return paths;
 }
 
+std::vector<std::string> ListCompleteShardsForObject(const std::string& dir, int obj_id) {
+  const std::string sub = ShardDirForObject(dir, obj_id);
+  if (std::filesystem::exists(ManifestPath(sub))) return ListCompleteShards(sub);
+  if (!std::filesystem::exists(ManifestPath(dir))) {
+    throw IoError("no shards of object " + std::to_string(obj_id) + " in " + dir + " (neither " +
+                  ManifestPath(sub) + " nor " + ManifestPath(dir) + "); run ppc_datagen --obj " +
+                  std::to_string(obj_id) + " --out " + dir);
+  }
+  std::vector<std::string> paths;
+  for (const ManifestEntry& e : ReadManifest(dir)) {
+    const std::string path = dir + "/" + e.file;
+    if (e.obj_id == obj_id && IsCompleteShard(path)) paths.push_back(path);
+  }
+  return paths;
+}
+
 std::string ShardDirForObject(const std::string& out_dir, int obj_id) {
   char name[32];
   std::snprintf(name, sizeof(name), "obj_%06d", obj_id);

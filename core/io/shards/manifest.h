@@ -32,6 +32,11 @@ void AddToManifest(const std::string& dir, const ManifestEntry& entry);
 // pass OUT/obj_000001, see ShardDirForObject).
 std::vector<std::string> ListCompleteShards(const std::string& dir);
 
+// The complete shards of object `obj_id` under `dir`, which is either a ppc_datagen --out folder
+// (then OUT/obj_XXXXXX is used) or a shard folder itself (then only entries with that obj_id).
+// IoError with a hint if neither holds a manifest.
+std::vector<std::string> ListCompleteShardsForObject(const std::string& dir, int obj_id);
+
 // The shard folder of one object under a ppc_datagen --out folder: OUT/obj_XXXXXX (six digits).
 std::string ShardDirForObject(const std::string& out_dir, int obj_id);
 
