@@ -152,7 +152,7 @@ TEST_CASE("Datagen.OccludedShareAndVisibility", "[datagen]") {
   args.overrides = {"output.frames_per_shard=400"};
   const DatagenSummary summary = RunDatagen(args);
   REQUIRE(summary.frames == 800);
-  int occluded = 0, transparent_candidates = 0;
+  int occluded = 0, partly_hidden = 0;
   for (const std::string& path : ListCompleteShards(ShardDirForObject(args.out, 2))) {
     const ShardReader reader(path);
     for (int i = 0; i < reader.size(); ++i) {
@@ -162,12 +162,12 @@ TEST_CASE("Datagen.OccludedShareAndVisibility", "[datagen]") {
       if (!s.occluder_ids.empty()) {
         ++occluded;
         CHECK(s.occluder_ids.size() == 2);
-        transparent_candidates += s.px_count_visib < s.px_count_all;
+        partly_hidden += s.px_count_visib < s.px_count_all;
       }
     }
   }
   CHECK(std::abs(occluded / 800.0 - 0.3) <= 0.05);
-  CHECK(transparent_candidates > 0);
+  CHECK(partly_hidden > 0);
 }
 
 TEST_CASE("Datagen.DeterministicShardsAnyOrderAndAfterKill", "[datagen]") {
