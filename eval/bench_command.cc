@@ -36,7 +36,10 @@ std::string CriticCheckpoint(const BenchCommandOptions& o, const std::string& sc
 }
 
 nlohmann::json BenchRefine(const BenchCommandOptions& o, const EvalConfig& config, const std::string& scratch) {
-  Renderer renderer(config.renderer);
+  RendererOptions render_options = config.renderer;  // the observation is a 640 x 480 frame
+  render_options.max_width = std::max(render_options.max_width, 640);
+  render_options.max_height = std::max(render_options.max_height, 480);
+  Renderer renderer(render_options);
   Mesh mesh = o.mesh.empty() ? MakeGeodesicSphere(16, 50.0, Eigen::Vector3f(-1, -1, -1)) : LoadMesh(o.mesh);
   const double diameter = mesh.ComputeDiameter();
   CriticBackend backend(CriticCheckpoint(o, scratch), &renderer, mesh, diameter, config.critic);

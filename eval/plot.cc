@@ -29,7 +29,7 @@ std::vector<double> NiceTicks(double lo, double hi, int count) {
 namespace {
 
 struct Frame {
-  int left = 80, right, top = 40, bottom;
+  int left = 80, right, top = 60, bottom;
   double x0, x1, y0, y1;
   cv::Point At(double x, double y) const {
     return {static_cast<int>(std::lround(left + (x - x0) / (x1 - x0) * (right - left))),
@@ -54,7 +54,7 @@ void DrawAxes(cv::Mat& img, const Frame& f, const std::string& x_label, const st
   }
   cv::rectangle(img, {f.left, f.top}, {f.right, f.bottom}, black, 1);
   cv::putText(img, x_label, {(f.left + f.right) / 2 - 60, f.bottom + 42}, font, 0.5, black, 1, cv::LINE_AA);
-  cv::putText(img, y_label, {8, f.top - 12}, font, 0.5, black, 1, cv::LINE_AA);
+  cv::putText(img, y_label, {8, f.top - 10}, font, 0.5, black, 1, cv::LINE_AA);
 }
 
 }  // namespace
@@ -100,7 +100,7 @@ cv::Mat PlotCurves(const std::vector<double>& x,
     cv::drawMarker(img, p, m.color_rgb, cv::MARKER_TRIANGLE_DOWN, 14, 2);
     cv::putText(img, m.label, {p.x + 8, p.y - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.45, m.color_rgb, 1, cv::LINE_AA);
   }
-  cv::putText(img, title, {f.left, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {0, 0, 0}, 1, cv::LINE_AA);
+  cv::putText(img, title, {f.left, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {0, 0, 0}, 1, cv::LINE_AA);
   return img;
 }
 
