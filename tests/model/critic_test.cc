@@ -1,9 +1,12 @@
 #include "core/model/critic.h"
 
-#include <catch2/catch.hpp>
 
 #include "core/util/config.h"
 #include "tests/support/temp_dir.h"
+
+// glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 namespace ppc {
 namespace {

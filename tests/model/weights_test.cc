@@ -1,6 +1,5 @@
 #include "core/model/weights.h"
 
-#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 
@@ -8,6 +7,10 @@
 #include "core/util/errors.h"
 #include "core/util/fs.h"
 #include "tests/support/temp_dir.h"
+
+// glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 namespace ppc {
 namespace {

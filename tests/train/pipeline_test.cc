@@ -1,6 +1,5 @@
 // The whole ppc_train pipeline on tiny data: a shard of Phong renders of a demo object, a few steps,
 // resume equality, and the output files.
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,6 +14,10 @@
 #include "core/util/fs.h"
 #include "tests/support/temp_dir.h"
 #include "train/trainer.h"
+
+// glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 namespace ppc {
 namespace {
@@ -77,7 +80,11 @@ TrainOptions TinyOptions() {
 TEST_CASE("TrainPipeline.RunsAndResumesToTheSameWeights", "[train]") {
   testing::TempDir dir;
   WriteTinyShard(dir.File("shards"), 12);
-  TrainPaths paths{DemoRoot(), 1, dir.File("shards"), dir.File("straight")};
+  TrainPaths paths;
+  paths.dataset = DemoRoot();
+  paths.obj_id = 1;
+  paths.shards = dir.File("shards");
+  paths.out = dir.File("straight");
   const TrainSummary straight = RunTraining(TinyOptions(), paths);
   CHECK(straight.completed);
   CHECK(straight.steps_done == 6);
@@ -112,7 +119,11 @@ TEST_CASE("TrainPipeline.RunsAndResumesToTheSameWeights", "[train]") {
 TEST_CASE("TrainPipeline.MissingObjectInShards", "[train]") {
   testing::TempDir dir;
   WriteTinyShard(dir.File("shards"), 4);
-  TrainPaths paths{DemoRoot(), 2, dir.File("shards"), dir.File("out")};
+  TrainPaths paths;
+  paths.dataset = DemoRoot();
+  paths.obj_id = 2;
+  paths.shards = dir.File("shards");
+  paths.out = dir.File("out");
   REQUIRE_THROWS_WITH(RunTraining(TinyOptions(), paths), Catch::Contains("no shard sample of object 2"));
 }
 

@@ -34,7 +34,7 @@ TEST_CASE("ProposalSampler.SharesAndSpreads", "[train]") {
         ++counts[1];
         lateral2 += dt.x() * dt.x() + dt.y() * dt.y();
         CHECK(dt.z() == 0.0);
-        CHECK(angle < 1e-6);
+        CHECK((p.cam_from_model.rotation - gt.rotation).norm() < 1e-12);
         break;
       case ProposalKind::kDepth:
         ++counts[2];
