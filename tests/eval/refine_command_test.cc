@@ -1,0 +1,110 @@
+#include "eval/refine_command.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/geometry/so3.h"
+#include "core/io/bop/dataset.h"
+#include "core/io/bop/models_info.h"
+#include "core/io/bop/results_csv.h"
+#include "core/io/bop/scene.h"
+#include "core/io/image.h"
+#include "core/render/primitive_meshes.h"
+#include "core/util/fs.h"
+#include "eval/plot.h"
+#include "tests/support/temp_dir.h"
+
+namespace ppc {
+namespace {
+
+const Intrinsics kCam{572.4, 573.6, 325.3, 242.0};
+
+// A one-object BOP dataset (a 100 mm sphere with a colour gradient) with one scene of `frames`
+// black images, each with one instance; returns the ground truths.
+std::vector<Rigid3d> MakeDataset(const std::string& root, int frames, Rng& rng) {
+  EnsureDirectory(root + "/models");
+  WritePly(MakeGeodesicSphere(3, 50.0, Eigen::Vector3f(-1, -1, -1)), root + "/models/obj_000001.ply");
+  ObjectInfo info;
+  info.obj_id = 1;
+  info.diameter_mm = 100.0;
+  WriteModelsInfo({{1, info}}, root + "/models/models_info.json");
+  Scene scene;
+  scene.scene_id = 1;
+  std::vector<Rigid3d> gts;
+  for (int im = 0; im < frames; ++im) {
+    gts.emplace_back(RandomRotation(rng), kCam.Backproject({Uniform(rng, 200, 440), Uniform(rng, 150, 330)}, Uniform(rng, 600, 1000)));
+    scene.camera[im].k = kCam;
+    scene.gt[im] = {GtInstance{1, gts.back()}};
+    WriteImage(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0)), root + "/test/000001/rgb/" + SixDigits(im) + ".png");
+  }
+  WriteScene(scene, root + "/test/000001");
+  return gts;
+}
+
+TEST_CASE("RefineCommand.OracleOneRowPerInputRow", "[eval]") {
+  testing::TempDir tmp;
+  Rng rng = testing::SeededRng("RefineCommand.OracleOneRowPerInputRow");
+  const std::vector<Rigid3d> gts = MakeDataset(tmp.File("ds"), 6, rng);
+  std::vector<PoseEstimate> proposals;
+  for (int im = 0; im < 6; ++im) {
+    PoseEstimate p{1, im, 1, 1.0, gts[im], -1.0};
+    p.cam_from_model.rotation = ExpSO3(Eigen::Vector3d(0.1, -0.08, 0.05)) * gts[im].rotation;
+    p.cam_from_model.translation *= 1.05;
+    proposals.push_back(p);
+  }
+  proposals[2].cam_from_model.translation = Eigen::Vector3d(9000, 0, 500);  // outside the image
+  proposals[4].cam_from_model.rotation = Eigen::Vector3d(-1, -1, 1).asDiagonal() * proposals[4].cam_from_model.rotation;
+  proposals[4].cam_from_model.translation *= -1.0;                          // negative depth
+  WriteResultsCsv(proposals, tmp.File("proposals.csv"));
+
+  RefineCommandOptions o;
+  o.dataset = tmp.File("ds");
+  o.proposals = tmp.File("proposals.csv");
+  o.out = tmp.File("out/refined.csv");
+  o.overrides = {"refine.iterations=60"};
+  REQUIRE(RunRefine(o) == 0);
+  const std::vector<PoseEstimate> refined = ReadResultsCsv(o.out);
+  REQUIRE(refined.size() == proposals.size());
+  for (size_t i = 0; i < refined.size(); ++i) {
+    CHECK(refined[i].im_id == proposals[i].im_id);
+    CHECK(refined[i].time_s >= 0.0);
+    if (i == 2) {
+      CHECK(refined[i].cam_from_model.translation.x() == 9000.0);  // passed through
+      continue;
+    }
+    CHECK(RotationAngleDeg(refined[i].cam_from_model.rotation * gts[i].rotation.transpose()) < 2.0);
+    CHECK((refined[i].cam_from_model.translation - gts[i].translation).norm() < 10.0);
+  }
+  const nlohmann::json summary = nlohmann::json::parse(ReadFile(tmp.File("out/refined.summary.json")));
+  CHECK(summary["status"]["ok"] == 5);
+  CHECK(summary["status"]["outside_image"] == 1);
+  CHECK(summary["depth_corrected"] == 1);
+  CHECK(summary["iterations"] == 60);
+  CHECK(std::filesystem::exists(tmp.File("out/resolved_config.yaml")));
+}
+
+TEST_CASE("RefineCommand.BadConfigKeyIsRejected", "[eval]") {
+  testing::TempDir tmp;
+  Rng rng = testing::SeededRng("RefineCommand.BadConfigKeyIsRejected");
+  MakeDataset(tmp.File("ds"), 1, rng);
+  WriteResultsCsv({PoseEstimate{}}, tmp.File("p.csv"));
+  RefineCommandOptions o;
+  o.dataset = tmp.File("ds");
+  o.proposals = tmp.File("p.csv");
+  o.out = tmp.File("r.csv");
+  o.overrides = {"refine.iteratons=3"};
+  CHECK_THROWS_WITH(RunRefine(o), Catch::Contains("iteratons"));
+  CHECK_FALSE(std::filesystem::exists(tmp.File("r.csv")));
+}
+
+TEST_CASE("Plot.NiceTicks", "[eval]") {
+  CHECK(NiceTicks(-30, 30, 8) == std::vector<double>{-30, -20, -10, 0, 10, 20, 30});
+  CHECK(NiceTicks(0, 43, 6) == std::vector<double>{0, 10, 20, 30, 40});
+  const cv::Mat img = PlotCurves({0, 1, 2}, {{"a", {1, 0, 1}, cv::Scalar(0, 0, 255)}}, {}, "t", "x", "y", 400, 300);
+  CHECK(img.cols == 400);
+  CHECK(img.rows == 300);
+}
+
+}  // namespace
+}  // namespace ppc
