@@ -36,7 +36,6 @@ struct CriticErrorOptions {
 // Seconds spent per stage since construction, and counts.
 struct CriticTiming {
   double patch_s = 0.0;     // zoom-in warps, render batch and resizes
-  double render_s = 0.0;    // of which in Renderer::RenderBatch
   double forward_s = 0.0;   // tensor conversion + critic forward (incl. device transfer)
   long long poses = 0;      // candidates evaluated
   long long forwards = 0;   // forward passes
