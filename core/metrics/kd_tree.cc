@@ -8,7 +8,7 @@
 
 namespace ppc {
 namespace {
-constexpr int kLeafSize = 12;
+constexpr int kLeafSize = 32;
 }  // namespace
 
 PointKdTree::PointKdTree(const Eigen::Matrix3Xd& points) {
@@ -25,45 +25,51 @@ PointKdTree::PointKdTree(const Eigen::Matrix3Xd& points) {
 
 int PointKdTree::Build(std::vector<int>& order, int begin, int end, int depth) {
   const int id = static_cast<int>(nodes_.size());
-  nodes_.push_back(Node{begin, end, -1, -1, 0, 0.0});
-  if (end - begin <= kLeafSize) return id;
-  // Split the widest extent at the median.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = -lo;
   for (int i = begin; i < end; ++i) {
     lo = lo.cwiseMin(points_.col(order[i]));
     hi = hi.cwiseMax(points_.col(order[i]));
   }
+  nodes_.push_back(Node{begin, end, -1, -1, {lo.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), hi.z()}});
+  if (end - begin <= kLeafSize) return id;
+  // Split the widest extent at the median.
   int axis = 0;
   (hi - lo).maxCoeff(&axis);
   const int mid = begin + (end - begin) / 2;
   std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
                    [&](int a, int b) { return points_(axis, a) < points_(axis, b); });
-  const double split = points_(axis, order[mid]);
   const int left = Build(order, begin, mid, depth + 1);
   const int right = Build(order, mid, end, depth + 1);
   nodes_[id].left = left;
   nodes_[id].right = right;
-  nodes_[id].axis = axis;
-  nodes_[id].split = split;
   return id;
 }
 
-double PointKdTree::NearestSquaredDistance(const Eigen::Vector3d& query, double upper_bound_sq) const {
-  // Iterative depth-first search, nearer child first; a subtree is skipped when the distance to
-  // its splitting plane already exceeds the best distance found.
+double PointKdTree::BoxDistanceSq(const Node& node, const Eigen::Vector3d& q) const {
+  double d = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double out = std::max(0.0, std::max(node.lo[a] - q(a), q(a) - node.hi[a]));  // branch-free
+    d += out * out;
+  }
+  return d;
+}
+
+double PointKdTree::NearestSquaredDistance(const Eigen::Vector3d& query, double upper_bound_sq, int* index) const {
+  // Depth-first search, nearer child first. Pruning uses the distance to each node's tight
+  // bounding box, which for points on a surface (models) is far tighter than splitting planes.
   double best = upper_bound_sq;
   struct Pending {
     int node;
-    double plane_dist_sq;
+    double box_dist_sq;
   };
   Pending stack[128];
   int top = 0;
-  stack[top++] = {0, 0.0};
+  stack[top++] = {0, BoxDistanceSq(nodes_[0], query)};
   const double* data = points_.data();
   while (top > 0) {
     const Pending p = stack[--top];
-    if (p.plane_dist_sq > best) continue;
+    if (p.box_dist_sq > best) continue;
     const Node& node = nodes_[p.node];
     if (node.left < 0) {
       for (int i = node.begin; i < node.end; ++i) {
@@ -71,15 +77,18 @@ double PointKdTree::NearestSquaredDistance(const Eigen::Vector3d& query, double 
         const double dy = query.y() - data[3 * i + 1];
         const double dz = query.z() - data[3 * i + 2];
         const double d = dx * dx + dy * dy + dz * dz;
-        if (d < best) best = d;
+        if (d < best) {
+          best = d;
+          if (index) *index = i;
+        }
       }
       continue;
     }
-    const double diff = query(node.axis) - node.split;
-    const int near = diff < 0 ? node.left : node.right;
-    const int far = diff < 0 ? node.right : node.left;
-    stack[top++] = {far, diff * diff};
-    stack[top++] = {near, 0.0};
+    Pending a = {node.left, BoxDistanceSq(nodes_[node.left], query)};
+    Pending b = {node.right, BoxDistanceSq(nodes_[node.right], query)};
+    if (a.box_dist_sq < b.box_dist_sq) std::swap(a, b);  // b is the nearer: pushed last, popped first
+    if (a.box_dist_sq <= best) stack[top++] = a;
+    if (b.box_dist_sq <= best) stack[top++] = b;
   }
   return best;
 }

@@ -14,20 +14,22 @@ class PointKdTree {
   explicit PointKdTree(const Eigen::Matrix3Xd& points);
 
   // Squared distance from `query` to its nearest point. `upper_bound_sq` is a known upper bound on
-  // that distance (e.g. the distance to any one point) that speeds the search; pass infinity if none.
-  double NearestSquaredDistance(const Eigen::Vector3d& query, double upper_bound_sq) const;
+  // that distance (e.g. the squared distance to any one point, computed as dx*dx + dy*dy + dz*dz)
+  // that speeds the search; pass infinity if none. If `index` is non-null it receives the column
+  // of points() of the nearest point found below the bound (unchanged if none is).
+  double NearestSquaredDistance(const Eigen::Vector3d& query, double upper_bound_sq, int* index = nullptr) const;
 
   int size() const { return static_cast<int>(points_.cols()); }
-  // The points in tree order (a permutation of the input).
+  // The points in tree order (a permutation of the input; neighbours in it are near in space).
   const Eigen::Matrix3Xd& points() const { return points_; }
 
  private:
   struct Node {
     int begin, end;   // point range [begin, end) in points_
     int left, right;  // children (-1 for a leaf)
-    int axis;
-    double split;
+    double lo[3], hi[3];  // tight bounding box of the node's points
   };
+  double BoxDistanceSq(const Node& node, const Eigen::Vector3d& q) const;
   int Build(std::vector<int>& order, int begin, int end, int depth);
 
   Eigen::Matrix3Xd points_;

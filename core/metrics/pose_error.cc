@@ -22,16 +22,30 @@ double AddError(const Eigen::Matrix3Xd& points, const Rigid3d& est, const Rigid3
 
 double AddSError(const PointKdTree& tree, const Eigen::Matrix3Xd& points, const Rigid3d& est, const Rigid3d& gt) {
   PPC_CHECK_GT(points.cols(), 0);
+  PPC_CHECK_EQ(points.cols(), tree.size());
   const Rigid3d est_from_gt = est.Inverse() * gt;  // maps gt-posed model points into est's model frame
+  // The tree's own order is spatially coherent: the previous query's nearest point and the query's
+  // own model point give tight upper bounds (squared distances computed as the tree does).
+  const Eigen::Matrix3Xd& pts = tree.points();
+  auto dist_sq = [&pts](const Eigen::Vector3d& q, int j) {
+    const double dx = q.x() - pts(0, j), dy = q.y() - pts(1, j), dz = q.z() - pts(2, j);
+    return dx * dx + dy * dy + dz * dz;
+  };
+  int last = 0;
   double sum = 0.0;
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const Eigen::Vector3d p = points.col(i);
-    const Eigen::Vector3d q = est_from_gt.rotation * p + est_from_gt.translation;
-    // The distance to p itself bounds the nearest distance from above (computed as the tree does).
-    const double dx = q.x() - p.x(), dy = q.y() - p.y(), dz = q.z() - p.z();
-    sum += std::sqrt(tree.NearestSquaredDistance(q, dx * dx + dy * dy + dz * dz));
+  for (Eigen::Index i = 0; i < pts.cols(); ++i) {
+    const Eigen::Vector3d q = est_from_gt.rotation * pts.col(i) + est_from_gt.translation;
+    int nearest = static_cast<int>(i);
+    double bound = dist_sq(q, nearest);
+    const double via_last = dist_sq(q, last);
+    if (via_last < bound) {
+      bound = via_last;
+      nearest = last;
+    }
+    sum += std::sqrt(tree.NearestSquaredDistance(q, bound, &nearest));
+    last = nearest;
   }
-  return sum / static_cast<double>(points.cols());
+  return sum / static_cast<double>(pts.cols());
 }
 
 double ReprojError(const Intrinsics& k, const Eigen::Matrix3Xd& points, const Rigid3d& est, const Rigid3d& gt) {

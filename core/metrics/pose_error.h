@@ -21,8 +21,9 @@ namespace ppc {
 // ADD (mm). Precondition: points non-empty.
 double AddError(const Eigen::Matrix3Xd& points, const Rigid3d& est, const Rigid3d& gt);
 
-// ADD-S (mm) with `tree` built over `points` (model frame). The closest estimate-posed point to
-// gt * p is est * q for the model point q nearest to est^-1 gt p, so one tree serves every pose.
+// ADD-S (mm) with `tree` built over `points` (model frame; the same point set, any order). The
+// closest estimate-posed point to gt * p is est * q for the model point q nearest to est^-1 gt p,
+// so one tree serves every pose. Exact (equals a brute-force search up to summation order).
 double AddSError(const PointKdTree& tree, const Eigen::Matrix3Xd& points, const Rigid3d& est, const Rigid3d& gt);
 
 // Mean 2D reprojection distance (px) with intrinsics `k` (points behind the camera clamped as in

@@ -1,0 +1,2 @@
+ppc_add_test(NAME metrics/pose_error_test SRCS pose_error_test.cc LINK_LIBS ppc_metrics)
+ppc_add_test(NAME metrics/recall_test SRCS recall_test.cc LINK_LIBS ppc_metrics)
