@@ -5,4 +5,8 @@ ppc_add_library(ppc_eval_lib
        bench_command.cc perturb_command.cc
   PUBLIC_LINK_LIBS ppc_refine_critic ppc_refine ppc_model ppc_render ppc_io CLI11::CLI11
                    nlohmann_json::nlohmann_json)
-ppc_add_executable(ppc_eval SRCS main.cc LINK_LIBS ppc_eval_lib)
+# `score` (IO engineer) is its own torch-free library so its tests need no libtorch.
+ppc_add_library(ppc_eval_score
+  SRCS score_command.cc
+  PUBLIC_LINK_LIBS ppc_metrics ppc_io CLI11::CLI11)
+ppc_add_executable(ppc_eval SRCS main.cc LINK_LIBS ppc_eval_lib ppc_eval_score)

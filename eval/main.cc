@@ -9,6 +9,7 @@
 #include "eval/bench_command.h"
 #include "eval/perturb_command.h"
 #include "eval/refine_command.h"
+#include "eval/score_command.h"
 #include "eval/sweep_command.h"
 
 int main(int argc, char** argv) {
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   ppc::SetupSweep(app);
   ppc::SetupBench(app);
   ppc::SetupPerturb(app);
+  ppc::SetupScore(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
