@@ -8,7 +8,7 @@
 
 namespace ppc {
 namespace {
-constexpr int kLeafSize = 32;
+constexpr int kLeafSize = 64;
 }  // namespace
 
 PointKdTree::PointKdTree(const Eigen::Matrix3Xd& points) {
