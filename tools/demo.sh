@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# The main job on the embedded default: the whole ppc pipeline on the demo objects
+# (tools/demo_assets), on a fresh Debian machine with 2 cores and no GPU.
+#   1. install missing Debian packages, build ppc_datagen / ppc_train / ppc_eval
+#   2. generate training shards and an occluded BOP test split (different seeds)
+#   3. train one critic per demo object with the CPU profile
+#   4. make proposals by perturbing the test ground truth (8 deg, 3 % lateral, 6 % depth)
+#   5. refine them with the critics and with the oracle (the method's upper bound)
+#   6. score proposals vs refined vs oracle and print the table; write pictures
+# Rerunning reuses what is already built, generated and trained (PPC_DEMO_FORCE=1 redoes the
+# refinement and scoring). Outputs: PPC_DEMO_OUT (default demo_out/).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+out=${PPC_DEMO_OUT:-$root/demo_out}
+build=${PPC_BUILD_DIR:-$root/build}
+objects=${PPC_DEMO_OBJECTS:-1,2,3,4}
+test_frames=${PPC_DEMO_TEST_FRAMES:-40}
+start=$(date +%s)
+
+step() { printf '\n== [%4ds] %s\n' $(( $(date +%s) - start )) "$*"; }
+# newer OUT IN...: true when OUT exists and is newer than every IN
+newer() { local o=$1; shift; [[ -e $o ]] || return 1; for i in "$@"; do [[ $o -nt $i ]] || return 1; done; }
+
+step "dependencies and build"
+bash "$root/tools/install_deps.sh"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j "$(nproc)" --target ppc_datagen ppc_train ppc_eval
+datagen=$build/datagen/ppc_datagen
+train=$build/train/ppc_train
+eval=$build/eval/ppc_eval
+
+dataset=$out/dataset
+mkdir -p "$dataset"
+ln -sfn "$root/tools/demo_assets/models" "$dataset/models"
+
+step "training shards (seed 1) for objects $objects"
+"$datagen" --config "$root/configs/datagen/demo.yaml" --dataset "$dataset" --obj "$objects" \
+  --out "$out/shards" --seed 1
+
+step "occluded BOP test split, $test_frames frames (seed 1001, never seen in training)"
+if [[ ! -f $dataset/test/test_targets_bop19.json ]]; then
+  "$datagen" --config "$root/configs/datagen/demo.yaml" --dataset "$dataset" --obj "$objects" \
+    --out "$dataset/test" --format bop --frames "$test_frames" --seed 1001
+else
+  echo "reusing $dataset/test"
+fi
+
+for id in ${objects//,/ }; do
+  dir=$out/critics/$(printf 'obj_%06d' "$id")
+  step "critic for object $id -> $dir"
+  if [[ -f $dir/summary.json ]]; then
+    echo "reusing $dir"
+  elif [[ -f $dir/checkpoints/last.pt ]]; then
+    "$train" --config "$root/configs/train/demo.yaml" --dataset "$dataset" --obj "$id" \
+      --shards "$out/shards" --out "$dir" --resume
+  else
+    "$train" --config "$root/configs/train/demo.yaml" --dataset "$dataset" --obj "$id" \
+      --shards "$out/shards" --out "$dir"
+  fi
+done
+
+step "proposals: perturbed ground truth (8 deg, 3 % lateral, 6 % depth)"
+"$eval" perturb --dataset "$dataset" --split test --out "$out/proposals.csv" --seed 3 \
+  --objects "$objects"
+
+critic_summaries=("$out"/critics/obj_*/summary.json)
+step "refine with the trained critics"
+if [[ ${PPC_DEMO_FORCE:-0} != 1 ]] && newer "$out/refined.csv" "$out/proposals.csv" "${critic_summaries[@]}"; then
+  echo "reusing $out/refined.csv"
+else
+  "$eval" refine --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
+    --proposals "$out/proposals.csv" --critics "$out/critics" --out "$out/refined.csv" \
+    --montage-dir "$out/montages" --montage-count 6
+fi
+
+step "refine with the oracle critic (true eq. 1 error: the upper bound)"
+"$eval" refine --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
+  --proposals "$out/proposals.csv" --critics oracle --out "$out/refined_oracle.csv"
+
+step "error-function sweeps (paper fig. 1)"
+first_frames=$(python3 - "$dataset/test" <<'PY'
+import json, sys, glob, os
+rows = []
+for path in sorted(glob.glob(os.path.join(sys.argv[1], "*", "scene_gt.json")))[:1]:
+    scene = int(os.path.basename(os.path.dirname(path)))
+    gt = json.load(open(path))
+    for im in sorted(gt, key=int)[:3]:
+        rows.append(f"{scene}:{int(im)}:{gt[im][0]['obj_id']}")
+print(",".join(rows))
+PY
+)
+"$eval" sweep --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
+  --critics "$out/critics" --frames "$first_frames" --out "$out/sweeps"
+
+step "scores: proposals vs refined vs oracle"
+"$eval" score --dataset "$dataset" --split test --results "$out/proposals.csv" \
+  --results "$out/refined.csv" --results "$out/refined_oracle.csv" --objects "$objects" \
+  --table md --out "$out/scores"
+
+cat <<TXT
+
+Demo finished in $(( $(date +%s) - start )) s. Outputs under $out:
+  scores/scores.{md,json,tex,csv}  the table above (proposals | refined | oracle)
+  montages/                        observed vs rendered patches at start, iteration 10, end
+  sweeps/                          estimated vs true error along a rotation (paper fig. 1)
+  critics/obj_*/training_curves.png, summary.json   training curves and validation metrics
+TXT
