@@ -82,7 +82,7 @@ void SweepFrame(const SweepCommandOptions& args, const EvalConfig& config, const
   const std::string stem = fmt::format("{}/sweep_{:06d}_{:06d}_{:06d}", args.out, spec.scene_id, spec.im_id, spec.obj_id);
   WriteFileAtomic(stem + ".csv", csv);
   const size_t best = std::min_element(estimated.begin(), estimated.end()) - estimated.begin();
-  const std::vector<PlotCurve> curves = {{"estimated (" + args.critics + ")", estimated, cv::Scalar(30, 90, 200)},
+  const std::vector<PlotCurve> curves = {{args.critics == "oracle" ? "estimated (oracle)" : "estimated (critic)", estimated, cv::Scalar(30, 90, 200)},
                                          {"true eq. (1)", truth, cv::Scalar(0, 0, 0)}};
   const std::vector<PlotMarker> markers = {
       {angles[best], estimated[best], fmt::format("est. min {:+.0f} deg", angles[best]), cv::Scalar(200, 30, 30)}};
