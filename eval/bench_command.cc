@@ -1,105 +1,71 @@
 #include "eval/bench_command.h"
 
-#include <torch/torch.h>
-
+#include <filesystem>
+#include <fmt/format.h>
 #include <functional>
-#include <nlohmann/json.hpp>
+#include <iostream>
+#include <map>
 
-#include "core/geometry/so3.h"
-#include "core/model/checkpoint.h"
-#include "core/refine/critic_error.h"
-#include "core/render/primitive_meshes.h"
 #include "core/util/check.h"
-#include "core/util/errors.h"
+#include "core/util/config.h"
 #include "core/util/fs.h"
 #include "core/util/logging.h"
 #include "core/util/progress.h"
-#include "eval/eval_config.h"
+#include "eval/bench_sections.h"
 
 namespace ppc {
 namespace {
 
-const Intrinsics kBenchCam{572.4, 573.6, 325.3, 242.0};
+using BenchSection = std::function<nlohmann::json(BenchContext&)>;
 
-// A critic checkpoint to time: the given one, or a random critic saved to `scratch`.
-std::string CriticCheckpoint(const BenchCommandOptions& o, const std::string& scratch) {
-  if (!o.critic.empty()) return o.critic;
-  CriticOptions co;
-  co.backbone = o.backbone;
-  co.input_size = o.input_size;
-  co.width = o.width;
-  co.fc_hidden = o.fc_hidden;
-  Critic critic(co);
-  const std::string path = scratch + "/bench_critic.pt";
-  SaveCheckpoint(path, critic, nullptr, CheckpointState{});
-  return path;
-}
-
-nlohmann::json BenchRefine(const BenchCommandOptions& o, const EvalConfig& config, const std::string& scratch) {
-  RendererOptions render_options = config.renderer;  // the observation is a 640 x 480 frame
-  render_options.max_width = std::max(render_options.max_width, 640);
-  render_options.max_height = std::max(render_options.max_height, 480);
-  Renderer renderer(render_options);
-  Mesh mesh = o.mesh.empty() ? MakeGeodesicSphere(16, 50.0, Eigen::Vector3f(-1, -1, -1)) : LoadMesh(o.mesh);
-  const double diameter = mesh.ComputeDiameter();
-  CriticBackend backend(CriticCheckpoint(o, scratch), &renderer, mesh, diameter, config.critic);
-  // The observation: the object rendered (Phong) in a 640 x 480 frame; proposals 8 deg off.
-  Rng rng(7);
-  std::vector<Rigid3d> gts, proposals;
-  RenderRequest req;
-  req.k = kBenchCam;
-  req.width = 640;
-  req.height = 480;
-  req.shading = Shading::kPhong;
-  const int mesh_id = renderer.AddMesh(mesh);
-  for (int i = 0; i < o.instances; ++i) {
-    gts.emplace_back(RandomRotation(rng), Eigen::Vector3d(-150 + 300.0 * (i % 3) / 2, -60 + 60.0 * (i / 3), 800));
-    req.items.push_back(RenderItem{mesh_id, gts.back(), i + 1});
-    proposals.emplace_back(ExpSO3(Eigen::Vector3d(0.1, 0.08, 0.0)) * gts.back().rotation, gts.back().translation * 1.03);
-  }
-  const cv::Mat rgb = renderer.Render(req).rgb;
-  RefineOptions ro = config.refine;
-  ro.iterations = o.iterations;
-  std::vector<std::unique_ptr<CriticErrorFunction>> fns;
-  std::vector<RefineProblem> problems;
-  for (int i = 0; i < o.instances; ++i) {
-    fns.push_back(std::make_unique<CriticErrorFunction>(&backend, rgb, kBenchCam));
-    problems.push_back(RefineProblem{proposals[i], kBenchCam, rgb.cols, rgb.rows, ObjectModel{diameter, {}}, fns.back().get()});
-  }
-  const std::vector<RefineResult> results = Refiner(ro).RefineMany(problems);
-  const double iteration_s = results.front().stats.time_s / (o.iterations + 1.0 / 7.0);
-  // The critic's forward pass on one iteration's batch, alone.
-  const int per_instance = ro.gradient == "central" ? 13 : 7;
-  std::vector<Rigid3d> batch;
-  for (int i = 0; i < o.instances; ++i) batch.insert(batch.end(), per_instance, proposals[i]);
-  const std::vector<PatchPair> pairs = backend.Patches(rgb, kBenchCam, batch);
-  double forward_s = 0.0;
-  for (int r = 0; r < o.repeats; ++r) {
-    const double t0 = NowSeconds();
-    backend.Forward(pairs);
-    forward_s += (NowSeconds() - t0) / o.repeats;
-  }
-  nlohmann::json j;
-  j["device"] = backend.device();
-  j["gl_renderer"] = renderer.gl_renderer();
-  j["critic_input_size"] = backend.input_size();
-  j["batch_size"] = static_cast<int>(batch.size());
-  j["instances"] = o.instances;
-  j["iterations"] = o.iterations;
-  j["iteration_s"] = iteration_s;
-  j["critic_forward_s"] = forward_s;
-  j["ratio_iteration_to_forward"] = iteration_s / forward_s;
-  j["share_outside_forward"] = 1.0 - forward_s / iteration_s;
-  j["patch_s_per_iteration"] = backend.timing().patch_s / (o.iterations + 1);
-  return j;
-}
-
-using BenchSection = std::function<nlohmann::json(const BenchCommandOptions&, const EvalConfig&, const std::string&)>;
-
-// The registered sections: name -> function returning its JSON figures.
-const std::map<std::string, BenchSection>& BenchSections() {
-  static const std::map<std::string, BenchSection> sections = {{"refine", BenchRefine}};
+// The registered sections in their default order: name -> function returning its figures.
+const std::vector<std::pair<std::string, BenchSection>>& BenchSections() {
+  static const std::vector<std::pair<std::string, BenchSection>> sections = {
+      {"render", BenchRender}, {"critic", BenchCritic}, {"refine", BenchRefine},
+      {"train", BenchTrain},   {"datagen", BenchDatagen}};
   return sections;
+}
+
+const BenchSection* FindSection(const std::string& name) {
+  for (const auto& [n, f] : BenchSections())
+    if (n == name) return &f;
+  return nullptr;
+}
+
+// Removes the scratch folder however the run ends.
+struct ScratchGuard {
+  std::string path;
+  ~ScratchGuard() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
+std::string FormatValue(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  return fmt::format("{:.4g}", v.get<double>());
+}
+
+// The one-line summary: the headline figure of every section that ran.
+std::string SummaryLine(const nlohmann::json& j, const std::string& json_path) {
+  std::string line = "ppc_eval bench:";
+  const std::vector<std::pair<std::string, std::string>> headline = {
+      {"render_per_s_5k", "renders/s 5K"},         {"render_per_s_50k", "renders/s 50K"},
+      {"critic_forward_ms_cpu_profile", "critic ms CPU"}, {"critic_forward_ms_paper_profile", "critic ms paper"},
+      {"refine_overhead_ratio", "refine overhead"}, {"train_samples_per_s", "train samples/s"},
+      {"train_data_wait_share", "train data wait"}, {"datagen_frames_per_s", "datagen frames/s"}};
+  for (const auto& [key, label] : headline)
+    if (j.contains(key)) line += fmt::format(" {} {};", label, FormatValue(j[key]));
+  return line + " -> " + json_path;
+}
+
+void ApplyQuick(BenchCommandOptions* o) {
+  o->repeats = std::min(o->repeats, 2);
+  o->render_batch = std::min(o->render_batch, 4);
+  o->critic_batch = std::min(o->critic_batch, 2);
+  o->train_batches = std::min(o->train_batches, 3);
+  o->iterations = std::min(o->iterations, 3);
 }
 
 }  // namespace
@@ -109,43 +75,64 @@ void BenchCommandOptions::Check() const {
   PPC_CHECK_GE(instances, 1);
   PPC_CHECK_GE(iterations, 1);
   PPC_CHECK_GE(repeats, 1);
-  for (const std::string& s : sections) {
-    PPC_CHECK_MSG(BenchSections().count(s), "unknown bench section '" << s << "'");
-  }
+  PPC_CHECK_GE(render_batch, 1);
+  PPC_CHECK_GE(critic_batch, 1);
+  PPC_CHECK_GE(train_batches, 1);
+  PPC_CHECK_MSG(datagen_frames >= 10, "--datagen-frames must be >= 10 (the train section holds out a tail)");
+  PPC_CHECK_MSG(!sections.empty(), "--sections is empty");
+  for (const std::string& s : sections)
+    PPC_CHECK_MSG(FindSection(s), "unknown bench section '" << s << "' (render, critic, refine, train, datagen)");
 }
 
-int RunBench(const BenchCommandOptions& options) {
+int RunBench(BenchCommandOptions options) {
+  if (options.quick) ApplyQuick(&options);
   options.Check();
-  const EvalConfig config = LoadEvalConfig(options.config, options.overrides);
-  const std::string scratch = options.json + ".scratch";
-  EnsureDirectory(scratch);
+  BenchContext ctx;
+  ctx.options = options;
+  ctx.eval = LoadEvalConfig(options.config, options.overrides);
+  if (!options.train_config.empty())
+    ReadOptions(LoadConfigYaml(options.train_config), options.train_config + ":", &ctx.train);
+  ctx.scratch = options.json + ".scratch";
+  ScratchGuard guard{ctx.scratch};
+  std::filesystem::remove_all(ctx.scratch);
+  EnsureDirectory(ctx.scratch);
   nlohmann::json out;
-  out["torch_threads"] = torch::get_num_threads();
   for (const std::string& s : options.sections) {
-    out[s] = BenchSections().at(s)(options, config, scratch);
-    PPC_LOG_INFO("bench {}: {}", s, out[s].dump());
+    const double t0 = NowSeconds();
+    const nlohmann::json figures = (*FindSection(s))(ctx);
+    PPC_LOG_INFO("bench {} ({:.1f} s): {}", s, NowSeconds() - t0, figures.dump());
+    for (const auto& [key, value] : figures.items()) out[key] = value;
   }
-  std::filesystem::remove_all(scratch);
+  for (const auto& [key, value] : out.items()) std::cout << fmt::format("  {:<40} {}\n", key, FormatValue(value));
   WriteFileAtomic(options.json, out.dump(2) + "\n");
+  std::cout << SummaryLine(out, options.json) << std::endl;
   return 0;
 }
 
 void SetupBench(CLI::App& app) {
   auto opt = std::make_shared<BenchCommandOptions>();
-  CLI::App* sub = app.add_subcommand("bench", "timing: refinement iteration vs critic forward pass, ...");
-  sub->add_option("--config", opt->config, "YAML config (configs/eval/*.yaml)");
-  sub->add_option("--set", opt->overrides, "config override key.path=value (repeatable)");
-  sub->add_option("--critic", opt->critic, "critic checkpoint (default: a random critic)");
-  sub->add_option("--backbone", opt->backbone, "random critic: flownets or resnet18");
-  sub->add_option("--input-size", opt->input_size, "random critic: patch side S");
-  sub->add_option("--width", opt->width, "random critic: channel multiplier");
-  sub->add_option("--fc-hidden", opt->fc_hidden, "random critic: hidden FC neurons");
-  sub->add_option("--mesh", opt->mesh, "object mesh (default: a sphere)");
-  sub->add_option("--instances", opt->instances, "objects refined jointly");
-  sub->add_option("--iterations", opt->iterations, "refinement iterations timed");
-  sub->add_option("--repeats", opt->repeats, "forward-pass repeats");
-  sub->add_option("--sections", opt->sections, "sections to run")->delimiter(',');
-  sub->add_option("--json", opt->json, "output JSON")->required();
+  CLI::App* sub = app.add_subcommand(
+      "bench", "timing side by side: renders/s, critic forward, refine overhead, training, datagen");
+  sub->add_option("--sections", opt->sections, "comma-separated subset of render,critic,refine,train,datagen")
+      ->delimiter(',');
+  sub->add_flag("--quick", opt->quick, "2 repeats, small batches, 3 iterations (a short run)");
+  sub->add_option("--json", opt->json, "output JSON of the figures")->required();
+  sub->add_option("--config", opt->config, "eval YAML for refine (configs/eval/*.yaml; default: built-in)");
+  sub->add_option("--set", opt->overrides, "eval config override key.path=value (repeatable)");
+  sub->add_option("--train-config", opt->train_config, "train YAML: the CPU profile and the train section")
+      ->capture_default_str();
+  sub->add_option("--datagen-config", opt->datagen_config, "datagen YAML")->capture_default_str();
+  sub->add_option("--dataset", opt->dataset, "BOP root with models/ and models_info.json")->capture_default_str();
+  sub->add_option("--obj", opt->obj_id, "object id for datagen, train and refine")->capture_default_str();
+  sub->add_option("--critic", opt->critic, "refine: critic checkpoint (default: a random CPU-profile critic)");
+  sub->add_option("--mesh", opt->mesh, "refine: object mesh (default: the dataset's model of --obj)");
+  sub->add_option("--instances", opt->instances, "refine: objects refined jointly")->capture_default_str();
+  sub->add_option("--iterations", opt->iterations, "refine: iterations timed")->capture_default_str();
+  sub->add_option("--repeats", opt->repeats, "timed repeats per measurement (median)")->capture_default_str();
+  sub->add_option("--render-batch", opt->render_batch, "render: requests per batch")->capture_default_str();
+  sub->add_option("--critic-batch", opt->critic_batch, "critic: the small batch size")->capture_default_str();
+  sub->add_option("--train-batches", opt->train_batches, "train: timed batches")->capture_default_str();
+  sub->add_option("--datagen-frames", opt->datagen_frames, "datagen: frames (>= 10)")->capture_default_str();
   sub->callback([opt]() { RunBench(*opt); });
 }
 

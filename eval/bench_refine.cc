@@ -1,0 +1,111 @@
+// The refine section of `ppc_eval bench` (eval/bench_sections.h): the wall time of one refinement
+// iteration of `instances` jointly refined objects (one render batch + one forward pass of all their
+// stencils) against the critic's forward pass of the same batch alone.
+#include <algorithm>
+#include <memory>
+
+#include "core/geometry/so3.h"
+#include "core/io/bop/dataset.h"
+#include "core/model/checkpoint.h"
+#include "core/model/critic.h"
+#include "core/refine/critic_error.h"
+#include "core/util/progress.h"
+#include "core/util/rng.h"
+#include "eval/bench_sections.h"
+
+namespace ppc {
+namespace {
+
+const Intrinsics kBenchCam{572.4, 573.6, 325.3, 242.0};
+
+// The checkpoint to time: --critic, or a random critic of the CPU profile saved to the scratch folder.
+std::string CriticCheckpoint(const BenchContext& ctx) {
+  if (!ctx.options.critic.empty()) return ctx.options.critic;
+  Critic critic(ctx.train.model);
+  const std::string path = ctx.scratch + "/bench_critic.pt";
+  SaveCheckpoint(path, critic, nullptr, CheckpointState{});
+  return path;
+}
+
+// The observation: the objects rendered (Phong) in a 640 x 480 frame at ~800 mm.
+struct BenchScene {
+  cv::Mat rgb;
+  std::vector<Rigid3d> proposals;  // 8 degrees and 3 % depth off the truth
+};
+
+BenchScene MakeScene(Renderer& renderer, int mesh_id, int instances) {
+  Rng rng(7);
+  BenchScene scene;
+  RenderRequest req;
+  req.k = kBenchCam;
+  req.width = 640;
+  req.height = 480;
+  req.shading = Shading::kPhong;
+  for (int i = 0; i < instances; ++i) {
+    const Rigid3d gt(RandomRotation(rng), Eigen::Vector3d(-150 + 150.0 * (i % 3), -60 + 60.0 * (i / 3), 800));
+    req.items.push_back(RenderItem{mesh_id, gt, i + 1});
+    scene.proposals.emplace_back(ExpSO3(Eigen::Vector3d(0.1, 0.08, 0.0)) * gt.rotation, gt.translation * 1.03);
+  }
+  scene.rgb = renderer.Render(req).rgb;
+  return scene;
+}
+
+}  // namespace
+
+nlohmann::json BenchRefine(BenchContext& ctx) {
+  const BenchCommandOptions& o = ctx.options;
+  RendererOptions render_options = ctx.eval.renderer;
+  render_options.max_width = std::max(render_options.max_width, 640);
+  render_options.max_height = std::max(render_options.max_height, 480);
+  Renderer renderer(render_options);
+  const BopDataset dataset(o.dataset);
+  const Mesh mesh = LoadMesh(o.mesh.empty() ? dataset.ModelPath(o.obj_id) : o.mesh);
+  const double diameter = o.mesh.empty() ? dataset.object_info(o.obj_id).diameter_mm : mesh.ComputeDiameter();
+  CriticBackend backend(CriticCheckpoint(ctx), &renderer, mesh, diameter, ctx.eval.critic);
+  const BenchScene scene = MakeScene(renderer, renderer.AddMesh(mesh), o.instances);
+  RefineOptions ro = ctx.eval.refine;
+  ro.iterations = o.iterations;
+  std::vector<std::unique_ptr<CriticErrorFunction>> fns;
+  std::vector<RefineProblem> problems;
+  for (int i = 0; i < o.instances; ++i) {
+    fns.push_back(std::make_unique<CriticErrorFunction>(&backend, scene.rgb, kBenchCam));
+    problems.push_back(RefineProblem{scene.proposals[static_cast<size_t>(i)], kBenchCam, scene.rgb.cols,
+                                     scene.rgb.rows, ObjectModel{diameter, {}}, fns.back().get()});
+  }
+  // One iteration's batch: the stencil of every instance (1 + 6 or 1 + 12 evaluations each).
+  const int per_instance = ro.gradient == "central" ? 13 : 7;
+  std::vector<Rigid3d> batch;
+  for (const Rigid3d& p : scene.proposals) batch.insert(batch.end(), per_instance, p);
+  const std::vector<PatchPair> pairs = backend.Patches(scene.rgb, kBenchCam, batch);
+  backend.Forward(pairs);  // warm-up (allocations, kernel choice) before anything is timed
+  const CriticTiming before = backend.timing();
+  const std::vector<RefineResult> results = Refiner(ro).RefineMany(problems);
+  const double patch_s = backend.timing().patch_s - before.patch_s;
+  const double in_forward_s = backend.timing().forward_s - before.forward_s;
+  // The refinement evaluates one stencil per iteration plus the initial pose (1 of its evaluations).
+  const double evaluations = o.iterations + 1.0 / per_instance;
+  const double iteration_s = results.front().stats.time_s / evaluations;
+  // The critic's forward pass on the same batch alone (patches prepared beforehand).
+  std::vector<double> forward;
+  for (int r = 0; r < o.repeats; ++r) {
+    const double t0 = NowSeconds();
+    backend.Forward(pairs);
+    forward.push_back(NowSeconds() - t0);
+  }
+  const double forward_s = Median(forward);
+  nlohmann::json j;
+  j["refine_device"] = backend.device();
+  j["refine_gl_renderer"] = renderer.gl_renderer();
+  j["refine_critic_input_size"] = backend.input_size();
+  j["refine_batch_size"] = static_cast<int>(batch.size());
+  j["refine_instances"] = o.instances;
+  j["refine_iterations"] = o.iterations;
+  j["refine_iteration_ms"] = 1000.0 * iteration_s;
+  j["critic_forward_batch_ms"] = 1000.0 * forward_s;
+  j["refine_overhead_ratio"] = iteration_s / forward_s;
+  j["refine_patch_ms_per_iteration"] = 1000.0 * patch_s / evaluations;
+  j["refine_forward_ms_per_iteration"] = 1000.0 * in_forward_s / evaluations;
+  return j;
+}
+
+}  // namespace ppc
