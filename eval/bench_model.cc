@@ -122,23 +122,25 @@ nlohmann::json BenchTrain(BenchContext& ctx) {
   critic->train();
   torch::optim::Adam adam(critic->parameters(), torch::optim::AdamOptions(sch.lr).weight_decay(sch.weight_decay));
   const int n = ctx.options.train_batches;
-  std::vector<TrainingSample> first;
-  double loop_s = 0, wait_s = 0, fill_s = 0;
-  {  // the ppc_train loop: workers build batches ahead while the trainer steps
+  double loop_s = 0, wait_s = 0, fill_s = 0, alone_s = 0;
+  {  // the ppc_train loop: workers build batches ahead while the trainer steps. Each loop step is
+     // followed by a step on one fixed batch (forward+backward+step alone, no data), interleaved so
+     // that load from other processes hits both alike.
     BatchLoader loader(n + 1, to.data.workers, to.data.prefetch_batches, [&data] { return data.MakeRenderer(); },
                        [&data](Renderer& r, int64_t seq) { return data.TrainBatch(r, 0, seq); });
-    first = loader.Next();
+    const TensorBatch fixed = ToTensors(loader.Next(), device);
     fill_s = loader.wait_seconds();
-    Step(critic, adam, ToTensors(first, device), sch);  // warm-up step, untimed
-    const double t0 = NowSeconds();
-    for (int b = 0; b < n; ++b) Step(critic, adam, ToTensors(loader.Next(), device), sch);
-    loop_s = NowSeconds() - t0;
+    Step(critic, adam, fixed, sch);  // warm-up step, untimed
+    for (int b = 0; b < n; ++b) {
+      const double t0 = NowSeconds();
+      Step(critic, adam, ToTensors(loader.Next(), device), sch);
+      const double t1 = NowSeconds();
+      Step(critic, adam, fixed, sch);
+      loop_s += t1 - t0;
+      alone_s += NowSeconds() - t1;
+    }
     wait_s = loader.wait_seconds() - fill_s;
   }
-  const TensorBatch fixed = ToTensors(first, device);  // forward+backward+step alone, same batch size
-  const double t1 = NowSeconds();
-  for (int b = 0; b < n; ++b) Step(critic, adam, fixed, sch);
-  const double alone_s = NowSeconds() - t1;
   const std::unique_ptr<Renderer> renderer = data.MakeRenderer();  // building alone, one thread
   const double t2 = NowSeconds();
   data.TrainBatch(*renderer, 1, 0);

@@ -78,21 +78,21 @@ nlohmann::json BenchRefine(BenchContext& ctx) {
   for (const Rigid3d& p : scene.proposals) batch.insert(batch.end(), per_instance, p);
   const std::vector<PatchPair> pairs = backend.Patches(scene.rgb, kBenchCam, batch);
   backend.Forward(pairs);  // warm-up (allocations, kernel choice) before anything is timed
-  const CriticTiming before = backend.timing();
-  const std::vector<RefineResult> results = Refiner(ro).RefineMany(problems);
-  const double patch_s = backend.timing().patch_s - before.patch_s;
-  const double in_forward_s = backend.timing().forward_s - before.forward_s;
-  // The refinement evaluates one stencil per iteration plus the initial pose (1 of its evaluations).
-  const double evaluations = o.iterations + 1.0 / per_instance;
-  const double iteration_s = results.front().stats.time_s / evaluations;
-  // The critic's forward pass on the same batch alone (patches prepared beforehand).
-  std::vector<double> forward;
+  // Rounds of (a refinement of o.iterations iterations, then as many forward passes alone),
+  // interleaved so that load from other processes hits both alike; medians over the rounds.
+  const double evaluations = o.iterations + 1.0 / per_instance;  // + the initial pose (1 of its batch)
+  std::vector<double> iteration, forward, patch, in_forward;
   for (int r = 0; r < o.repeats; ++r) {
+    const CriticTiming before = backend.timing();
+    const std::vector<RefineResult> results = Refiner(ro).RefineMany(problems);
+    iteration.push_back(results.front().stats.time_s / evaluations);
+    patch.push_back((backend.timing().patch_s - before.patch_s) / evaluations);
+    in_forward.push_back((backend.timing().forward_s - before.forward_s) / evaluations);
     const double t0 = NowSeconds();
-    backend.Forward(pairs);
-    forward.push_back(NowSeconds() - t0);
+    for (int i = 0; i < o.iterations; ++i) backend.Forward(pairs);
+    forward.push_back((NowSeconds() - t0) / o.iterations);
   }
-  const double forward_s = Median(forward);
+  const double iteration_s = Median(iteration), forward_s = Median(forward);
   nlohmann::json j;
   j["refine_device"] = backend.device();
   j["refine_gl_renderer"] = renderer.gl_renderer();
@@ -103,8 +103,8 @@ nlohmann::json BenchRefine(BenchContext& ctx) {
   j["refine_iteration_ms"] = 1000.0 * iteration_s;
   j["critic_forward_batch_ms"] = 1000.0 * forward_s;
   j["refine_overhead_ratio"] = iteration_s / forward_s;
-  j["refine_patch_ms_per_iteration"] = 1000.0 * patch_s / evaluations;
-  j["refine_forward_ms_per_iteration"] = 1000.0 * in_forward_s / evaluations;
+  j["refine_patch_ms_per_iteration"] = 1000.0 * Median(patch);
+  j["refine_forward_ms_per_iteration"] = 1000.0 * Median(in_forward);
   return j;
 }
 
