@@ -22,7 +22,7 @@ using BenchSection = std::function<nlohmann::json(BenchContext&)>;
 const std::vector<std::pair<std::string, BenchSection>>& BenchSections() {
   static const std::vector<std::pair<std::string, BenchSection>> sections = {
       {"render", BenchRender}, {"critic", BenchCritic}, {"refine", BenchRefine},
-      {"train", BenchTrain},   {"datagen", BenchDatagen}};
+      {"train", BenchTrain},   {"datagen", BenchDatagen}, {"score", BenchScore}};
   return sections;
 }
 
@@ -113,7 +113,7 @@ void SetupBench(CLI::App& app) {
   auto opt = std::make_shared<BenchCommandOptions>();
   CLI::App* sub = app.add_subcommand(
       "bench", "timing side by side: renders/s, critic forward, refine overhead, training, datagen");
-  sub->add_option("--sections", opt->sections, "comma-separated subset of render,critic,refine,train,datagen")
+  sub->add_option("--sections", opt->sections, "comma-separated subset of render,critic,refine,train,datagen,score")
       ->delimiter(',');
   sub->add_flag("--quick", opt->quick, "2 repeats, small batches, 3 iterations (a short run)");
   sub->add_option("--json", opt->json, "output JSON of the figures")->required();

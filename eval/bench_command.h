@@ -1,4 +1,4 @@
-// `ppc_eval bench [--sections render,critic,refine,train,datagen] [--quick] --json FILE [...]`:
+// `ppc_eval bench [--sections render,critic,refine,train,datagen,score] [--quick] --json FILE [...]`:
 // timing figures of the whole pipeline, side by side in one run on one machine (docs/benchmarks.md):
 //   render   renders per second, 256 x 256 Lambertian, geodesic spheres of ~5K and ~50K triangles
 //   critic   critic forward time per sample, CPU profile (model section of --train-config) and the
