@@ -11,12 +11,13 @@
 
 namespace ppc {
 
-enum class ProposalKind { kRotation, kLateral, kDepth };
+enum class ProposalKind { kRotation, kLateral, kDepth, kJoint };
 
 struct Proposal {
   Rigid3d cam_from_model;  // the perturbed pose, mm
   ProposalKind kind = ProposalKind::kDepth;
-  double magnitude = 0.0;  // rotation: signed angle in degrees; lateral: |offset| mm; depth: log scale
+  double magnitude = 0.0;  // rotation: signed angle in degrees; lateral: |offset| mm; depth: log scale;
+                           // joint: the common scale factor in [0, 1)
 };
 
 // Draws one proposal around `gt` (cam_from_model, mm) for an object of diameter `diameter_mm`.

@@ -11,7 +11,7 @@
 
 namespace ppc {
 
-ShardSource::ShardSource(const std::string& dir, int obj_id, double begin_fraction, double end_fraction) {
+ShardSource::ShardSource(const std::string& dir, int obj_id, double begin_fraction, double end_fraction, bool cache) {
   std::string folder = dir;
   if (!std::filesystem::exists(folder + "/manifest.json") &&
       std::filesystem::exists(ShardDirForObject(dir, obj_id) + "/manifest.json"))
@@ -33,9 +33,17 @@ ShardSource::ShardSource(const std::string& dir, int obj_id, double begin_fracti
   if (index_.empty())
     throw IoError(folder + ": only " + std::to_string(all.size()) + " samples of object " +
                   std::to_string(obj_id) + ", too few to split off validation; generate more frames");
+  if (cache) {
+    cached_.reserve(index_.size());
+    for (const auto& [reader, sample] : index_) {
+      ShardSample s = readers_[static_cast<size_t>(reader)]->Read(sample);
+      cached_.push_back({s.rgb, s.mask_visib, s.k, s.cam_from_model});
+    }
+  }
 }
 
 Observation ShardSource::Get(int i) const {
+  if (!cached_.empty()) return cached_.at(static_cast<size_t>(i));
   const auto [reader, sample] = index_.at(static_cast<size_t>(i));
   ShardSample s = readers_[static_cast<size_t>(reader)]->Read(sample);
   return {s.rgb, s.mask_visib, s.k, s.cam_from_model};

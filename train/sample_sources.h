@@ -32,17 +32,21 @@ class ObservationSource {
 };
 
 // The samples of object `obj_id` in the complete shards of a folder, restricted to a contiguous
-// slice [begin_fraction, end_fraction) of them (the tail is held out for validation).
+// slice [begin_fraction, end_fraction) of them (the tail is held out for validation). With `cache`,
+// every frame of the slice is decoded once here and kept in memory (about 1.2 MB per 640x480 frame):
+// decoding a JPEG + PNG per sample through the serialised HDF5 reader otherwise dominates a CPU
+// training step. Get() returns shallow copies of the cached images (callers must not write to them).
 class ShardSource : public ObservationSource {
  public:
   // @param dir  a shard folder with manifest.json, or a ppc_datagen --out folder holding obj_XXXXXX
-  ShardSource(const std::string& dir, int obj_id, double begin_fraction, double end_fraction);
+  ShardSource(const std::string& dir, int obj_id, double begin_fraction, double end_fraction, bool cache = false);
   int size() const override { return static_cast<int>(index_.size()); }
   Observation Get(int i) const override;
 
  private:
   std::vector<std::unique_ptr<ShardReader>> readers_;
   std::vector<std::pair<int, int>> index_;  // (reader, sample)
+  std::vector<Observation> cached_;         // decoded frames of index_ when caching, else empty
 };
 
 // Every ground-truth instance of `obj_id` in the listed frames of a BOP split; the visible mask

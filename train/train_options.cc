@@ -9,6 +9,11 @@ void ProposalOptions::Check() const {
   PPC_CHECK_GE(rotation_sigma_deg, 0.0);
   PPC_CHECK_GE(lateral_sigma_diam, 0.0);
   PPC_CHECK_GE(depth_log_sigma, 0.0);
+  PPC_CHECK_GE(joint_share, 0.0);
+  PPC_CHECK_LT(joint_share, 1.0);
+  PPC_CHECK_GE(joint_rotation_sigma_deg, 0.0);
+  PPC_CHECK_GE(joint_lateral_sigma_diam, 0.0);
+  PPC_CHECK_GE(joint_depth_log_sigma, 0.0);
 }
 
 void SampleOptions::Check() const {
@@ -26,6 +31,7 @@ void DataOptions::Check() const {
   PPC_CHECK_GE(val_samples, 2);
   PPC_CHECK_GE(workers, 1);
   PPC_CHECK_GE(prefetch_batches, 1);
+  PPC_CHECK_GE(render_threads, 0);
 }
 
 void ScheduleOptions::Check() const {

@@ -10,13 +10,21 @@
 
 namespace ppc {
 
-// Proposal sampling from the ground truth (appendix A.3): one perturbation kind per proposal.
+// Proposal sampling from the ground truth (appendix A.3): one perturbation kind per proposal. Not in
+// the paper: with probability joint_share a proposal instead perturbs rotation, lateral position and
+// depth together, each with its joint_* sigma times one common factor ~ U(0, 1), so that small
+// errors of every kind at once (what refinement starts from and converges through) are well covered;
+// the paper's scheme then fills the remaining 1 - joint_share in its 30/30/40 proportions.
 struct ProposalOptions {
   double rotation_share = 0.3;       // probability of a rotation about a random axis through the centre
   double lateral_share = 0.3;        // probability of a lateral translation (the rest: depth)
   double rotation_sigma_deg = 45.0;  // angle ~ N(0, sigma), degrees
   double lateral_sigma_diam = 0.1;   // lateral offset (x, y) ~ N(0, sigma * diameter), mm
   double depth_log_sigma = 0.05;     // t scaled by exp(N(0, sigma)) (log-normal depth)
+  double joint_share = 0.0;          // probability of a joint small perturbation (paper: 0)
+  double joint_rotation_sigma_deg = 10.0;
+  double joint_lateral_sigma_diam = 0.04;
+  double joint_depth_log_sigma = 0.06;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -25,6 +33,10 @@ struct ProposalOptions {
     v("rotation_sigma_deg", rotation_sigma_deg);
     v("lateral_sigma_diam", lateral_sigma_diam);
     v("depth_log_sigma", depth_log_sigma);
+    v("joint_share", joint_share);
+    v("joint_rotation_sigma_deg", joint_rotation_sigma_deg);
+    v("joint_lateral_sigma_diam", joint_lateral_sigma_diam);
+    v("joint_depth_log_sigma", joint_depth_log_sigma);
   }
 };
 
@@ -51,6 +63,8 @@ struct DataOptions {
   int val_samples = 200;       // validation proposals (fixed seed, drawn once)
   int workers = 2;             // batch-building threads, each with its own Renderer/EGL context
   int prefetch_batches = 4;    // batches built ahead of the trainer
+  bool cache_frames = true;    // decode every shard frame once and keep it in memory
+  int render_threads = 1;      // LP_NUM_THREADS for llvmpipe (software GL) unless set; 0 = leave it
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -59,6 +73,8 @@ struct DataOptions {
     v("val_samples", val_samples);
     v("workers", workers);
     v("prefetch_batches", prefetch_batches);
+    v("cache_frames", cache_frames);
+    v("render_threads", render_threads);
   }
 };
 

@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
 #include <memory>
@@ -71,7 +72,7 @@ ValMetrics Evaluate(Critic& critic, const std::vector<Batch>& val) {
   critic->eval();
   std::vector<double> pred, target, truth;
   for (const Batch& b : val) {
-    const torch::Tensor e = critic->forward(b.obs, b.rend).error_px.to(torch::kCPU).to(torch::kDouble).contiguous();
+    const torch::Tensor e = critic->EstimateError(b.obs, b.rend).to(torch::kCPU).to(torch::kDouble).contiguous();
     for (long i = 0; i < e.size(0); ++i) pred.push_back(e[i].item<double>());
     target.insert(target.end(), b.target_px.begin(), b.target_px.end());
     truth.insert(truth.end(), b.true_px.begin(), b.true_px.end());
@@ -86,6 +87,10 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   options.Check();
   const ScheduleOptions& sch = options.train;
   if (sch.intra_op_threads > 0) torch::set_num_threads(sch.intra_op_threads);
+  // llvmpipe sizes its rasteriser thread pool from LP_NUM_THREADS when the first context opens;
+  // by default one thread per core in every worker's context, which fights the torch threads.
+  if (options.data.render_threads > 0 && std::getenv("LP_NUM_THREADS") == nullptr)
+    setenv("LP_NUM_THREADS", std::to_string(options.data.render_threads).c_str(), 0);
   const torch::Device device = PickDevice(sch.device);
   TrainingData data(options, paths);
   EnsureDirectory(paths.out);

@@ -13,8 +13,9 @@ TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths)
   object_.points_in_model = SubsampleVertices(mesh_.vertices, options.sample.model_points);
   object_.mesh_id = 0;
   const double split = 1.0 - options.data.val_fraction;
-  train_ = std::make_unique<ShardSource>(paths.shards, paths.obj_id, 0.0, split);
-  val_ = std::make_unique<ShardSource>(paths.shards, paths.obj_id, split, 1.0);
+  const bool cache = options.data.cache_frames;
+  train_ = std::make_unique<ShardSource>(paths.shards, paths.obj_id, 0.0, split, cache);
+  val_ = std::make_unique<ShardSource>(paths.shards, paths.obj_id, split, 1.0, cache);
   if (!paths.real_split.empty()) {
     if (paths.real_list.empty()) throw ConfigError("--real-split needs --real-list (\"scene_id im_id\" per line)");
     real_ = std::make_unique<BopSource>(*dataset_, paths.real_split, paths.real_list, paths.obj_id);

@@ -8,8 +8,13 @@ namespace {
 
 namespace nn = torch::nn;
 
-// FlowNet2-S `conv()`: Conv2d(k, stride, pad (k-1)/2, bias) + LeakyReLU(0.1).
-nn::Sequential Conv(int in, int out, int k = 3, int stride = 1) {
+// FlowNet2-S `conv()`: Conv2d(k, stride, pad (k-1)/2, bias) + LeakyReLU(0.1); with batch_norm,
+// Conv2d without bias + BatchNorm2d + LeakyReLU(0.1).
+nn::Sequential Conv(bool batch_norm, int in, int out, int k = 3, int stride = 1) {
+  if (batch_norm)
+    return nn::Sequential(
+        nn::Conv2d(nn::Conv2dOptions(in, out, k).stride(stride).padding((k - 1) / 2).bias(false)),
+        nn::BatchNorm2d(out), nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.1)));
   return nn::Sequential(
       nn::Conv2d(nn::Conv2dOptions(in, out, k).stride(stride).padding((k - 1) / 2).bias(true)),
       nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.1)));
@@ -68,18 +73,35 @@ int ScaledChannels(int channels, double width) {
   return std::max(1, static_cast<int>(std::lround(channels * width)));
 }
 
-FlowNetSEncoderImpl::FlowNetSEncoderImpl(double width) {
+torch::Tensor ConvTranspose4x4Stride2(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& bias) {
+  TORCH_CHECK(weight.dim() == 4 && weight.size(2) == 4 && weight.size(3) == 4, "deconv weight ", weight.sizes());
+  // Output row 2i + a takes input row i + d through kernel row a + 1 - 2d (d in -1..1); 4 = zero.
+  static const int64_t kTap[6] = {3, 1, 4, 4, 2, 0};
+  const torch::Tensor tap = torch::from_blob(const_cast<int64_t*>(kTap), {6}, torch::kInt64).to(weight.device());
+  const int64_t in = weight.size(0), out = weight.size(1);
+  const torch::Tensor padded = torch::constant_pad_nd(weight.permute({1, 0, 2, 3}), {0, 1, 0, 1});
+  const torch::Tensor k = padded.index_select(2, tap)
+                              .index_select(3, tap)
+                              .view({out, in, 2, 3, 2, 3})
+                              .permute({0, 2, 4, 1, 3, 5})
+                              .reshape({out * 4, in, 3, 3});
+  const torch::Tensor b = bias.defined() ? bias.repeat_interleave(4) : bias;
+  return torch::pixel_shuffle(torch::conv2d(x, k, b, 1, 1), 2);
+}
+
+FlowNetSEncoderImpl::FlowNetSEncoderImpl(double width, bool batch_norm) {
   const auto c = [width](int ch) { return ScaledChannels(ch, width); };
-  conv1_ = register_module("conv1", Conv(6, c(64), 7, 2));
-  conv2_ = register_module("conv2", Conv(c(64), c(128), 5, 2));
-  conv3_ = register_module("conv3", Conv(c(128), c(256), 5, 2));
-  conv3_1_ = register_module("conv3_1", Conv(c(256), c(256)));
-  conv4_ = register_module("conv4", Conv(c(256), c(512), 3, 2));
-  conv4_1_ = register_module("conv4_1", Conv(c(512), c(512)));
-  conv5_ = register_module("conv5", Conv(c(512), c(512), 3, 2));
-  conv5_1_ = register_module("conv5_1", Conv(c(512), c(512)));
-  conv6_ = register_module("conv6", Conv(c(512), c(1024), 3, 2));
-  conv6_1_ = register_module("conv6_1", Conv(c(1024), c(1024)));
+  const bool bn = batch_norm;
+  conv1_ = register_module("conv1", Conv(bn, 6, c(64), 7, 2));
+  conv2_ = register_module("conv2", Conv(bn, c(64), c(128), 5, 2));
+  conv3_ = register_module("conv3", Conv(bn, c(128), c(256), 5, 2));
+  conv3_1_ = register_module("conv3_1", Conv(bn, c(256), c(256)));
+  conv4_ = register_module("conv4", Conv(bn, c(256), c(512), 3, 2));
+  conv4_1_ = register_module("conv4_1", Conv(bn, c(512), c(512)));
+  conv5_ = register_module("conv5", Conv(bn, c(512), c(512), 3, 2));
+  conv5_1_ = register_module("conv5_1", Conv(bn, c(512), c(512)));
+  conv6_ = register_module("conv6", Conv(bn, c(512), c(1024), 3, 2));
+  conv6_1_ = register_module("conv6_1", Conv(bn, c(1024), c(1024)));
   const int concat5 = c(512) + c(512) + 2;  // conv5_1, deconv5, flow6 upsampled (1026 at width 1)
   deconv5_ = register_module("deconv5", Deconv(c(1024), c(512)));
   deconv4_ = register_module("deconv4", Deconv(concat5, c(256)));
@@ -91,17 +113,25 @@ FlowNetSEncoderImpl::FlowNetSEncoderImpl(double width) {
   seg_channels_ = c(512) + c(256) + 2;  // concat4: conv4_1, deconv4, flow5 upsampled (770)
 }
 
-EncoderFeatures FlowNetSEncoderImpl::forward(const torch::Tensor& x) {
+EncoderFeatures FlowNetSEncoderImpl::forward(const torch::Tensor& x, bool with_seg) {
   const torch::Tensor out_conv2 = conv2_->forward(conv1_->forward(x));
   const torch::Tensor out_conv3 = conv3_1_->forward(conv3_->forward(out_conv2));
   const torch::Tensor out_conv4 = conv4_1_->forward(conv4_->forward(out_conv3));
   const torch::Tensor out_conv5 = conv5_1_->forward(conv5_->forward(out_conv4));
   const torch::Tensor out_conv6 = conv6_1_->forward(conv6_->forward(out_conv5));
-  const torch::Tensor flow6_up = upsampled_flow6_to_5_(predict_flow6_(out_conv6));
-  const torch::Tensor concat5 =
-      torch::cat({out_conv5, deconv5_->forward(out_conv6), flow6_up}, 1);
-  const torch::Tensor flow5_up = upsampled_flow5_to_4_(predict_flow5_(concat5));
-  const torch::Tensor concat4 = torch::cat({out_conv4, deconv4_->forward(concat5), flow5_up}, 1);
+  if (!with_seg) return {out_conv6, torch::Tensor()};
+  // The transposed convolutions run in their sub-pixel form (same weights, same function).
+  const auto deconv = [](nn::Sequential& layer, const torch::Tensor& in) {
+    const auto ct = layer->ptr<nn::ConvTranspose2dImpl>(0);
+    return torch::leaky_relu(ConvTranspose4x4Stride2(in, ct->weight, ct->bias), 0.1);
+  };
+  const auto upsample = [](nn::ConvTranspose2d& layer, const torch::Tensor& in) {
+    return ConvTranspose4x4Stride2(in, layer->weight, torch::Tensor());
+  };
+  const torch::Tensor flow6_up = upsample(upsampled_flow6_to_5_, predict_flow6_(out_conv6));
+  const torch::Tensor concat5 = torch::cat({out_conv5, deconv(deconv5_, out_conv6), flow6_up}, 1);
+  const torch::Tensor flow5_up = upsample(upsampled_flow5_to_4_, predict_flow5_(concat5));
+  const torch::Tensor concat4 = torch::cat({out_conv4, deconv(deconv4_, concat5), flow5_up}, 1);
   return {out_conv6, concat4};
 }
 

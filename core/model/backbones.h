@@ -21,13 +21,25 @@ struct EncoderFeatures {
 // Channel count `channels` scaled by the width multiplier (at least 1).
 int ScaledChannels(int channels, double width);
 
+// conv_transpose2d(x, weight, bias, stride 2, padding 1) for a 4x4 kernel, computed as a 3x3 conv to
+// 4x the output channels followed by pixel_shuffle(2) (sub-pixel form; same result up to float
+// rounding). libtorch's CPU transposed convolution (slow_conv_transpose2d) is ~9x slower than this.
+// @param x      N x C_in x H x W
+// @param weight C_in x C_out x 4 x 4 (ConvTranspose2d layout)
+// @param bias   C_out, or an undefined tensor
+// @return       N x C_out x 2H x 2W
+torch::Tensor ConvTranspose4x4Stride2(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& bias);
+
 // FlowNetSimple as in FlowNet2-S (batchNorm=False): convolutions with bias and LeakyReLU(0.1),
 // deconvolutions 4x4/2 with bias, flow predictions 3x3 with bias, flow upsamplings 4x4/2 without.
+// With batch_norm (flownet2-pytorch's batchNorm=True): each encoder conv is conv without bias,
+// BatchNorm2d, LeakyReLU (names conv1.0.weight, conv1.1.{weight,bias,running_mean,running_var}).
 class FlowNetSEncoderImpl : public torch::nn::Module {
  public:
-  // @param width channel multiplier (1.0 = FlowNet2-S shapes; pretrained weights need 1.0)
-  explicit FlowNetSEncoderImpl(double width);
-  EncoderFeatures forward(const torch::Tensor& x);
+  // @param width channel multiplier (1.0 = FlowNet2-S shapes; pretrained weights need 1.0 and no BN)
+  explicit FlowNetSEncoderImpl(double width, bool batch_norm = false);
+  // With with_seg false, only `head` is computed (the decoder to level 4 is skipped; seg undefined).
+  EncoderFeatures forward(const torch::Tensor& x, bool with_seg = true);
   int head_channels() const { return head_channels_; }
   int seg_channels() const { return seg_channels_; }
 

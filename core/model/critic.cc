@@ -16,7 +16,7 @@ CriticImpl::CriticImpl(const CriticOptions& options) : options_(options) {
   options_.Check();
   int head_channels = 0, seg_channels = 0;
   if (options_.backbone == "flownets") {
-    flownets_ = register_module("encoder", FlowNetSEncoder(options_.width));
+    flownets_ = register_module("encoder", FlowNetSEncoder(options_.width, options_.batch_norm));
     head_channels = flownets_->head_channels();
     seg_channels = flownets_->seg_channels();
   } else {
@@ -36,18 +36,30 @@ CriticImpl::CriticImpl(const CriticOptions& options) : options_(options) {
   fc3_->bias.fill_(std::log(std::expm1(10.0)));  // softplus(b) = 10 px at the start
 }
 
-CriticOutput CriticImpl::forward(const torch::Tensor& obs, const torch::Tensor& rend) {
+EncoderFeatures CriticImpl::Encode(const torch::Tensor& obs, const torch::Tensor& rend, bool with_seg) {
   TORCH_CHECK(obs.size(2) == options_.input_size && obs.size(3) == options_.input_size,
               "critic: patches must be ", options_.input_size, " px square, got ", obs.sizes());
   const torch::Tensor x = NormalizeCriticInput(obs, rend);
-  const EncoderFeatures f = flownets_ ? flownets_->forward(x) : resnet_->forward(x);
-  torch::Tensor h = f.head.flatten(1);
+  return flownets_ ? flownets_->forward(x, with_seg) : resnet_->forward(x);
+}
+
+torch::Tensor CriticImpl::Head(const torch::Tensor& features) {
+  torch::Tensor h = features.flatten(1);
   h = dropout_(torch::relu(fc1_(h)));
   h = dropout_(torch::relu(fc2_(h)));
+  return torch::softplus(fc3_(h)).squeeze(1);
+}
+
+CriticOutput CriticImpl::forward(const torch::Tensor& obs, const torch::Tensor& rend) {
+  const EncoderFeatures f = Encode(obs, rend, true);
   CriticOutput out;
-  out.error_px = torch::softplus(fc3_(h)).squeeze(1);
+  out.error_px = Head(f.head);
   out.seg_logits = seg_head_(f.seg);
   return out;
+}
+
+torch::Tensor CriticImpl::EstimateError(const torch::Tensor& obs, const torch::Tensor& rend) {
+  return Head(Encode(obs, rend, false).head);
 }
 
 torch::OrderedDict<std::string, torch::Tensor> CriticImpl::FlowNetParameters() const {

@@ -39,6 +39,9 @@ class CriticImpl : public torch::nn::Module {
   // @param obs  N x 3 x S x S float RGB in [0, 1], the observed patch Z_theta I_obs
   // @param rend N x 3 x S x S float RGB in [0, 1], the rendered patch P_rend(theta)
   CriticOutput forward(const torch::Tensor& obs, const torch::Tensor& rend);
+  // forward(obs, rend).error_px without the segmentation branch (FlowNetS: the decoder to level 4
+  // is skipped), for inference: the same values, about half the CPU time at the CPU profile.
+  torch::Tensor EstimateError(const torch::Tensor& obs, const torch::Tensor& rend);
 
   const CriticOptions& options() const { return options_; }
   // The encoder's parameters under FlowNet2-S names ("conv1.0.weight", ...); empty for resnet18.
@@ -47,6 +50,8 @@ class CriticImpl : public torch::nn::Module {
   int seg_size() const { return options_.input_size / 16; }
 
  private:
+  EncoderFeatures Encode(const torch::Tensor& obs, const torch::Tensor& rend, bool with_seg);
+  torch::Tensor Head(const torch::Tensor& features);
   CriticOptions options_;
   FlowNetSEncoder flownets_{nullptr};
   ResNet18Siamese resnet_{nullptr};

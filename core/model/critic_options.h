@@ -14,6 +14,8 @@ struct CriticOptions {
   double width = 1.0;                 // channel multiplier; FlowNet2-S weights load only at 1.0
   int fc_hidden = 1024;               // neurons of the two hidden FC layers (paper: 1024)
   double dropout = 0.3;               // dropout probability after each hidden FC layer (paper: 0.3)
+  bool batch_norm = false;            // FlowNetS convs as conv(no bias)-BatchNorm-LeakyReLU, as
+                                      // flownet2-pytorch's batchNorm=True; FlowNet2-S weights need false
 
   void Check() const {
     PPC_CHECK_MSG(backbone == "flownets" || backbone == "resnet18",
@@ -33,6 +35,7 @@ struct CriticOptions {
     v("width", width);
     v("fc_hidden", fc_hidden);
     v("dropout", dropout);
+    v("batch_norm", batch_norm);
   }
 };
 

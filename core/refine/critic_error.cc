@@ -108,7 +108,7 @@ std::vector<double> CriticBackend::Forward(const std::vector<PatchPair>& pairs) 
     const size_t end = std::min(pairs.size(), begin + static_cast<size_t>(max_batch_));
     const torch::Tensor obs = ToTensor(pairs, begin, end, true).to(impl_->device);
     const torch::Tensor rend = ToTensor(pairs, begin, end, false).to(impl_->device);
-    const torch::Tensor e = impl_->critic->forward(obs, rend).error_px.to(torch::kCPU).to(torch::kFloat64).contiguous();
+    const torch::Tensor e = impl_->critic->EstimateError(obs, rend).to(torch::kCPU).to(torch::kFloat64).contiguous();
     const double* p = e.data_ptr<double>();
     errors.insert(errors.end(), p, p + e.numel());
     ++timing_.forwards;

@@ -54,6 +54,7 @@ TEST_CASE("Critic.OutputShapesAndNonNegative", "[model]") {
     CHECK(out.seg_logits.sizes() == at::IntArrayRef({3, 1, 8, 8}));
     CHECK(out.error_px.min().item<float>() >= 0.0f);
     CHECK(torch::isfinite(out.error_px).all().item<bool>());
+    CHECK((critic->EstimateError(obs, rend) - out.error_px).abs().max().item<float>() < 1e-5f);
   }
 }
 
@@ -113,6 +114,45 @@ TEST_CASE("Critic.BothLossesReachEveryParameter", "[model]") {
   const auto p = critic->named_parameters();
   CHECK(p["fc1.weight"].grad().abs().sum().item<float>() == 0.0f);
   CHECK(p["encoder.conv4_1.0.weight"].grad().abs().sum().item<float>() > 0.0f);
+}
+
+TEST_CASE("Critic.SubPixelDeconvEqualsConvTranspose", "[model]") {
+  torch::manual_seed(5);
+  for (const bool with_bias : {true, false}) {
+    torch::nn::ConvTranspose2d ct(torch::nn::ConvTranspose2dOptions(5, 3, 4).stride(2).padding(1).bias(with_bias));
+    const torch::Tensor x = torch::randn({2, 5, 7, 6}, torch::requires_grad());
+    const torch::Tensor want = ct(x);
+    const torch::Tensor got = ConvTranspose4x4Stride2(x, ct->weight, with_bias ? ct->bias : torch::Tensor());
+    REQUIRE(got.sizes() == want.sizes());
+    CHECK((got - want).abs().max().item<float>() < 1e-5f);
+    // The same gradient reaches the weights.
+    const torch::Tensor gw = torch::autograd::grad({(got * got).sum()}, {ct->weight})[0];
+    const torch::Tensor ww = torch::autograd::grad({(want * want).sum()}, {ct->weight})[0];
+    CHECK((gw - ww).abs().max().item<float>() < 1e-3f * (1.0f + ww.abs().max().item<float>()));
+  }
+}
+
+TEST_CASE("Critic.BatchNormOption", "[model]") {
+  torch::manual_seed(7);
+  CriticOptions o = SmallOptions("flownets");
+  o.batch_norm = true;
+  Critic critic(o);
+  const auto p = critic->FlowNetParameters();
+  CHECK_FALSE(p.contains("conv1.0.bias"));  // conv without bias before BatchNorm, as flownet2-pytorch
+  CHECK(p["conv1.1.weight"].sizes() == at::IntArrayRef({16}));
+  CHECK(critic->named_buffers().contains("encoder.conv6_1.1.running_var"));
+  // Training mode normalises by batch statistics; eval() by running ones, so a sample's output no
+  // longer depends on the rest of the batch.
+  const torch::Tensor obs = torch::rand({4, 3, 128, 128}), rend = torch::rand({4, 3, 128, 128});
+  critic->train();
+  critic->forward(obs, rend);
+  critic->eval();
+  const torch::Tensor all = critic->forward(obs, rend).error_px;
+  const torch::Tensor first = critic->forward(obs.slice(0, 0, 1), rend.slice(0, 0, 1)).error_px;
+  CHECK(std::abs(all[0].item<float>() - first[0].item<float>()) < 1e-4f);
+  CriticOptions y;
+  ReadOptions(YAML::Load("{batch_norm: true}"), "test:", &y);
+  CHECK(y.batch_norm);
 }
 
 }  // namespace

@@ -42,6 +42,9 @@ TEST_CASE("ProposalSampler.SharesAndSpreads", "[train]") {
         // Depth only: the centre's direction is kept.
         CHECK(p.cam_from_model.translation.normalized().dot(gt.translation.normalized()) == Approx(1.0));
         break;
+      case ProposalKind::kJoint:
+        FAIL("joint_share = 0 (the paper) drew a joint proposal");
+        break;
     }
   }
   CHECK(counts[0] / double(n) == Approx(0.3).margin(0.015));
@@ -50,6 +53,36 @@ TEST_CASE("ProposalSampler.SharesAndSpreads", "[train]") {
   CHECK(std::sqrt(angle2 / counts[0]) == Approx(45.0).epsilon(0.03));
   CHECK(std::sqrt(lateral2 / (2 * counts[1])) == Approx(0.1 * d).epsilon(0.03));
   CHECK(std::sqrt(log2 / counts[2]) == Approx(0.05).epsilon(0.03));
+}
+
+TEST_CASE("ProposalSampler.JointMixture", "[train]") {
+  Rng rng = testing::SeededRng("ProposalSampler.JointMixture");
+  const Rigid3d gt(RandomRotation(rng), Eigen::Vector3d(30, -20, 900));
+  ProposalOptions o;
+  o.joint_share = 0.4;
+  const int n = 20000;
+  int joint = 0, rotation = 0;
+  double max_angle = 0, angle2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const Proposal p = SampleProposal(gt, 150, o, rng);
+    if (p.kind == ProposalKind::kRotation) ++rotation;
+    if (p.kind != ProposalKind::kJoint) continue;
+    ++joint;
+    CHECK(p.magnitude >= 0.0);
+    CHECK(p.magnitude < 1.0);
+    // Every parameter moves at once, by at most a few sigmas of the joint scale.
+    const double angle = RotationAngleDeg(p.cam_from_model.rotation * gt.rotation.transpose());
+    max_angle = std::max(max_angle, angle);
+    angle2 += angle * angle;
+    CHECK(angle > 0.0);
+    CHECK(p.cam_from_model.translation.z() != gt.translation.z());
+    CHECK(p.cam_from_model.translation.x() != gt.translation.x());
+  }
+  CHECK(joint / double(n) == Approx(0.4).margin(0.015));
+  CHECK(rotation / double(n) == Approx(0.6 * 0.3).margin(0.015));  // the paper's shares of the rest
+  CHECK(max_angle < 6 * o.joint_rotation_sigma_deg);
+  // angle = |N(0, sigma u)| about a random axis, u ~ U(0, 1): E[angle^2] = sigma^2 / 3.
+  CHECK(std::sqrt(angle2 / joint) == Approx(o.joint_rotation_sigma_deg / std::sqrt(3.0)).epsilon(0.05));
 }
 
 TEST_CASE("TrainTarget.HandComputedLateralShift", "[train]") {
