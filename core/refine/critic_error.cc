@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <future>
 
 #include "core/model/checkpoint.h"
 #include "core/util/check.h"
@@ -19,6 +20,8 @@ void CriticErrorOptions::Check() const {
   PPC_CHECK_GT(zoom_scale, 0.0);
   PPC_CHECK_GE(render_size, 0);
   PPC_CHECK_GT(max_batch, 0);
+  PPC_CHECK_GT(pipeline_min_chunk, 0);
+  PPC_CHECK_GE(intra_op_threads, 0);
   PPC_CHECK_MSG(device == "cpu" || device == "cuda" || device == "auto",
                 "critic device must be cpu, cuda or auto, got '" << device << "'");
 }
@@ -65,6 +68,9 @@ CriticBackend::CriticBackend(const std::string& checkpoint,
   patch_options_.render_size = options.render_size > 0 ? options.render_size : patch_options_.patch_size / 2;
   patch_options_.Check();
   max_batch_ = options.max_batch;
+  pipeline_ = options.pipeline;
+  pipeline_min_chunk_ = options.pipeline_min_chunk;
+  if (!cuda && options.intra_op_threads > 0) torch::set_num_threads(options.intra_op_threads);
   PPC_LOG_INFO("critic {}: input {} px, rendered at {} px, device {}", checkpoint, patch_options_.patch_size,
                patch_options_.render_size, device());
 }
@@ -118,17 +124,61 @@ std::vector<double> CriticBackend::Forward(const std::vector<PatchPair>& pairs) 
   return errors;
 }
 
+struct CriticBackend::Candidate {
+  const CriticErrorFunction* function;
+  const Rigid3d* pose;
+};
+
+std::vector<PatchPair> CriticBackend::PatchesOf(const std::vector<Candidate>& candidates, size_t begin, size_t end) {
+  // Consecutive candidates of one function share an image: one Patches call (one render batch) each.
+  std::vector<PatchPair> pairs;
+  size_t i = begin;
+  while (i < end) {
+    const CriticErrorFunction* function = candidates[i].function;
+    std::vector<Rigid3d> poses;
+    size_t j = i;
+    for (; j < end && candidates[j].function == function; ++j) poses.push_back(*candidates[j].pose);
+    std::vector<PatchPair> p = Patches(function->rgb(), function->k(), poses);
+    std::move(p.begin(), p.end(), std::back_inserter(pairs));
+    i = j;
+  }
+  return pairs;
+}
+
 std::vector<std::vector<double>> CriticBackend::EvaluateMany(const std::vector<ErrorFunction*>& functions,
                                                              const std::vector<std::vector<Rigid3d>>& poses) {
   PPC_CHECK_EQ(functions.size(), poses.size());
-  std::vector<PatchPair> all;
+  std::vector<Candidate> candidates;
   for (size_t i = 0; i < functions.size(); ++i) {
     auto* f = dynamic_cast<CriticErrorFunction*>(functions[i]);
     PPC_CHECK_MSG(f != nullptr && f->backend() == this, "EvaluateMany got a function of another backend");
-    std::vector<PatchPair> p = Patches(f->rgb(), f->k(), poses[i]);
-    std::move(p.begin(), p.end(), std::back_inserter(all));
+    for (const Rigid3d& pose : poses[i]) candidates.push_back({f, &pose});
   }
-  const std::vector<double> flat = all.empty() ? std::vector<double>{} : Forward(all);
+  const size_t n = candidates.size();
+  // Chunks: two or more when pipelining pays (enough candidates), else one.
+  const size_t min_chunk = static_cast<size_t>(pipeline_min_chunk_);
+  const size_t num_chunks = pipeline_ && n >= 2 * min_chunk ? std::min<size_t>(4, n / min_chunk) : 1;
+  const size_t chunk = (n + num_chunks - 1) / std::max<size_t>(1, num_chunks);
+  std::vector<double> flat;
+  flat.reserve(n);
+  if (n > 0) {
+    // The renderer is only ever used by one thread at a time: chunk c+1's task starts after chunk
+    // c's patches were taken (get()).
+    std::future<std::vector<PatchPair>> next = std::async(
+        num_chunks > 1 ? std::launch::async : std::launch::deferred,
+        [&, this] { return PatchesOf(candidates, 0, std::min(n, chunk)); });
+    for (size_t begin = 0; begin < n; begin += chunk) {
+      std::vector<PatchPair> pairs = next.get();
+      const size_t next_begin = begin + chunk;
+      if (next_begin < n) {
+        next = std::async(std::launch::async, [&, this, next_begin] {
+          return PatchesOf(candidates, next_begin, std::min(n, next_begin + chunk));
+        });
+      }
+      const std::vector<double> e = Forward(pairs);
+      flat.insert(flat.end(), e.begin(), e.end());
+    }
+  }
   std::vector<std::vector<double>> out(functions.size());
   size_t at = 0;
   for (size_t i = 0; i < functions.size(); ++i) {

@@ -23,6 +23,12 @@ struct CriticErrorOptions {
   int render_size = 0;      // rendering side before the upsampling; 0: S/2 (paper)
   int max_batch = 64;       // candidates per forward pass (larger batches are split)
   std::string device = "auto";  // "cpu", "cuda" or "auto" (CUDA when available)
+  // Overlap patch making (warps + rendering) with the critic: the candidates of one EvaluateMany
+  // call are cut into chunks of at least `pipeline_min_chunk`, and the patches of chunk c+1 are made
+  // on a second thread while the critic runs on chunk c. Same results as without it.
+  bool pipeline = false;
+  int pipeline_min_chunk = 8;
+  int intra_op_threads = 1;  // torch CPU threads (0: torch's default); 1 leaves a core to the renderer
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -30,6 +36,9 @@ struct CriticErrorOptions {
     v("render_size", render_size);
     v("max_batch", max_batch);
     v("device", device);
+    v("pipeline", pipeline);
+    v("pipeline_min_chunk", pipeline_min_chunk);
+    v("intra_op_threads", intra_op_threads);
   }
 };
 
@@ -75,6 +84,10 @@ class CriticBackend : public ErrorBackend {
   std::string device() const;
 
  private:
+  struct Candidate;  // one (function, pose) of an EvaluateMany call
+  // Patches of candidates [begin, end) of an EvaluateMany call.
+  std::vector<PatchPair> PatchesOf(const std::vector<Candidate>& candidates, size_t begin, size_t end);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   Renderer* renderer_;
@@ -82,6 +95,8 @@ class CriticBackend : public ErrorBackend {
   double diameter_mm_;
   PatchOptions patch_options_;
   int max_batch_ = 64;
+  bool pipeline_ = true;
+  int pipeline_min_chunk_ = 8;
   CriticTiming timing_;
 };
 
