@@ -16,7 +16,7 @@ occlusion:
 hsv_noise:
   enabled: true
 output:
-  frames: 200
+  frames: 300
   frames_per_shard: 100
   rgb_format: .jpg
   jpeg_quality: 92

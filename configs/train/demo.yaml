@@ -1,4 +1,4 @@
-# CPU profile for the demo objects (2 cores, ~3.5 minutes per object): a narrow FlowNetS at 128 px
+# CPU profile for the demo objects (2 cores, ~2.5 minutes per object): a narrow FlowNetS at 128 px
 # (width 0.25: FlowNet2-S weights cannot load, so it trains from scratch with a higher lr) with
 # BatchNorm (flownet2-pytorch's batchNorm=True; converges much faster from scratch), the paper's
 # loss and targets (eq. 1 in 512-reference-patch px, saturated at 50), and half of the proposals
@@ -12,12 +12,12 @@ proposals: {rotation_share: 0.3, lateral_share: 0.3, rotation_sigma_deg: 45, lat
 sample: {zoom_scale: 1.2, reference_patch: 512, target_saturation_px: 50, model_points: 500}
 data: {real_share: 0.0, val_fraction: 0.1, val_samples: 400, workers: 1, prefetch_batches: 4, cache_frames: true, render_threads: 1}
 train:
-  epochs: 12
+  epochs: 9
   batches_per_epoch: 60
   batch_size: 16
   lr: 1.0e-3
   lr_gamma: 0.3
-  lr_step_epochs: 5
+  lr_step_epochs: 4
   weight_decay: 5.0e-4
   reproj_weight: 0.01
   seg_weight: 0.3
