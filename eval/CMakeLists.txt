@@ -12,6 +12,6 @@ ppc_add_library(ppc_eval_score
 # `bench` (BENCH engineer) times every stage, so it also links the train and datagen libraries.
 ppc_add_library(ppc_eval_bench
   SRCS bench_command.cc bench_pipeline.cc bench_model.cc bench_refine.cc bench_score.cc
-  PUBLIC_LINK_LIBS ppc_eval_lib ppc_train_lib ppc_datagen_lib CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC_LINK_LIBS ppc_eval_lib ppc_train_lib ppc_datagen_lib ppc_metrics CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE_LINK_LIBS fmt::fmt)
 ppc_add_executable(ppc_eval SRCS main.cc LINK_LIBS ppc_eval_bench ppc_eval_lib ppc_eval_score)
