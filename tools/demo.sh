@@ -70,7 +70,7 @@ if [[ ${PPC_DEMO_FORCE:-0} != 1 ]] && newer "$out/refined.csv" "$out/proposals.c
 else
   "$eval" refine --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
     --proposals "$out/proposals.csv" --critics "$out/critics" --out "$out/refined.csv" \
-    --montage-dir "$out/montages" --montage-count 6
+    --montage-dir "$out/montages" --montage-count 6 --batch-frames 8
 fi
 
 step "refine with the oracle critic (true eq. 1 error: the upper bound)"

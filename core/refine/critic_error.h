@@ -25,9 +25,10 @@ struct CriticErrorOptions {
   std::string device = "auto";  // "cpu", "cuda" or "auto" (CUDA when available)
   // Overlap patch making (warps + rendering) with the critic: the candidates of one EvaluateMany
   // call are cut into chunks of at least `pipeline_min_chunk`, and the patches of chunk c+1 are made
-  // on a second thread while the critic runs on chunk c. Same results as without it.
-  bool pipeline = false;
-  int pipeline_min_chunk = 8;
+  // on a second thread while the critic runs on chunk c. Same estimates up to the float rounding
+  // of a different batch split.
+  bool pipeline = true;
+  int pipeline_min_chunk = 7;
   int intra_op_threads = 1;  // torch CPU threads (0: torch's default); 1 leaves a core to the renderer
   void Check() const;
   template <class V>

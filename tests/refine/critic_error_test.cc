@@ -52,9 +52,9 @@ TEST_CASE("CriticErrorFunction.PipelineMatchesPlainPath", "[refine]") {
 
   CriticErrorOptions plain_options;
   plain_options.device = "cpu";
-  plain_options.pipeline = false;
+  plain_options.pipeline = false;  // the default is on: compare against the plain path
   CriticErrorOptions piped_options = plain_options;
-  piped_options.pipeline = true;  // default is off; test it explicitly
+  piped_options.pipeline = true;
   piped_options.pipeline_min_chunk = 4;
   CriticBackend plain(checkpoint, &renderer, mesh, 100.0, plain_options);
   CriticBackend piped(checkpoint, &renderer, mesh, 100.0, piped_options);
