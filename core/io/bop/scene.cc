@@ -85,44 +85,47 @@ std::map<int, CameraInfo> ReadSceneCamera(const std::string& path, int scene_id)
   return out;
 }
 
-std::map<int, std::vector<GtInstance>> ReadSceneGt(const std::string& path, int scene_id) {
+namespace {
+
+// The per-image instance lists of scene_gt.json / scene_gt_info.json: {"im_id": [record, ...]}.
+// `parse(json, record_name)` turns one record into a T; errors name the file, image and index.
+template <typename T, typename Parse>
+std::map<int, std::vector<T>> ReadInstanceLists(const std::string& path, int scene_id, Parse parse) {
   const nlohmann::json j = bop_internal::ReadJsonFile(path, "is the scene folder complete?");
-  std::map<int, std::vector<GtInstance>> out;
+  std::map<int, std::vector<T>> out;
   for (const auto& [key, list] : CheckTopObject(j, path).items()) {
     const int im_id = ParseIdKey(key, path, "im_id");
     if (!list.is_array()) throw IoError(path + ": " + Record(scene_id, im_id) + ": expected a list of instances");
-    std::vector<GtInstance>& gts = out[im_id];
+    std::vector<T>& items = out[im_id];
     for (size_t i = 0; i < list.size(); ++i) {
-      const std::string record = Record(scene_id, im_id, static_cast<int>(i));
-      GtInstance g;
-      g.obj_id = GetInt(list[i], "obj_id", path, record);
-      g.cam_from_model = ParsePose(list[i], path, record);
-      gts.push_back(g);
+      items.push_back(parse(list[i], Record(scene_id, im_id, static_cast<int>(i))));
     }
   }
   return out;
 }
 
+}  // namespace
+
+std::map<int, std::vector<GtInstance>> ReadSceneGt(const std::string& path, int scene_id) {
+  return ReadInstanceLists<GtInstance>(path, scene_id, [&path](const nlohmann::json& e, const std::string& record) {
+    GtInstance g;
+    g.obj_id = GetInt(e, "obj_id", path, record);
+    g.cam_from_model = ParsePose(e, path, record);
+    return g;
+  });
+}
+
 std::map<int, std::vector<GtInfo>> ReadSceneGtInfo(const std::string& path, int scene_id) {
-  const nlohmann::json j = bop_internal::ReadJsonFile(path, "is the scene folder complete?");
-  std::map<int, std::vector<GtInfo>> out;
-  for (const auto& [key, list] : CheckTopObject(j, path).items()) {
-    const int im_id = ParseIdKey(key, path, "im_id");
-    if (!list.is_array()) throw IoError(path + ": " + Record(scene_id, im_id) + ": expected a list of instances");
-    std::vector<GtInfo>& infos = out[im_id];
-    for (size_t i = 0; i < list.size(); ++i) {
-      const std::string record = Record(scene_id, im_id, static_cast<int>(i));
-      GtInfo g;
-      g.bbox_obj = ParseBox(list[i], "bbox_obj", path, record);
-      g.bbox_visib = ParseBox(list[i], "bbox_visib", path, record);
-      g.px_count_all = GetInt(list[i], "px_count_all", path, record);
-      g.px_count_valid = GetInt(list[i], "px_count_valid", path, record);
-      g.px_count_visib = GetInt(list[i], "px_count_visib", path, record);
-      g.visib_fract = GetNumber(list[i], "visib_fract", path, record);
-      infos.push_back(g);
-    }
-  }
-  return out;
+  return ReadInstanceLists<GtInfo>(path, scene_id, [&path](const nlohmann::json& e, const std::string& record) {
+    GtInfo g;
+    g.bbox_obj = ParseBox(e, "bbox_obj", path, record);
+    g.bbox_visib = ParseBox(e, "bbox_visib", path, record);
+    g.px_count_all = GetInt(e, "px_count_all", path, record);
+    g.px_count_valid = GetInt(e, "px_count_valid", path, record);
+    g.px_count_visib = GetInt(e, "px_count_visib", path, record);
+    g.visib_fract = GetNumber(e, "visib_fract", path, record);
+    return g;
+  });
 }
 
 Scene ReadScene(const std::string& scene_dir, int scene_id) {
