@@ -32,7 +32,7 @@ struct BenchCommandOptions {
   int obj_id = 1;                    // object of the datagen, train and refine sections
   std::string critic;                // refine: checkpoint; empty: a random critic of the CPU profile
   std::string mesh;                  // refine: mesh; empty: the dataset's model of obj_id
-  int instances = 1;                 // refine: objects refined jointly
+  int instances = 8;                 // refine: objects refined jointly (the demo refines ~17: --batch-frames 8)
   int iterations = 10;               // refine: refinement iterations timed
   int repeats = 3;                   // timed repetitions of each forward pass / render batch
   int render_batch = 8;              // render: requests per RenderBatch call

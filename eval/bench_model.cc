@@ -126,8 +126,8 @@ nlohmann::json BenchTrain(BenchContext& ctx) {
   {  // the ppc_train loop: workers build batches ahead while the trainer steps. Each loop step is
      // followed by a step on one fixed batch (forward+backward+step alone, no data), interleaved so
      // that load from other processes hits both alike.
-    BatchLoader loader(n + 1, to.data.workers, to.data.prefetch_batches, [&data] { return data.MakeRenderer(); },
-                       [&data](Renderer& r, int64_t seq) { return data.TrainBatch(r, 0, seq); });
+    BatchLoader loader(n + 1, to.data.workers, to.data.prefetch_batches, [&data] { return data.MakeWorker(); },
+                       [&data](SampleWorker& w, int64_t seq) { return data.TrainBatch(w, 0, seq); });
     const TensorBatch fixed = ToTensors(loader.Next(), device);
     fill_s = loader.wait_seconds();
     Step(critic, adam, fixed, sch);  // warm-up step, untimed
@@ -141,9 +141,9 @@ nlohmann::json BenchTrain(BenchContext& ctx) {
     }
     wait_s = loader.wait_seconds() - fill_s;
   }
-  const std::unique_ptr<Renderer> renderer = data.MakeRenderer();  // building alone, one thread
+  const std::unique_ptr<SampleWorker> worker = data.MakeWorker();  // building alone, one thread
   const double t2 = NowSeconds();
-  data.TrainBatch(*renderer, 1, 0);
+  data.TrainBatch(*worker, 1, 0);
   const double build_s = NowSeconds() - t2;
   const double samples = static_cast<double>(n) * sch.batch_size;
   nlohmann::json j;

@@ -2,6 +2,7 @@
 // iteration of `instances` jointly refined objects (one render batch + one forward pass of all their
 // stencils) against the critic's forward pass of the same batch alone.
 #include <algorithm>
+#include <array>
 #include <memory>
 
 #include "core/geometry/so3.h"
@@ -62,49 +63,65 @@ nlohmann::json BenchRefine(BenchContext& ctx) {
   const Mesh mesh = LoadMesh(o.mesh.empty() ? dataset.ModelPath(o.obj_id) : o.mesh);
   const double diameter = o.mesh.empty() ? dataset.object_info(o.obj_id).diameter_mm : mesh.ComputeDiameter();
   CriticBackend backend(CriticCheckpoint(ctx), &renderer, mesh, diameter, ctx.eval.critic);
-  const BenchScene scene = MakeScene(renderer, renderer.AddMesh(mesh), o.instances);
+  const int mesh_id = renderer.AddMesh(mesh);
   RefineOptions ro = ctx.eval.refine;
   ro.iterations = o.iterations;
-  std::vector<std::unique_ptr<CriticErrorFunction>> fns;
-  std::vector<RefineProblem> problems;
-  for (int i = 0; i < o.instances; ++i) {
-    fns.push_back(std::make_unique<CriticErrorFunction>(&backend, scene.rgb, kBenchCam));
-    problems.push_back(RefineProblem{scene.proposals[static_cast<size_t>(i)], kBenchCam, scene.rgb.cols,
-                                     scene.rgb.rows, ObjectModel{diameter, {}}, fns.back().get()});
-  }
-  // One iteration's batch: the stencil of every instance (1 + 6 or 1 + 12 evaluations each).
   const int per_instance = ro.gradient == "central" ? 13 : 7;
-  std::vector<Rigid3d> batch;
-  for (const Rigid3d& p : scene.proposals) batch.insert(batch.end(), per_instance, p);
-  const std::vector<PatchPair> pairs = backend.Patches(scene.rgb, kBenchCam, batch);
-  backend.Forward(pairs);  // warm-up (allocations, kernel choice) before anything is timed
-  // Rounds of (a refinement of o.iterations iterations, then as many forward passes alone),
-  // interleaved so that load from other processes hits both alike; medians over the rounds.
-  const double evaluations = o.iterations + 1.0 / per_instance;  // + the initial pose (1 of its batch)
-  std::vector<double> iteration, forward, patch, in_forward;
-  for (int r = 0; r < o.repeats; ++r) {
-    const CriticTiming before = backend.timing();
-    const std::vector<RefineResult> results = Refiner(ro).RefineMany(problems);
-    iteration.push_back(results.front().stats.time_s / evaluations);
-    patch.push_back((backend.timing().patch_s - before.patch_s) / evaluations);
-    in_forward.push_back((backend.timing().forward_s - before.forward_s) / evaluations);
-    const double t0 = NowSeconds();
-    for (int i = 0; i < o.iterations; ++i) backend.Forward(pairs);
-    forward.push_back((NowSeconds() - t0) / o.iterations);
-  }
-  const double iteration_s = Median(iteration), forward_s = Median(forward);
+
+  // One measurement: `instances` objects refined jointly (as ppc_eval refine does with the objects of
+  // --batch-frames frames). Returns {iteration s, forward s, patch s, forward-in-iteration s}.
+  auto measure = [&](int instances) {
+    const BenchScene scene = MakeScene(renderer, mesh_id, instances);
+    std::vector<std::unique_ptr<CriticErrorFunction>> fns;
+    std::vector<RefineProblem> problems;
+    for (int i = 0; i < instances; ++i) {
+      fns.push_back(std::make_unique<CriticErrorFunction>(&backend, scene.rgb, kBenchCam));
+      problems.push_back(RefineProblem{scene.proposals[static_cast<size_t>(i)], kBenchCam, scene.rgb.cols,
+                                       scene.rgb.rows, ObjectModel{diameter, {}}, fns.back().get()});
+    }
+    // One iteration's batch: the stencil of every instance (1 + 6 or 1 + 12 evaluations each).
+    std::vector<Rigid3d> batch;
+    for (const Rigid3d& p : scene.proposals) batch.insert(batch.end(), per_instance, p);
+    const std::vector<PatchPair> pairs = backend.Patches(scene.rgb, kBenchCam, batch);
+    backend.Forward(pairs);  // warm-up (allocations, kernel choice) before anything is timed
+    // Rounds of (a refinement of o.iterations iterations, then as many forward passes alone),
+    // interleaved so that load from other processes hits both alike; medians over the rounds.
+    const double evaluations = o.iterations + 1.0 / per_instance;  // + the initial pose (1 of its batch)
+    std::vector<double> iteration, forward, patch, in_forward;
+    for (int r = 0; r < o.repeats; ++r) {
+      const CriticTiming before = backend.timing();
+      const std::vector<RefineResult> results = Refiner(ro).RefineMany(problems);
+      iteration.push_back(results.front().stats.time_s / evaluations);
+      patch.push_back((backend.timing().patch_s - before.patch_s) / evaluations);
+      in_forward.push_back((backend.timing().forward_s - before.forward_s) / evaluations);
+      const double t0 = NowSeconds();
+      for (int i = 0; i < o.iterations; ++i) backend.Forward(pairs);
+      forward.push_back((NowSeconds() - t0) / o.iterations);
+    }
+    return std::array<double, 4>{Median(iteration), Median(forward), Median(patch), Median(in_forward)};
+  };
+
   nlohmann::json j;
   j["refine_device"] = backend.device();
   j["refine_gl_renderer"] = renderer.gl_renderer();
   j["refine_critic_input_size"] = backend.input_size();
-  j["refine_batch_size"] = static_cast<int>(batch.size());
-  j["refine_instances"] = o.instances;
   j["refine_iterations"] = o.iterations;
-  j["refine_iteration_ms"] = 1000.0 * iteration_s;
-  j["critic_forward_batch_ms"] = 1000.0 * forward_s;
-  j["refine_overhead_ratio"] = iteration_s / forward_s;
-  j["refine_patch_ms_per_iteration"] = 1000.0 * Median(patch);
-  j["refine_forward_ms_per_iteration"] = 1000.0 * Median(in_forward);
+  const std::array<double, 4> m = measure(o.instances);
+  j["refine_batch_size"] = o.instances * per_instance;
+  j["refine_instances"] = o.instances;
+  j["refine_iteration_ms"] = 1000.0 * m[0];
+  j["critic_forward_batch_ms"] = 1000.0 * m[1];
+  j["refine_overhead_ratio"] = m[0] / m[1];
+  // With patches pipelined, patch time overlaps the forward passes: the two need not add up.
+  j["refine_patch_ms_per_iteration"] = 1000.0 * m[2];
+  j["refine_forward_ms_per_iteration"] = 1000.0 * m[3];
+  if (o.instances > 1) {
+    // One object alone (below the pipelining threshold: patches, then the forward pass).
+    const std::array<double, 4> s = measure(1);
+    j["refine_single_iteration_ms"] = 1000.0 * s[0];
+    j["refine_single_forward_ms"] = 1000.0 * s[1];
+    j["refine_single_overhead_ratio"] = s[0] / s[1];
+  }
   return j;
 }
 

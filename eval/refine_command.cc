@@ -90,7 +90,7 @@ void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineRe
   PatchOptions po;
   po.zoom_scale = config_.refine.zoom_scale;
   po.patch_size = o.critic ? o.critic->input_size() : config_.montage_patch_size;
-  po.render_size = std::max(1, po.patch_size / 2);
+  po.render_size = o.critic ? o.critic->render_size() : std::max(1, po.patch_size / 2);
   const std::string path = fmt::format("{}/montage_{:06d}_{:06d}_{:06d}_{}.png", args_.montage_dir, p.scene_id,
                                        p.im_id, p.obj_id, row);
   WriteRefineMontage(*renderer(), montage_mesh_[p.obj_id], o.model.diameter_mm, f.rgb, f.camera.k, r.stats, po, path);

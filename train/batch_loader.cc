@@ -1,15 +1,19 @@
 #include "train/batch_loader.h"
 
 #include "core/util/check.h"
+#include "datagen/frame_generator.h"
 #include "core/util/progress.h"
 
 namespace ppc {
 
-BatchLoader::BatchLoader(int64_t count, int workers, int prefetch, MakeRenderer make_renderer, BuildBatch build)
+SampleWorker::SampleWorker() = default;
+SampleWorker::~SampleWorker() = default;
+
+BatchLoader::BatchLoader(int64_t count, int workers, int prefetch, MakeWorker make_worker, BuildBatch build)
     : count_(count), prefetch_(prefetch), build_(std::move(build)) {
   PPC_CHECK_GE(workers, 1);
   PPC_CHECK_GE(prefetch, 1);
-  for (int w = 0; w < workers; ++w) threads_.emplace_back([this, make_renderer] { Work(make_renderer); });
+  for (int w = 0; w < workers; ++w) threads_.emplace_back([this, make_worker] { Work(make_worker); });
 }
 
 BatchLoader::~BatchLoader() {
@@ -21,9 +25,9 @@ BatchLoader::~BatchLoader() {
   for (auto& t : threads_) t.join();
 }
 
-void BatchLoader::Work(MakeRenderer make_renderer) {
+void BatchLoader::Work(MakeWorker make_worker) {
   try {
-    std::unique_ptr<Renderer> renderer = make_renderer();
+    std::unique_ptr<SampleWorker> worker = make_worker();
     while (true) {
       int64_t seq = 0;
       {
@@ -32,7 +36,7 @@ void BatchLoader::Work(MakeRenderer make_renderer) {
         if (stop_ || next_claim_ >= count_) return;
         seq = next_claim_++;
       }
-      std::vector<TrainingSample> batch = build_(*renderer, seq);
+      std::vector<TrainingSample> batch = build_(*worker, seq);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         ready_[seq] = std::move(batch);

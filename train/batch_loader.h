@@ -1,5 +1,5 @@
-// Builds batches ahead of the trainer on worker threads. Each worker owns its Renderer (one EGL
-// context per thread, created in that thread). Batch `seq` is built by whichever worker claims it,
+// Builds batches ahead of the trainer on worker threads. Each worker owns its SampleWorker (a
+// Renderer and, for online frames, a FrameGenerator: EGL contexts per thread, created in that thread). Batch `seq` is built by whichever worker claims it,
 // but its content depends only on `seq` (the build function seeds every sample by (seed, epoch,
 // batch, index)), so results do not depend on thread timing. At most `prefetch` batches are built
 // ahead of the one the trainer consumes.
@@ -20,13 +20,24 @@
 
 namespace ppc {
 
+class FrameGenerator;
+
+// What one worker thread owns: the sample renderer (the target's mesh) and, when the run uses
+// online frames, a frame generator (its own renderer with every model of the dataset).
+struct SampleWorker {
+  SampleWorker();
+  ~SampleWorker();
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<FrameGenerator> generator;
+};
+
 class BatchLoader {
  public:
-  using MakeRenderer = std::function<std::unique_ptr<Renderer>()>;
-  using BuildBatch = std::function<std::vector<TrainingSample>(Renderer&, int64_t seq)>;
+  using MakeWorker = std::function<std::unique_ptr<SampleWorker>()>;
+  using BuildBatch = std::function<std::vector<TrainingSample>(SampleWorker&, int64_t seq)>;
 
   // Starts `workers` threads building batches 0 .. count-1 in claim order.
-  BatchLoader(int64_t count, int workers, int prefetch, MakeRenderer make_renderer, BuildBatch build);
+  BatchLoader(int64_t count, int workers, int prefetch, MakeWorker make_worker, BuildBatch build);
   ~BatchLoader();
   BatchLoader(const BatchLoader&) = delete;
   BatchLoader& operator=(const BatchLoader&) = delete;
@@ -37,7 +48,7 @@ class BatchLoader {
   double wait_seconds() const { return wait_s_; }
 
  private:
-  void Work(MakeRenderer make_renderer);
+  void Work(MakeWorker make_worker);
 
   const int64_t count_;
   const int prefetch_;

@@ -22,6 +22,7 @@ TrainingSample BuildSample(const Observation& observation,
                            const SampleObject& object,
                            const SampleOptions& options,
                            int input_size,
+                           int render_size,
                            Renderer& renderer) {
   PPC_CHECK_MSG(input_size % 16 == 0, "input size " << input_size);
   const Rigid3d& est = proposal.cam_from_model;
@@ -31,12 +32,16 @@ TrainingSample BuildSample(const Observation& observation,
   s.obs = WarpToPatch(observation.rgb, window, input_size, cv::INTER_LINEAR);
 
   RenderRequest request;
-  const int half = input_size / 2;
+  PPC_CHECK_MSG(render_size > 0 && render_size <= input_size, "render size " << render_size);
   request.items.push_back({object.mesh_id, est, 1});
-  request.k = PatchIntrinsics(observation.k, window, half);
-  request.width = request.height = half;
+  request.k = PatchIntrinsics(observation.k, window, render_size);
+  request.width = request.height = render_size;
   request.shading = Shading::kLambertian;
-  cv::resize(renderer.Render(request).rgb, s.rend, cv::Size(input_size, input_size), 0, 0, cv::INTER_LINEAR);
+  if (render_size == input_size) {
+    s.rend = renderer.Render(request).rgb;
+  } else {
+    cv::resize(renderer.Render(request).rgb, s.rend, cv::Size(input_size, input_size), 0, 0, cv::INTER_LINEAR);
+  }
 
   cv::Mat mask = WarpToPatch(observation.mask_visib, window, input_size, cv::INTER_NEAREST);
   cv::Mat mask_f;

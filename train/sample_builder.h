@@ -35,12 +35,14 @@ struct SampleObject {
 Eigen::Matrix3Xd SubsampleVertices(const Eigen::Matrix3Xf& vertices, int max_points);
 
 // Builds the sample for `observation` under `proposal`.
-// @param input_size S, the critic's input size (multiple of 64)
+// @param input_size  S, the critic's input size (multiple of 64)
+// @param render_size side of the proposal's Lambertian rendering, bilinearly resized to S when smaller
 TrainingSample BuildSample(const Observation& observation,
                            const Proposal& proposal,
                            const SampleObject& object,
                            const SampleOptions& options,
                            int input_size,
+                           int render_size,
                            Renderer& renderer);
 
 }  // namespace ppc

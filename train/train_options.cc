@@ -32,6 +32,9 @@ void DataOptions::Check() const {
   PPC_CHECK_GE(workers, 1);
   PPC_CHECK_GE(prefetch_batches, 1);
   PPC_CHECK_GE(render_threads, 0);
+  PPC_CHECK_GE(online_share, 0.0);
+  PPC_CHECK_LE(real_share + online_share, 1.0);
+  PPC_CHECK_GE(online_frames_per_batch, 1);
 }
 
 void ScheduleOptions::Check() const {
@@ -46,6 +49,8 @@ void ScheduleOptions::Check() const {
                 "train.device must be auto, cpu or cuda, got '" << device << "'");
   PPC_CHECK_GE(intra_op_threads, 0);
   PPC_CHECK_GE(stop_after_epochs, 0);
+  PPC_CHECK_GE(weight_average, 0.0);
+  PPC_CHECK_LT(weight_average, 1.0);
 }
 
 void TrainOptions::Check() const {

@@ -65,6 +65,15 @@ struct DataOptions {
   int prefetch_batches = 4;    // batches built ahead of the trainer
   bool cache_frames = true;    // decode every shard frame once and keep it in memory
   int render_threads = 1;      // LP_NUM_THREADS for llvmpipe (software GL) unless set; 0 = leave it
+  // Not in the paper: a share of the training samples observe frames generated during training, with
+  // ppc_datagen's randomisation (datagen/frame_generator.h), so that a CPU run of many epochs sees
+  // thousands of frames instead of overfitting the few hundred of its shards. Each batch generates
+  // up to online_frames_per_batch new frames (seeded by seed, epoch, batch) and draws its online
+  // samples among them; validation stays on the shards' held-out tail.
+  double online_share = 0.0;       // share of training samples from online frames (0 = none)
+  int online_frames_per_batch = 2; // new frames per batch (their cost is the render worker's)
+  std::string online_datagen_config;  // datagen YAML of the randomisation; "" = SHARDS/resolved_config.yaml
+  std::string online_backgrounds;     // photo folder (VOC) for online frames; "" = procedural
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -75,6 +84,10 @@ struct DataOptions {
     v("prefetch_batches", prefetch_batches);
     v("cache_frames", cache_frames);
     v("render_threads", render_threads);
+    v("online_share", online_share);
+    v("online_frames_per_batch", online_frames_per_batch);
+    v("online_datagen_config", online_datagen_config);
+    v("online_backgrounds", online_backgrounds);
   }
 };
 
@@ -94,6 +107,11 @@ struct ScheduleOptions {
   std::string device = "auto";  // auto (CUDA when available) | cpu | cuda
   int intra_op_threads = 0;     // torch CPU threads (0 = torch's default)
   int stop_after_epochs = 0;    // > 0: stop (as if killed) after this many epochs; for tests
+  // Not in the paper: > 0 keeps an exponential moving average of the weights (and BatchNorm
+  // statistics) with this decay per step (warmed up as min(decay, (1 + step) / (10 + step))); the
+  // average is what validation scores and critic.pt holds. Smooths the epoch-to-epoch swings of
+  // small-batch training. 0: off (critic.pt = the last weights).
+  double weight_average = 0.0;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -111,6 +129,7 @@ struct ScheduleOptions {
     v("device", device);
     v("intra_op_threads", intra_op_threads);
     v("stop_after_epochs", stop_after_epochs);
+    v("weight_average", weight_average);
   }
 };
 

@@ -67,6 +67,30 @@ torch::Device PickDevice(const std::string& wanted) {
   return torch::kCUDA;
 }
 
+// averaged = decay * averaged + (1 - decay) * critic, over parameters and floating-point buffers
+// (BatchNorm running statistics); other buffers (batch counters) are copied.
+void UpdateAverage(Critic& averaged, Critic& critic, double decay) {
+  torch::NoGradGuard no_grad;
+  auto a = averaged->parameters(), p = critic->parameters();
+  for (size_t i = 0; i < a.size(); ++i) a[i].mul_(decay).add_(p[i], 1.0 - decay);
+  auto ab = averaged->buffers(), pb = critic->buffers();
+  for (size_t i = 0; i < ab.size(); ++i) {
+    if (ab[i].is_floating_point()) {
+      ab[i].mul_(decay).add_(pb[i], 1.0 - decay);
+    } else {
+      ab[i].copy_(pb[i]);
+    }
+  }
+}
+
+void CopyWeights(Critic& to, Critic& from) {
+  torch::NoGradGuard no_grad;
+  auto t = to->parameters(), f = from->parameters();
+  for (size_t i = 0; i < t.size(); ++i) t[i].copy_(f[i]);
+  auto tb = to->buffers(), fb = from->buffers();
+  for (size_t i = 0; i < tb.size(); ++i) tb[i].copy_(fb[i]);
+}
+
 ValMetrics Evaluate(Critic& critic, const std::vector<Batch>& val) {
   torch::NoGradGuard no_grad;
   critic->eval();
@@ -104,12 +128,20 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
     PPC_LOG_INFO("loaded {} FlowNet2-S tensors from {} ({} unused)", st.loaded, sch.pretrained, st.ignored.size());
   }
   critic->to(device);
+  // The moving average of the weights (train.weight_average > 0), starting at the initial weights.
+  Critic averaged{nullptr};
+  if (sch.weight_average > 0) {
+    averaged = Critic(options.model);
+    averaged->to(device);
+    CopyWeights(averaged, critic);
+  }
+  Critic* averaged_ptr = sch.weight_average > 0 ? &averaged : nullptr;
   torch::optim::Adam adam(critic->parameters(), torch::optim::AdamOptions(sch.lr).weight_decay(sch.weight_decay));
   RunFiles files(paths.out);
   int start_epoch = 0;
   int64_t step = 0;
   if (paths.resume && std::filesystem::exists(files.LastCheckpoint())) {
-    const CheckpointState st = LoadCheckpoint(files.LastCheckpoint(), critic, &adam);
+    const CheckpointState st = LoadCheckpoint(files.LastCheckpoint(), critic, &adam, averaged_ptr);
     start_epoch = static_cast<int>(st.epoch);
     step = st.step;
     files.TruncateTo(start_epoch, step);
@@ -125,10 +157,10 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   const int64_t first_seq = static_cast<int64_t>(start_epoch) * sch.batches_per_epoch;
   const int64_t count = static_cast<int64_t>(end_epoch) * sch.batches_per_epoch - first_seq;
   BatchLoader loader(std::max<int64_t>(count, 0), options.data.workers, options.data.prefetch_batches,
-                     [&data] { return data.MakeRenderer(); },
-                     [&data, &sch, first_seq](Renderer& r, int64_t seq) {
+                     [&data] { return data.MakeWorker(); },
+                     [&data, &sch, first_seq](SampleWorker& w, int64_t seq) {
                        const int64_t global = first_seq + seq;
-                       return data.TrainBatch(r, global / sch.batches_per_epoch, global % sch.batches_per_epoch);
+                       return data.TrainBatch(w, global / sch.batches_per_epoch, global % sch.batches_per_epoch);
                      });
   Progress progress("train batches", count);
   const double t0 = NowSeconds();
@@ -152,13 +184,16 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
       loss.backward();
       adam.step();
       ++step;
+      if (averaged_ptr) {
+        UpdateAverage(averaged, critic, std::min(sch.weight_average, (1.0 + step) / (10.0 + step)));
+      }
       loss_sum += loss_v;
       files.AppendStep(step, epoch + 1, b, lr, loss_v, l1.item<double>(), bce.item<double>());
       progress.Add();
     }
-    const ValMetrics m = Evaluate(critic, val);
+    const ValMetrics m = Evaluate(averaged_ptr ? averaged : critic, val);
     files.AppendEpoch({epoch + 1, lr, loss_sum / sch.batches_per_epoch, m.mae_px, m.spearman, m.spearman_near});
-    SaveCheckpoint(files.LastCheckpoint(), critic, &adam, {epoch + 1, step, "", config_yaml});
+    SaveCheckpoint(files.LastCheckpoint(), critic, &adam, {epoch + 1, step, "", config_yaml}, averaged_ptr);
     WriteTrainingCurves(files.epochs(), paths.out + "/training_curves.png");
     PPC_LOG_INFO("epoch {}/{}: loss {:.4f}, val MAE {:.2f} px, Spearman {:.3f}, near {:.3f} ({} samples < 10 px)",
                  epoch + 1, sch.epochs, loss_sum / sch.batches_per_epoch, m.mae_px, m.spearman, m.spearman_near,
@@ -177,7 +212,10 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   }
   summary.samples_per_s = summary.seconds > 0 ? count * sch.batch_size / summary.seconds : 0;
   summary.data_wait_share = summary.seconds > 0 ? loader.wait_seconds() / summary.seconds : 0;
-  if (summary.completed) SaveCheckpoint(paths.out + "/critic.pt", critic, nullptr, {sch.epochs, step, "", config_yaml});
+  if (summary.completed) {
+    // critic.pt: the weights validation scored (the moving average when there is one).
+    SaveCheckpoint(paths.out + "/critic.pt", averaged_ptr ? averaged : critic, nullptr, {sch.epochs, step, "", config_yaml});
+  }
   files.WriteSummary(summary.completed, summary.val_mae_px, summary.val_spearman, summary.val_spearman_near,
                      summary.samples_per_s, summary.data_wait_share, summary.seconds, summary.device);
   return summary;

@@ -10,6 +10,9 @@
 #include "core/io/bop/dataset.h"
 #include "core/io/mesh.h"
 #include "core/render/renderer.h"
+#include "core/io/backgrounds.h"
+#include "datagen/datagen_options.h"
+#include "train/batch_loader.h"
 #include "train/sample_builder.h"
 #include "train/sample_sources.h"
 #include "train/train_options.h"
@@ -23,10 +26,15 @@ class TrainingData {
 
   // A Renderer with the object's mesh uploaded; call from the thread that will use it.
   std::unique_ptr<Renderer> MakeRenderer() const;
+  // A worker's renderer and, with data.online_share > 0, its frame generator; call from the thread
+  // that will use them.
+  std::unique_ptr<SampleWorker> MakeWorker() const;
 
   // Training batch `batch` of epoch `epoch`: sample i is seeded by (seed, epoch, batch, i), picks a
-  // real frame with probability real_share (if a real split is given), else a training shard sample.
-  std::vector<TrainingSample> TrainBatch(Renderer& renderer, int64_t epoch, int64_t batch) const;
+  // real frame with probability real_share (if a real split is given), an online frame with
+  // probability online_share (one of the batch's online_frames_per_batch frames, each generated
+  // from (seed, epoch, batch, frame) when first needed), else a training shard sample.
+  std::vector<TrainingSample> TrainBatch(SampleWorker& worker, int64_t epoch, int64_t batch) const;
 
   // The held-out validation set (data.val_samples proposals on the shards' held-out tail, fixed
   // seed), built on worker threads, in batches of `batch_size`.
@@ -42,6 +50,9 @@ class TrainingData {
   Mesh mesh_;
   SampleObject object_;
   std::unique_ptr<ObservationSource> train_, val_, real_;
+  int obj_id_ = 0;
+  std::unique_ptr<DatagenOptions> online_options_;  // set when data.online_share > 0
+  std::unique_ptr<BackgroundSource> online_backgrounds_;
 };
 
 }  // namespace ppc

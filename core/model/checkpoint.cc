@@ -32,10 +32,16 @@ int64_t ReadInt(torch::serialize::InputArchive& archive, const std::string& key,
 void SaveCheckpoint(const std::string& path,
                     Critic& critic,
                     torch::optim::Optimizer* optimizer,
-                    const CheckpointState& state) {
+                    const CheckpointState& state,
+                    Critic* averaged) {
   torch::serialize::OutputArchive root, model_archive;
   critic->save(model_archive);
   root.write("model", model_archive);
+  if (averaged) {
+    torch::serialize::OutputArchive averaged_archive;
+    (*averaged)->save(averaged_archive);
+    root.write("model_average", averaged_archive);
+  }
   if (optimizer) {
     torch::serialize::OutputArchive optimizer_archive;
     optimizer->save(optimizer_archive);
@@ -62,7 +68,10 @@ void SaveCheckpoint(const std::string& path,
   }
 }
 
-CheckpointState LoadCheckpoint(const std::string& path, Critic& critic, torch::optim::Optimizer* optimizer) {
+CheckpointState LoadCheckpoint(const std::string& path,
+                               Critic& critic,
+                               torch::optim::Optimizer* optimizer,
+                               Critic* averaged) {
   if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
   torch::serialize::InputArchive root;
   try {
@@ -78,6 +87,12 @@ CheckpointState LoadCheckpoint(const std::string& path, Critic& critic, torch::o
       if (p.value().sizes().vec() != shapes[i++])
         throw IoError(path + ": checkpoint parameter " + p.key() +
                       " has another shape than this critic's; was it trained with other model options?");
+    }
+    if (averaged) {
+      torch::serialize::InputArchive averaged_archive;
+      if (!root.try_read("model_average", averaged_archive))
+        throw IoError(path + ": checkpoint has no 'model_average' (was it trained with train.weight_average = 0?)");
+      (*averaged)->load(averaged_archive);
     }
     if (optimizer) {
       torch::serialize::InputArchive optimizer_archive;

@@ -19,16 +19,22 @@ struct CheckpointState {
   std::string config_yaml;  // the resolved configuration of the run
 };
 
-// Writes model + optimiser + state to `path` atomically. `optimizer` may be null (weights only).
+// Writes model + optimiser + state to `path` atomically. `optimizer` may be null (weights only);
+// `averaged` (optional) is the trainer's exponential moving average of the weights, kept with them.
 void SaveCheckpoint(const std::string& path,
                     Critic& critic,
                     torch::optim::Optimizer* optimizer,
-                    const CheckpointState& state);
+                    const CheckpointState& state,
+                    Critic* averaged = nullptr);
 
 // Restores weights (and the optimiser state if `optimizer` is non-null, and torch's CPU generator)
 // from `path` into a critic built with the same options. IoError naming the path if it is missing
 // or does not fit (different architecture).
-CheckpointState LoadCheckpoint(const std::string& path, Critic& critic, torch::optim::Optimizer* optimizer);
+// With `averaged`, also the moving average saved beside the weights (IoError if it has none).
+CheckpointState LoadCheckpoint(const std::string& path,
+                               Critic& critic,
+                               torch::optim::Optimizer* optimizer,
+                               Critic* averaged = nullptr);
 
 // Builds the critic a checkpoint was trained with (its stored CriticOptions), loads the weights,
 // and returns it in eval() mode on the CPU; `options_out` (optional) receives the options.

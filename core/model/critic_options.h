@@ -16,6 +16,11 @@ struct CriticOptions {
   double dropout = 0.3;               // dropout probability after each hidden FC layer (paper: 0.3)
   bool batch_norm = false;            // FlowNetS convs as conv(no bias)-BatchNorm-LeakyReLU, as
                                       // flownet2-pytorch's batchNorm=True; FlowNet2-S weights need false
+  int render_size = 0;                // side of the proposal's rendering before the bilinear resize
+                                      // to S; 0: S/2 (paper). Stored with the checkpoint, so
+                                      // refinement renders as training did.
+
+  int RenderSize() const { return render_size > 0 ? render_size : input_size / 2; }
 
   void Check() const {
     PPC_CHECK_MSG(backbone == "flownets" || backbone == "resnet18",
@@ -27,6 +32,8 @@ struct CriticOptions {
     PPC_CHECK_GE(fc_hidden, 1);
     PPC_CHECK_GE(dropout, 0.0);
     PPC_CHECK_LT(dropout, 1.0);
+    PPC_CHECK_GE(render_size, 0);
+    PPC_CHECK_MSG(render_size <= input_size, "model.render_size " << render_size << " exceeds input_size " << input_size);
   }
   template <class V>
   void VisitFields(V& v) {
@@ -36,6 +43,7 @@ struct CriticOptions {
     v("fc_hidden", fc_hidden);
     v("dropout", dropout);
     v("batch_norm", batch_norm);
+    v("render_size", render_size);
   }
 };
 

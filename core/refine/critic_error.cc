@@ -65,7 +65,7 @@ CriticBackend::CriticBackend(const std::string& checkpoint,
   mesh_id_ = renderer->AddMesh(mesh);
   patch_options_.zoom_scale = options.zoom_scale;
   patch_options_.patch_size = impl_->critic_options.input_size;
-  patch_options_.render_size = options.render_size > 0 ? options.render_size : patch_options_.patch_size / 2;
+  patch_options_.render_size = options.render_size > 0 ? options.render_size : impl_->critic_options.RenderSize();
   patch_options_.Check();
   max_batch_ = options.max_batch;
   pipeline_ = options.pipeline;

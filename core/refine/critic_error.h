@@ -80,6 +80,9 @@ class CriticBackend : public ErrorBackend {
   std::vector<double> Forward(const std::vector<PatchPair>& pairs);
 
   int input_size() const;
+  // Side the candidates are rendered at before the resize to input_size() (the checkpoint's
+  // model.render_size unless critic.render_size overrides it).
+  int render_size() const { return patch_options_.render_size; }
   double diameter_mm() const { return diameter_mm_; }
   const CriticTiming& timing() const { return timing_; }
   std::string device() const;

@@ -40,7 +40,7 @@ TEST_CASE("BenchCommand.RenderAndRefineFiguresArePositiveAndFinite", "[eval]") {
   std::ifstream in(o.json);
   const nlohmann::json j = nlohmann::json::parse(in);
   for (const char* key : {"render_per_s_5k", "render_per_s_50k", "refine_overhead_ratio", "refine_iteration_ms",
-                          "critic_forward_batch_ms"}) {
+                          "critic_forward_batch_ms", "refine_single_overhead_ratio", "refine_single_iteration_ms"}) {
     INFO(key);
     REQUIRE(j.contains(key));
     CHECK(j[key].get<double>() > 0.0);
@@ -51,8 +51,9 @@ TEST_CASE("BenchCommand.RenderAndRefineFiguresArePositiveAndFinite", "[eval]") {
     if (value.is_number()) CHECK(std::isfinite(value.get<double>()));
     if (value.is_number()) CHECK(value.get<double>() > 0.0);
   }
-  // the refine batch is the 7-evaluation stencil of one instance (forward differences)
-  CHECK(j["refine_batch_size"].get<int>() == 7);
+  // the refine batch is the 7-evaluation stencil (forward differences) of each of the 8 instances
+  CHECK(j["refine_instances"].get<int>() == 8);
+  CHECK(j["refine_batch_size"].get<int>() == 8 * 7);
   CHECK(j["render_triangles_50k"].get<int>() > j["render_triangles_5k"].get<int>());
   CHECK_FALSE(std::filesystem::exists(o.json + ".scratch"));
 }

@@ -14,6 +14,7 @@
 #include "core/util/fs.h"
 #include "tests/support/temp_dir.h"
 #include "train/trainer.h"
+#include "train/training_data.h"
 
 // glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
 #undef CHECK
@@ -114,6 +115,93 @@ TEST_CASE("TrainPipeline.RunsAndResumesToTheSameWeights", "[train]") {
     CHECK(torch::equal(item.value(), pb[item.key()]));
   }
   CHECK(ReadFile(paths.out + "/train_log.csv") == ReadFile(resumed.out + "/train_log.csv"));
+}
+
+// Online frames (data.online_share) with the demo's datagen randomisation, and the weight average.
+TrainOptions OnlineOptions() {
+  TrainOptions o = TinyOptions();
+  o.data.online_share = 0.5;
+  o.data.online_frames_per_batch = 1;
+  o.data.online_datagen_config = testing::SourceDir() + "/configs/datagen/demo.yaml";
+  o.model.render_size = 64;  // = input_size: rendered without the resize
+  o.train.weight_average = 0.9;
+  return o;
+}
+
+TEST_CASE("TrainPipeline.OnlineFramesAreSeededAndTrainedOn", "[train]") {
+  testing::TempDir dir;
+  WriteTinyShard(dir.File("shards"), 8);
+  TrainPaths paths;
+  paths.dataset = DemoRoot();
+  paths.obj_id = 1;
+  paths.shards = dir.File("shards");
+  TrainOptions all_online = OnlineOptions();
+  all_online.data.online_share = 1.0;
+  all_online.data.online_frames_per_batch = 2;
+  TrainingData online(all_online, paths), shards_only(TinyOptions(), paths);
+  const auto w1 = online.MakeWorker(), w2 = online.MakeWorker(), w3 = shards_only.MakeWorker();
+  const std::vector<TrainingSample> a = online.TrainBatch(*w1, 0, 0), b = online.TrainBatch(*w2, 0, 0);
+  const std::vector<TrainingSample> other = online.TrainBatch(*w1, 0, 1), shard = shards_only.TrainBatch(*w3, 0, 0);
+  REQUIRE(a.size() == 3);
+  for (size_t i = 0; i < a.size(); ++i) {
+    INFO("sample " << i);
+    // Same (seed, epoch, batch): the same generated frame and proposal in another worker.
+    CHECK(cv::norm(a[i].obs, b[i].obs, cv::NORM_INF) == 0);
+    CHECK(a[i].true_px == b[i].true_px);
+    // Generated frames: the 640 x 480 demo camera, not the shard's 320 x 240 renders.
+    CHECK(cv::norm(a[i].obs, shard[i].obs, cv::NORM_INF) > 0);
+    CHECK(cv::norm(a[i].obs, other[i].obs, cv::NORM_INF) > 0);
+    // The segmentation target is the generated frame's visible mask: the object is in the patch.
+    CHECK(cv::mean(a[i].seg)[0] > 0.05);
+    CHECK(a[i].rend.rows == 64);
+  }
+}
+
+TEST_CASE("TrainPipeline.OnlineFramesWeightAverageResume", "[train]") {
+  testing::TempDir dir;
+  WriteTinyShard(dir.File("shards"), 8);
+  TrainPaths paths;
+  paths.dataset = DemoRoot();
+  paths.obj_id = 1;
+  paths.shards = dir.File("shards");
+  paths.out = dir.File("straight");
+  REQUIRE(RunTraining(OnlineOptions(), paths).completed);
+  // critic.pt holds the average, which differs from the last weights.
+  Critic averaged = LoadCriticForInference(paths.out + "/critic.pt");
+  Critic last = LoadCriticForInference(paths.out + "/checkpoints/last.pt");
+  bool differs = false;
+  const auto pl = last->named_parameters();
+  for (const auto& item : averaged->named_parameters()) differs = differs || !torch::equal(item.value(), pl[item.key()]);
+  CHECK(differs);
+
+  TrainOptions first = OnlineOptions();
+  first.train.stop_after_epochs = 2;
+  TrainPaths resumed = paths;
+  resumed.out = dir.File("resumed");
+  CHECK_FALSE(RunTraining(first, resumed).completed);
+  resumed.resume = true;
+  REQUIRE(RunTraining(OnlineOptions(), resumed).completed);
+  Critic b = LoadCriticForInference(resumed.out + "/critic.pt");
+  const auto pb = b->named_parameters();
+  for (const auto& item : averaged->named_parameters()) {
+    INFO(item.key());
+    CHECK(torch::equal(item.value(), pb[item.key()]));
+  }
+  CHECK(ReadFile(paths.out + "/train_log.csv") == ReadFile(resumed.out + "/train_log.csv"));
+  CHECK(ReadFile(paths.out + "/epochs.csv") == ReadFile(resumed.out + "/epochs.csv"));
+}
+
+TEST_CASE("TrainPipeline.OnlineFramesNeedARandomisation", "[train]") {
+  testing::TempDir dir;
+  WriteTinyShard(dir.File("shards"), 4);
+  TrainPaths paths;
+  paths.dataset = DemoRoot();
+  paths.obj_id = 1;
+  paths.shards = dir.File("shards");
+  paths.out = dir.File("out");
+  TrainOptions o = OnlineOptions();
+  o.data.online_datagen_config = "";
+  REQUIRE_THROWS_WITH(RunTraining(o, paths), Catch::Contains("resolved_config.yaml"));
 }
 
 TEST_CASE("TrainPipeline.MissingObjectInShards", "[train]") {
