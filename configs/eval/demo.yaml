@@ -25,6 +25,7 @@ renderer:
   require_gpu: false
   max_width: 512
   max_height: 512
+  software_threads: 1   # llvmpipe: one rasteriser thread, the other core runs the critic
 oracle:
   max_points: 500
 montage_patch_size: 128

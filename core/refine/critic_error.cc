@@ -155,25 +155,33 @@ std::vector<std::vector<double>> CriticBackend::EvaluateMany(const std::vector<E
     for (const Rigid3d& pose : poses[i]) candidates.push_back({f, &pose});
   }
   const size_t n = candidates.size();
-  // Chunks: two or more when pipelining pays (enough candidates), else one.
+  // Chunks: with pipelining and enough candidates, a small first chunk (its patches are the only
+  // ones not made while the critic runs) and up to 3 more of equal size; else one chunk.
   const size_t min_chunk = static_cast<size_t>(pipeline_min_chunk_);
-  const size_t num_chunks = pipeline_ && n >= 2 * min_chunk ? std::min<size_t>(4, n / min_chunk) : 1;
-  const size_t chunk = (n + num_chunks - 1) / std::max<size_t>(1, num_chunks);
+  std::vector<size_t> bounds{0};
+  if (pipeline_ && n >= 2 * min_chunk) {
+    bounds.push_back(min_chunk);
+    const size_t rest = n - min_chunk;
+    const size_t k = std::max<size_t>(1, std::min<size_t>(3, rest / min_chunk));
+    for (size_t c = 1; c <= k; ++c) bounds.push_back(min_chunk + (rest * c + k - 1) / k);
+  } else {
+    bounds.push_back(n);
+  }
+  bounds.back() = n;
   std::vector<double> flat;
   flat.reserve(n);
   if (n > 0) {
+    const bool pipelined = bounds.size() > 2;
     // The renderer is only ever used by one thread at a time: chunk c+1's task starts after chunk
     // c's patches were taken (get()).
-    std::future<std::vector<PatchPair>> next = std::async(
-        num_chunks > 1 ? std::launch::async : std::launch::deferred,
-        [&, this] { return PatchesOf(candidates, 0, std::min(n, chunk)); });
-    for (size_t begin = 0; begin < n; begin += chunk) {
+    std::future<std::vector<PatchPair>> next =
+        std::async(pipelined ? std::launch::async : std::launch::deferred,
+                   [&, this] { return PatchesOf(candidates, bounds[0], bounds[1]); });
+    for (size_t c = 0; c + 1 < bounds.size(); ++c) {
       std::vector<PatchPair> pairs = next.get();
-      const size_t next_begin = begin + chunk;
-      if (next_begin < n) {
-        next = std::async(std::launch::async, [&, this, next_begin] {
-          return PatchesOf(candidates, next_begin, std::min(n, next_begin + chunk));
-        });
+      if (c + 2 < bounds.size()) {
+        next = std::async(std::launch::async,
+                          [&, this, c] { return PatchesOf(candidates, bounds[c + 1], bounds[c + 2]); });
       }
       const std::vector<double> e = Forward(pairs);
       flat.insert(flat.end(), e.begin(), e.end());

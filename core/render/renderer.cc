@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include "core/render/egl_context.h"
 #include "core/render/gl_objects.h"
@@ -90,6 +92,7 @@ void RendererOptions::Check() const {
   PPC_CHECK_GT(max_width, 0);
   PPC_CHECK_GT(max_height, 0);
   PPC_CHECK_GE(static_cast<int64_t>(atlas_max_pixels), static_cast<int64_t>(max_width) * max_height);
+  PPC_CHECK_GE(software_threads, 0);
 }
 
 struct Renderer::Impl {
@@ -277,6 +280,8 @@ void Renderer::Impl::RenderChunk(const std::vector<RenderRequest>& requests,
 
 Renderer::Renderer(const RendererOptions& options) {
   options.Check();
+  if (options.software_threads > 0 && std::getenv("LP_NUM_THREADS") == nullptr)
+    setenv("LP_NUM_THREADS", std::to_string(options.software_threads).c_str(), 0);
   impl_ = std::make_unique<Impl>(options);
   ScopedCurrent current(impl_->context);
   impl_->Setup();

@@ -70,6 +70,10 @@ struct RendererOptions {
   // RenderBatch packs requests of a batch side by side and on top of each other into one
   // framebuffer of at most atlas_max_pixels pixels (>= max_width * max_height) and reads it back once.
   int atlas_max_pixels = 1024 * 1024;
+  // Rasteriser threads of Mesa's software renderer (llvmpipe's LP_NUM_THREADS), applied when the
+  // environment does not set it and before the process's first context opens; 0: Mesa's default
+  // (one per core). 1 leaves the other core to the critic on a 2-core machine. No effect on GPUs.
+  int software_threads = 0;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -77,6 +81,7 @@ struct RendererOptions {
     v("max_width", max_width);
     v("max_height", max_height);
     v("atlas_max_pixels", atlas_max_pixels);
+    v("software_threads", software_threads);
   }
 };
 
