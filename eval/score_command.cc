@@ -68,7 +68,28 @@ std::string Summary(const std::vector<RecallTable>& tables, const std::vector<st
                         tables[i].ignored_estimates);
   }
   line.pop_back();
+  // What refinement broke: instances the first file passes and a later one fails.
+  for (size_t i = 1; i < tables.size(); ++i) {
+    line += fmt::format("\n{} vs {}: passing before, failing after:", names[i], names[0]);
+    for (Metric m : {Metric::kAddS, Metric::kReprojS, Metric::kCm5Deg5S}) {
+      const Regressions r = CountRegressions(tables[0], tables[i], m);
+      line += fmt::format(" {} {} of {} ({:.1f} %);", MetricTitle(m), r.failed_after, r.passed_before, 100.0 * r.Share());
+    }
+    line.pop_back();
+  }
   return line;
+}
+
+// For several files: "regressions_vs_<first>" in each later file's entry, per metric key.
+void AddRegressions(const std::vector<RecallTable>& tables, const std::vector<std::string>& names, nlohmann::json* j) {
+  for (size_t i = 1; i < tables.size(); ++i) {
+    nlohmann::json r = nlohmann::json::object();
+    for (Metric m : kAllMetrics) {
+      const Regressions c = CountRegressions(tables[0], tables[i], m);
+      r[MetricKey(m)] = {{"passed_before", c.passed_before}, {"failed_after", c.failed_after}};
+    }
+    (*j)[names[i]]["regressions_vs_" + names[0]] = r;
+  }
 }
 
 }  // namespace
@@ -97,7 +118,9 @@ int RunScore(const ScoreOptions& options) {
     }
   }
   const std::vector<std::string> names = ColumnNames(options.results);
-  const std::string json = ScoresJson(tables, names).dump(2) + "\n";
+  nlohmann::json scores = ScoresJson(tables, names);
+  if (tables.size() > 1) AddRegressions(tables, names, &scores);
+  const std::string json = scores.dump(2) + "\n";
   const std::string printed = FormatTables(tables, names, format);
   // All output is computed; now write (each file atomically).
   if (!options.json.empty()) WriteFileAtomic(options.json, json);

@@ -10,7 +10,11 @@ Objects (colour patterns make rotations observable):
   3 duck    yellow body, head, orange beak, dark eyes, white wing patches (~150 mm)
   4 bottle  elliptic bottle exactly 180-degree symmetric about z, colours included (~170 mm)
 
-Usage: /usr/bin/python3 tools/make_demo_objects.py [--out tools/demo_assets/models]
+With --holdout, also object 5, never used to choose any setting of ppc (the check of issue 5's
+"objects it has never seen"):
+  5 kettle  squat body with a checker belt, cone spout, arched handle, lid knob (~200 mm)
+
+Usage: /usr/bin/python3 tools/make_demo_objects.py [--out tools/demo_assets/models] [--holdout]
 """
 import argparse
 import json
@@ -227,6 +231,30 @@ def make_bottle():
     return p
 
 
+def make_kettle():
+    body = ellipsoid([0, 0, 0], [60, 60, 48], 60, 36, [0.75, 0.78, 0.82])
+    x, y, z = body.verts.T
+    ang = np.arctan2(y, x)
+    belt = np.abs(z) < 14
+    checker = (np.floor((ang + np.pi) / (np.pi / 8)) + np.floor((z + 14) / 14)) % 2 == 0
+    body.colors[belt & checker] = [0.1, 0.2, 0.55]
+    body.colors[z < -40] = [0.2, 0.2, 0.2]                 # dark base
+    body.colors[(z > 20) & (np.abs(ang) < 0.6)] = [0.9, 0.5, 0.1]  # orange patch above the spout
+
+    def spout_fn(u, v):  # a cone along +x, from the body's side to the tip
+        t = v / np.pi
+        r = 14.0 * (1.0 - 0.65 * t)
+        return 45.0 + 60.0 * t, r * np.cos(u), 5.0 + 35.0 * t + r * np.sin(u)
+    spout = closed_surface(spout_fn, 24, 16)
+    spout.colors = np.tile([0.15, 0.6, 0.3], (len(spout.verts), 1))
+    handle = torus(30.0, 6.0, 40, 12)
+    handle.verts[:, 0] -= 55.0   # arched on the -x side
+    handle.verts[:, 2] += 10.0
+    handle.colors = np.tile([0.55, 0.1, 0.45], (len(handle.verts), 1))
+    knob = ellipsoid([0, 0, 52], [12, 12, 9], 20, 10, [0.85, 0.15, 0.15])
+    return merge([body, spout, handle, knob])
+
+
 def check_symmetric(part):
     flipped = part.verts * np.array([-1.0, -1.0, 1.0])
     key = {tuple(v): i for i, v in enumerate(part.verts)}
@@ -276,9 +304,10 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     here = os.path.dirname(os.path.abspath(__file__))
     parser.add_argument("--out", default=os.path.join(here, "demo_assets", "models"))
+    parser.add_argument("--holdout", action="store_true", help="also write object 5 (kettle), for held-out checks")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    objects = [make_mug(), make_box(), make_duck(), make_bottle()]
+    objects = [make_mug(), make_box(), make_duck(), make_bottle()] + ([make_kettle()] if args.holdout else [])
     info = {}
     for obj_id, part in enumerate(objects, start=1):
         assert 2000 <= len(part.verts) <= 10000, (obj_id, len(part.verts))

@@ -169,7 +169,12 @@ PairErrors EvaluatePair(const MetricObject& o, const Intrinsics& k, const Rigid3
 }
 
 // Greedy matching of one (frame, object) group for every metric; adds the passes to `passed`.
-void MatchGroup(const std::vector<std::vector<PairErrors>>& errors, size_t num_gt, std::array<int, kNumMetrics>* passed) {
+// `gt_passed[j][m]`: ground truth j was matched by an estimate passing metric m.
+void MatchGroup(const std::vector<std::vector<PairErrors>>& errors,
+                size_t num_gt,
+                std::array<int, kNumMetrics>* passed,
+                std::vector<std::array<bool, kNumMetrics>>* gt_passed) {
+  gt_passed->assign(num_gt, std::array<bool, kNumMetrics>{});
   for (int m = 0; m < kNumMetrics; ++m) {
     std::vector<bool> taken(num_gt, false);
     for (const std::vector<PairErrors>& row : errors) {
@@ -178,12 +183,28 @@ void MatchGroup(const std::vector<std::vector<PairErrors>>& errors, size_t num_g
         if (!taken[j] && (best < 0 || row[j].error[m] < row[best].error[m])) best = static_cast<int>(j);
       }
       taken[best] = true;
-      if (row[best].pass[m]) ++(*passed)[m];
+      if (row[best].pass[m]) {
+        ++(*passed)[m];
+        (*gt_passed)[static_cast<size_t>(best)][static_cast<size_t>(m)] = true;
+      }
     }
   }
 }
 
 }  // namespace
+
+Regressions CountRegressions(const RecallTable& before, const RecallTable& after, Metric metric) {
+  const size_t m = static_cast<size_t>(metric);
+  Regressions r;
+  for (const auto& [key, pass] : before.instance_passed) {
+    if (!pass[m]) continue;
+    ++r.passed_before;
+    const auto it = after.instance_passed.find(key);
+    PPC_CHECK_MSG(it != after.instance_passed.end(), "CountRegressions: tables of different scoring sets");
+    if (!it->second[m]) ++r.failed_after;
+  }
+  return r;
+}
 
 RecallTable ScoreEstimates(const ScoringSet& set,
                            const std::map<int, MetricObject>& objects,
@@ -228,7 +249,11 @@ RecallTable ScoreEstimates(const ScoringSet& set,
         errors.back().push_back(EvaluatePair(objects.at(obj_id), group.k, estimates[i].cam_from_model, gt, options));
       }
     }
-    MatchGroup(errors, group.gts.size(), &rec.passed);
+    std::vector<std::array<bool, kNumMetrics>> gt_passed;
+    MatchGroup(errors, group.gts.size(), &rec.passed, &gt_passed);
+    for (size_t j = 0; j < gt_passed.size(); ++j) {
+      table.instance_passed[{std::get<0>(key), std::get<1>(key), obj_id, static_cast<int>(j)}] = gt_passed[j];
+    }
   }
   for (auto& [obj_id, rec] : per_object) table.objects.push_back(rec);
   return table;

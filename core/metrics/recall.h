@@ -87,13 +87,26 @@ struct ObjectRecall {
   double Recall(Metric metric) const;  // percent; 0 when instances == 0
 };
 
+// One ground-truth instance: scene_id, im_id, obj_id, index in the frame's scene_gt list of the object.
+using InstanceKey = std::tuple<int, int, int, int>;
+
 struct RecallTable {
   std::vector<ObjectRecall> objects;  // ascending obj_id
+  std::map<InstanceKey, std::array<bool, kNumMetrics>> instance_passed;  // per instance and metric
   int used_estimates = 0;             // estimates of scored (frame, object) pairs
   int ignored_estimates = 0;          // estimates outside the scored set
   double MeanRecall(Metric metric) const;  // mean over objects
   int TotalInstances() const;
 };
+
+// Instances that pass `metric` in `before` and fail it in `after` (same scoring set), and how many
+// passed in `before`: the refinement's losses.
+struct Regressions {
+  int passed_before = 0;
+  int failed_after = 0;
+  double Share() const { return passed_before > 0 ? static_cast<double>(failed_after) / passed_before : 0.0; }
+};
+Regressions CountRegressions(const RecallTable& before, const RecallTable& after, Metric metric);
 
 // Scores one results file. IoError naming `source` for an estimate whose obj_id has no model.
 RecallTable ScoreEstimates(const ScoringSet& set,

@@ -101,6 +101,26 @@ TEST_CASE("Recall.GreedyAssignmentToLowestError", "[metrics]") {
   CHECK(t.objects[0].passed[static_cast<int>(Metric::kCm5Deg5)] == 1);
 }
 
+TEST_CASE("Recall.RegressionsCountInstancesLostBetweenFiles", "[metrics]") {
+  Fixture f;
+  // Before: instance 0 of image 0 (x = -100) and image 1's instance pass ADD; after: image 1's
+  // estimate moved 200 mm away (lost), image 0's second instance gained.
+  const RecallTable before = f.Score({Est(0, 1, 0.9, {-100, 0, 801}), Est(1, 1, 0.9, {0, 0, 600})});
+  const RecallTable after = f.Score({Est(0, 1, 0.9, {-100, 0, 801}), Est(0, 1, 0.8, {100, 0, 800}),
+                                     Est(1, 1, 0.9, {0, 0, 800})});
+  CHECK(before.instance_passed.size() == 4);
+  CHECK(before.instance_passed.at({1, 0, 1, 0})[static_cast<int>(Metric::kAdd)]);
+  CHECK_FALSE(before.instance_passed.at({1, 0, 1, 1})[static_cast<int>(Metric::kAdd)]);
+  CHECK(after.instance_passed.at({1, 0, 1, 1})[static_cast<int>(Metric::kAdd)]);
+  const Regressions r = CountRegressions(before, after, Metric::kAdd);
+  CHECK(r.passed_before == 2);
+  CHECK(r.failed_after == 1);
+  CHECK(r.Share() == Approx(0.5));
+  const Regressions none = CountRegressions(after, after, Metric::kAdd);
+  CHECK(none.passed_before == 2);
+  CHECK(none.failed_after == 0);
+}
+
 TEST_CASE("Recall.TargetsObjectsAndErrors", "[metrics]") {
   Fixture f;
   const std::vector<Target> targets = {{1, 1, 1, 1}};
