@@ -1,4 +1,4 @@
-# CPU profile for the demo objects (2 cores, ~2.5 minutes per object): a narrow FlowNetS at 128 px
+# CPU profile for the demo objects (2 cores, ~2.7 minutes per object): a narrow FlowNetS at 128 px
 # (width 0.25: FlowNet2-S weights cannot load, so it trains from scratch with a higher lr) with
 # BatchNorm (flownet2-pytorch's batchNorm=True; converges much faster from scratch), the paper's
 # loss and targets (eq. 1 in 512-reference-patch px, saturated at 50), and half of the proposals
@@ -17,12 +17,12 @@ sample: {zoom_scale: 1.2, reference_patch: 512, target_saturation_px: 50, model_
 data: {real_share: 0.0, val_fraction: 0.1, val_samples: 400, workers: 1, prefetch_batches: 4, cache_frames: true, render_threads: 1,
        online_share: 0.5, online_frames_per_batch: 2}
 train:
-  epochs: 9
+  epochs: 12
   batches_per_epoch: 60
   batch_size: 16
   lr: 1.0e-3
   lr_gamma: 0.3
-  lr_step_epochs: 4
+  lr_step_epochs: 5
   weight_decay: 5.0e-4
   reproj_weight: 0.01
   seg_weight: 0.3
