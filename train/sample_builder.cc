@@ -1,6 +1,7 @@
 #include "train/sample_builder.h"
 
 #include <algorithm>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "core/geometry/reprojection.h"
@@ -48,9 +49,12 @@ TrainingSample BuildSample(const Observation& observation,
   mask.convertTo(mask_f, CV_32F, 1.0 / 255.0);
   cv::resize(mask_f, s.seg, cv::Size(input_size / 16, input_size / 16), 0, 0, cv::INTER_AREA);
 
-  const double e = PatchReprojectionErrorPx(observation.k, object.points_in_model, object.diameter_mm,
-                                            options.zoom_scale, options.reference_patch, est,
-                                            observation.cam_from_model);
+  double e = std::numeric_limits<double>::infinity();
+  for (const Rigid3d& sym : object.symmetries) {
+    e = std::min(e, PatchReprojectionErrorPx(observation.k, object.points_in_model, object.diameter_mm,
+                                             options.zoom_scale, options.reference_patch, est,
+                                             observation.cam_from_model * sym));
+  }
   s.true_px = static_cast<float>(e);
   s.target_px = static_cast<float>(std::min(e, options.target_saturation_px));
   return s;

@@ -29,6 +29,9 @@ struct SampleObject {
   Eigen::Matrix3Xd points_in_model;  // model points for eq. (1), mm
   double diameter_mm = 0;
   int mesh_id = 0;                   // in the Renderer passed to BuildSample
+  // model_from_model symmetry transforms, identity first; the target is the smallest eq. (1) error
+  // over gt * S for S in these (just the identity: the plain error).
+  std::vector<Rigid3d> symmetries{Rigid3d()};
 };
 
 // Evenly subsampled mesh vertices (at most `max_points`), as a 3 x M matrix in mm.

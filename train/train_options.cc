@@ -21,6 +21,7 @@ void SampleOptions::Check() const {
   PPC_CHECK_GT(reference_patch, 0);
   PPC_CHECK_GT(target_saturation_px, 0.0);
   PPC_CHECK_GE(model_points, 1);
+  PPC_CHECK_GT(symmetry_step_deg, 0.0);
 }
 
 void DataOptions::Check() const {

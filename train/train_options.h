@@ -46,6 +46,12 @@ struct SampleOptions {
   int reference_patch = 512;        // eq. (1) is measured in pixels of this patch size
   double target_saturation_px = 50; // the regression target is min(error, this)
   int model_points = 1000;          // model vertices used for eq. (1) (evenly subsampled)
+  // Not in the paper (which trains on plain eq. (1)): for an object with symmetries in
+  // models_info.json, the target is the smallest eq. (1) error over the ground truth's symmetric
+  // equivalents (continuous symmetries sampled every symmetry_step_deg). A truly symmetric object
+  // looks the same under all of them, so the plain error gives one image pair several targets.
+  bool symmetric_target = false;
+  double symmetry_step_deg = 5.0;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -53,6 +59,8 @@ struct SampleOptions {
     v("reference_patch", reference_patch);
     v("target_saturation_px", target_saturation_px);
     v("model_points", model_points);
+    v("symmetric_target", symmetric_target);
+    v("symmetry_step_deg", symmetry_step_deg);
   }
 };
 

@@ -31,6 +31,11 @@ TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths)
   object_.diameter_mm = dataset_->object_info(paths.obj_id).diameter_mm;
   object_.points_in_model = SubsampleVertices(mesh_.vertices, options.sample.model_points);
   object_.mesh_id = 0;
+  const ObjectInfo& info = dataset_->object_info(paths.obj_id);
+  if (options.sample.symmetric_target && info.IsSymmetric()) {
+    object_.symmetries = info.SymmetryTransforms(options.sample.symmetry_step_deg);
+    PPC_LOG_INFO("object {}: symmetry-aware targets over {} equivalent poses", paths.obj_id, object_.symmetries.size());
+  }
   const double split = 1.0 - options.data.val_fraction;
   const bool cache = options.data.cache_frames;
   train_ = std::make_unique<ShardSource>(paths.shards, paths.obj_id, 0.0, split, cache);

@@ -204,6 +204,40 @@ TEST_CASE("TrainPipeline.OnlineFramesNeedARandomisation", "[train]") {
   REQUIRE_THROWS_WITH(RunTraining(o, paths), Catch::Contains("resolved_config.yaml"));
 }
 
+TEST_CASE("TrainPipeline.SymmetryAwareTargetOfTheTwinPose", "[train]") {
+  // Object 4 of the demo set is exactly 180-degree symmetric about z: the proposal gt * twin looks
+  // the same as gt, so its symmetry-aware target is 0, while the plain eq. (1) error is large.
+  BopDataset dataset(DemoRoot());
+  const ObjectInfo& info = dataset.object_info(4);
+  REQUIRE(info.IsSymmetric());
+  const std::vector<Rigid3d> sym = info.SymmetryTransforms(5.0);
+  REQUIRE(sym.size() == 2);
+  Renderer renderer;
+  SampleObject object;
+  object.mesh_id = renderer.AddMesh(LoadMesh(dataset.ModelPath(4)));
+  object.diameter_mm = info.diameter_mm;
+  object.points_in_model = SubsampleVertices(LoadMesh(dataset.ModelPath(4)).vertices, 300);
+  Observation obs;
+  obs.rgb = cv::Mat(240, 320, CV_8UC3, cv::Scalar(40, 80, 120));
+  obs.mask_visib = cv::Mat::zeros(240, 320, CV_8UC1);
+  obs.k = Intrinsics{300, 300, 160, 120};
+  obs.cam_from_model = Rigid3d(ExpSO3(Eigen::Vector3d(0.4, -0.2, 0.3)), Eigen::Vector3d(0, 0, 600));
+  Proposal twin;
+  twin.cam_from_model = obs.cam_from_model * sym[1];
+  SampleOptions so;
+  const TrainingSample plain = BuildSample(obs, twin, object, so, 64, 32, renderer);
+  object.symmetries = sym;
+  const TrainingSample aware = BuildSample(obs, twin, object, so, 64, 32, renderer);
+  CHECK(plain.true_px > 100.0);
+  CHECK(aware.true_px == Approx(0.0).margin(1e-6));
+  // Away from both, the symmetry-aware target is the smaller of the two plain errors.
+  Proposal off = twin;
+  off.cam_from_model.translation += Eigen::Vector3d(6, 0, 0);
+  const TrainingSample near_twin = BuildSample(obs, off, object, so, 64, 32, renderer);
+  CHECK(near_twin.true_px > 0.0);
+  CHECK(near_twin.true_px < plain.true_px);
+}
+
 TEST_CASE("TrainPipeline.MissingObjectInShards", "[train]") {
   testing::TempDir dir;
   WriteTinyShard(dir.File("shards"), 4);
