@@ -78,13 +78,19 @@ TrainOptions TinyOptions() {
   return o;
 }
 
-TEST_CASE("TrainPipeline.RunsAndResumesToTheSameWeights", "[train]") {
-  testing::TempDir dir;
-  WriteTinyShard(dir.File("shards"), 12);
+// A tiny shard of `frames` object-1 frames in DIR/shards and the paths of a run on object `obj_id`.
+TrainPaths TinyRun(testing::TempDir& dir, int frames, int obj_id) {
+  WriteTinyShard(dir.File("shards"), frames);
   TrainPaths paths;
   paths.dataset = DemoRoot();
-  paths.obj_id = 1;
+  paths.obj_id = obj_id;
   paths.shards = dir.File("shards");
+  return paths;
+}
+
+TEST_CASE("TrainPipeline.RunsAndResumesToTheSameWeights", "[train]") {
+  testing::TempDir dir;
+  TrainPaths paths = TinyRun(dir, 12, 1);
   paths.out = dir.File("straight");
   const TrainSummary straight = RunTraining(TinyOptions(), paths);
   CHECK(straight.completed);
@@ -130,11 +136,7 @@ TrainOptions OnlineOptions() {
 
 TEST_CASE("TrainPipeline.OnlineFramesAreSeededAndTrainedOn", "[train]") {
   testing::TempDir dir;
-  WriteTinyShard(dir.File("shards"), 8);
-  TrainPaths paths;
-  paths.dataset = DemoRoot();
-  paths.obj_id = 1;
-  paths.shards = dir.File("shards");
+  TrainPaths paths = TinyRun(dir, 8, 1);
   TrainOptions all_online = OnlineOptions();
   all_online.data.online_share = 1.0;
   all_online.data.online_frames_per_batch = 2;
@@ -159,11 +161,7 @@ TEST_CASE("TrainPipeline.OnlineFramesAreSeededAndTrainedOn", "[train]") {
 
 TEST_CASE("TrainPipeline.OnlineFramesWeightAverageResume", "[train]") {
   testing::TempDir dir;
-  WriteTinyShard(dir.File("shards"), 8);
-  TrainPaths paths;
-  paths.dataset = DemoRoot();
-  paths.obj_id = 1;
-  paths.shards = dir.File("shards");
+  TrainPaths paths = TinyRun(dir, 8, 1);
   paths.out = dir.File("straight");
   REQUIRE(RunTraining(OnlineOptions(), paths).completed);
   // critic.pt holds the average, which differs from the last weights.
@@ -193,11 +191,7 @@ TEST_CASE("TrainPipeline.OnlineFramesWeightAverageResume", "[train]") {
 
 TEST_CASE("TrainPipeline.OnlineFramesNeedARandomisation", "[train]") {
   testing::TempDir dir;
-  WriteTinyShard(dir.File("shards"), 4);
-  TrainPaths paths;
-  paths.dataset = DemoRoot();
-  paths.obj_id = 1;
-  paths.shards = dir.File("shards");
+  TrainPaths paths = TinyRun(dir, 4, 1);
   paths.out = dir.File("out");
   TrainOptions o = OnlineOptions();
   o.data.online_datagen_config = "";
@@ -240,11 +234,7 @@ TEST_CASE("TrainPipeline.SymmetryAwareTargetOfTheTwinPose", "[train]") {
 
 TEST_CASE("TrainPipeline.MissingObjectInShards", "[train]") {
   testing::TempDir dir;
-  WriteTinyShard(dir.File("shards"), 4);
-  TrainPaths paths;
-  paths.dataset = DemoRoot();
-  paths.obj_id = 2;
-  paths.shards = dir.File("shards");
+  TrainPaths paths = TinyRun(dir, 4, 2);
   paths.out = dir.File("out");
   REQUIRE_THROWS_WITH(RunTraining(TinyOptions(), paths), Catch::Contains("no shard sample of object 2"));
 }
