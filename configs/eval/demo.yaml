@@ -26,6 +26,7 @@ renderer:
   max_width: 512
   max_height: 512
   software_threads: 1   # llvmpipe: one rasteriser thread, the other core runs the critic
+  cull_back_faces: true # closed, outward-wound meshes only (checked per mesh): same images, ~40 % less patch time
 oracle:
   max_points: 500
 montage_patch_size: 128

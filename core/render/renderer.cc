@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Geometry>
+#include <map>
 #include <cstdlib>
 #include <string>
 
@@ -18,7 +20,27 @@ namespace {
 struct GpuMesh {
   gl::Object vao, vertices, indices;
   GLsizei index_count = 0;
+  bool cull = false;  // back faces culled (closed, outward-wound mesh and cull_back_faces)
 };
+
+// Closed (each directed edge once, its reverse once) and wound outward (positive signed volume).
+bool ClosedAndOutward(const Mesh& mesh) {
+  std::map<std::pair<int, int>, int> edges;
+  double volume6 = 0.0;
+  for (int f = 0; f < mesh.NumFaces(); ++f) {
+    const int v[3] = {mesh.faces(0, f), mesh.faces(1, f), mesh.faces(2, f)};
+    for (int k = 0; k < 3; ++k) {
+      if (++edges[{v[k], v[(k + 1) % 3]}] > 1) return false;
+    }
+    const Eigen::Vector3d a = mesh.vertices.col(v[0]).cast<double>(), b = mesh.vertices.col(v[1]).cast<double>(),
+                          c = mesh.vertices.col(v[2]).cast<double>();
+    volume6 += a.dot(b.cross(c));
+  }
+  for (const auto& [edge, count] : edges) {
+    if (!edges.count({edge.second, edge.first})) return false;
+  }
+  return volume6 > 0.0;
+}
 
 // Where a request lands in the atlas framebuffer: lower-left corner in GL window coordinates.
 struct Placement {
@@ -158,7 +180,9 @@ void Renderer::Impl::Setup() {
   rb_depth = gl::MakeRenderbuffer();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);
+  glDisable(GL_CULL_FACE);  // per mesh in DrawRequest
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
   glDisable(GL_BLEND);
   glDisable(GL_DITHER);  // determinism: no ordered dither on the 8-bit conversion
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -219,6 +243,11 @@ void Renderer::Impl::DrawRequest(const RenderRequest& r, const Placement& place)
     const Eigen::Matrix4f cam_from_model = PoseMatrix(item.cam_from_model);
     glUniformMatrix4fv(loc_cam_from_model, 1, GL_FALSE, cam_from_model.data());
     glUniform1ui(loc_instance, static_cast<GLuint>(item.instance_id));
+    if (mesh.cull) {
+      glEnable(GL_CULL_FACE);
+    } else {
+      glDisable(GL_CULL_FACE);
+    }
     glBindVertexArray(mesh.vao.id());
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
   }
@@ -307,7 +336,8 @@ int Renderer::AddMesh(const Mesh& mesh) {
   }
   const Eigen::Matrix<uint32_t, 3, Eigen::Dynamic> indices = mesh.faces.cast<uint32_t>();
   ScopedCurrent current(impl_->context);
-  GpuMesh gpu{gl::MakeVertexArray(), gl::MakeBuffer(), gl::MakeBuffer(), static_cast<GLsizei>(indices.size())};
+  GpuMesh gpu{gl::MakeVertexArray(), gl::MakeBuffer(), gl::MakeBuffer(), static_cast<GLsizei>(indices.size()),
+              impl_->options.cull_back_faces && ClosedAndOutward(mesh)};
   glBindVertexArray(gpu.vao.id());
   glBindBuffer(GL_ARRAY_BUFFER, gpu.vertices.id());
   glBufferData(GL_ARRAY_BUFFER, interleaved.size() * sizeof(float), interleaved.data(), GL_STATIC_DRAW);
@@ -325,6 +355,12 @@ int Renderer::AddMesh(const Mesh& mesh) {
 }
 
 int Renderer::NumMeshes() const { return static_cast<int>(impl_->meshes.size()); }
+
+bool Renderer::CullsBackFaces(int mesh_id) const {
+  PPC_CHECK_GE(mesh_id, 0);
+  PPC_CHECK_LT(mesh_id, NumMeshes());
+  return impl_->meshes[static_cast<size_t>(mesh_id)].cull;
+}
 
 RenderOutput Renderer::Render(const RenderRequest& request) { return RenderBatch({request}).front(); }
 

@@ -74,6 +74,11 @@ struct RendererOptions {
   // environment does not set it and before the process's first context opens; 0: Mesa's default
   // (one per core). 1 leaves the other core to the critic on a 2-core machine. No effect on GPUs.
   int software_threads = 0;
+  // Skip triangles facing away from the camera for the meshes where that cannot change an image:
+  // closed (every edge in two faces, once in each direction) and wound outward (positive signed
+  // volume), checked in AddMesh; other meshes are drawn with both sides. Half the triangles
+  // to rasterise (on llvmpipe 64-px patches: ~1.7 -> ~1 ms per render).
+  bool cull_back_faces = false;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -82,6 +87,7 @@ struct RendererOptions {
     v("max_height", max_height);
     v("atlas_max_pixels", atlas_max_pixels);
     v("software_threads", software_threads);
+    v("cull_back_faces", cull_back_faces);
   }
 };
 
@@ -100,6 +106,8 @@ class Renderer {
   // Precondition: at least one face; colours and normals have one column per vertex.
   int AddMesh(const Mesh& mesh);
   int NumMeshes() const;
+  // Whether mesh `mesh_id` is drawn with back faces culled (cull_back_faces and closed + outward).
+  bool CullsBackFaces(int mesh_id) const;
 
   // Renders one request. Throws std::invalid_argument on a bad request (unknown mesh id, size out of
   // range, near >= far, instance_id out of 1..65535), RenderError on a GL failure.

@@ -6,6 +6,7 @@
 
 #include "core/geometry/so3.h"
 #include "core/render/egl_context.h"
+#include "core/io/mesh.h"
 #include "core/render/primitive_meshes.h"
 #include "tests/render/render_test_util.h"
 #include "tests/support/temp_dir.h"
@@ -176,6 +177,44 @@ TEST_CASE("Renderer.Deterministic", "[render]") {
     CHECK(std::memcmp(x.data, y.data, x.total() * x.elemSize()) == 0);
   }
   CHECK(cv::countNonZero(a.instance == 2) > 1000);
+}
+
+TEST_CASE("Renderer.BackFaceCullingKeepsClosedMeshImages", "[render]") {
+  // Demo objects 1, 3, 4 are closed and wound outward: culling their back faces changes no byte.
+  RendererOptions cull;
+  cull.cull_back_faces = true;
+  Renderer culled(cull);
+  Renderer& plain = SharedRenderer();
+  Rng rng = testing::SeededRng("Renderer.BackFaceCulling");
+  for (int obj = 1; obj <= 4; ++obj) {
+    const Mesh mesh = LoadMesh(testing::SourceDir() + "/tools/demo_assets/models/obj_00000" + std::to_string(obj) + ".ply");
+    const int a = plain.AddMesh(mesh), b = culled.AddMesh(mesh);
+    for (int i = 0; i < 4; ++i) {
+      INFO("object " << obj << ", pose " << i);
+      const Rigid3d pose(RandomRotation(rng), Eigen::Vector3d(Uniform(rng, -30, 30), Uniform(rng, -30, 30), 600));
+      const RenderOutput x = plain.Render(MakeRequest({{a, pose, 1}}));
+      const RenderOutput y = culled.Render(MakeRequest({{b, pose, 1}}));
+      CHECK(cv::countNonZero(x.instance) > 100);
+      CHECK(culled.CullsBackFaces(b) == (obj != 2));  // the box: six grids with seams by index
+      CHECK_FALSE(plain.CullsBackFaces(a));
+      CHECK(cv::norm(x.rgb, y.rgb, cv::NORM_INF) == 0);
+      CHECK(cv::norm(x.depth, y.depth, cv::NORM_INF) == 0);
+    }
+  }
+  // Object 3 wound inward (culling would show its far side) or with a face removed (open) is drawn
+  // two-sided: the same image as without the option.
+  const Mesh duck = LoadMesh(testing::SourceDir() + "/tools/demo_assets/models/obj_000003.ply");
+  Mesh inward = duck;
+  inward.faces.row(1).swap(inward.faces.row(2));
+  Mesh open = duck;
+  open.faces.conservativeResize(3, open.faces.cols() - 1);
+  const Rigid3d at(RandomRotation(rng), Eigen::Vector3d(0, 0, 600));
+  for (const Mesh* m : {&inward, &open}) {
+    const int id = culled.AddMesh(*m), ref = plain.AddMesh(*m);
+    CHECK_FALSE(culled.CullsBackFaces(id));
+    const RenderOutput x = plain.Render(MakeRequest({{ref, at, 1}})), y = culled.Render(MakeRequest({{id, at, 1}}));
+    CHECK(cv::norm(x.depth, y.depth, cv::NORM_INF) == 0);
+  }
 }
 
 TEST_CASE("Renderer.RejectsBadRequests", "[render]") {
