@@ -76,7 +76,8 @@ struct RendererOptions {
   int software_threads = 0;
   // Skip triangles facing away from the camera for the meshes where that cannot change an image:
   // closed (every edge in two faces, once in each direction) and wound outward (positive signed
-  // volume), checked in AddMesh; other meshes are drawn with both sides. Half the triangles
+  // volume), checked in AddMesh; other meshes are drawn with both sides. (Silhouette pixels where
+  // a back face tied a front face in the depth test can differ.) Half the triangles
   // to rasterise (on llvmpipe 64-px patches: ~1.7 -> ~1 ms per render).
   bool cull_back_faces = false;
   void Check() const;
