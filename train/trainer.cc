@@ -83,14 +83,6 @@ void UpdateAverage(Critic& averaged, Critic& critic, double decay) {
   }
 }
 
-void CopyWeights(Critic& to, Critic& from) {
-  torch::NoGradGuard no_grad;
-  auto t = to->parameters(), f = from->parameters();
-  for (size_t i = 0; i < t.size(); ++i) t[i].copy_(f[i]);
-  auto tb = to->buffers(), fb = from->buffers();
-  for (size_t i = 0; i < tb.size(); ++i) tb[i].copy_(fb[i]);
-}
-
 ValMetrics Evaluate(Critic& critic, const std::vector<Batch>& val) {
   torch::NoGradGuard no_grad;
   critic->eval();
@@ -111,10 +103,6 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   options.Check();
   const ScheduleOptions& sch = options.train;
   if (sch.intra_op_threads > 0) torch::set_num_threads(sch.intra_op_threads);
-  // llvmpipe sizes its rasteriser thread pool from LP_NUM_THREADS when the first context opens;
-  // by default one thread per core in every worker's context, which fights the torch threads.
-  if (options.data.render_threads > 0 && std::getenv("LP_NUM_THREADS") == nullptr)
-    setenv("LP_NUM_THREADS", std::to_string(options.data.render_threads).c_str(), 0);
   const torch::Device device = PickDevice(sch.device);
   TrainingData data(options, paths);
   EnsureDirectory(paths.out);
@@ -133,7 +121,7 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   if (sch.weight_average > 0) {
     averaged = Critic(options.model);
     averaged->to(device);
-    CopyWeights(averaged, critic);
+    UpdateAverage(averaged, critic, 0.0);  // = a copy
   }
   Critic* averaged_ptr = sch.weight_average > 0 ? &averaged : nullptr;
   torch::optim::Adam adam(critic->parameters(), torch::optim::AdamOptions(sch.lr).weight_decay(sch.weight_decay));

@@ -66,6 +66,7 @@ TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths)
 std::unique_ptr<Renderer> TrainingData::MakeRenderer() const {
   RendererOptions ro;
   ro.max_width = ro.max_height = std::max(options_.model.RenderSize(), 64);
+  ro.software_threads = options_.data.render_threads;  // before the process's first context opens
   ro.atlas_max_pixels = std::max(ro.atlas_max_pixels, ro.max_width * ro.max_height);
   auto renderer = std::make_unique<Renderer>(ro);
   renderer->AddMesh(mesh_);
@@ -83,7 +84,10 @@ std::unique_ptr<SampleWorker> TrainingData::MakeWorker() const {
 }
 
 TrainingSample TrainingData::Make(Renderer& renderer, const ObservationSource& source, Rng& rng) const {
-  const Observation obs = source.Get(UniformInt(rng, 0, source.size() - 1));
+  return MakeFrom(renderer, source.Get(UniformInt(rng, 0, source.size() - 1)), rng);
+}
+
+TrainingSample TrainingData::MakeFrom(Renderer& renderer, const Observation& obs, Rng& rng) const {
   const Proposal p = SampleProposal(obs.cam_from_model, object_.diameter_mm, options_.proposals, rng);
   return BuildSample(obs, p, object_, options_.sample, options_.model.input_size,
                      options_.model.RenderSize(), renderer);
@@ -121,9 +125,7 @@ std::vector<TrainingSample> TrainingData::TrainBatch(SampleWorker& worker, int64
       out.push_back(Make(*worker.renderer, *real_, rng));
     } else if (online_options_ && Bernoulli(rng, d.online_share / (1.0 - (real_ ? d.real_share : 0.0)))) {
       const Observation& obs = online_frame(UniformInt(rng, 0, d.online_frames_per_batch - 1));
-      const Proposal p = SampleProposal(obs.cam_from_model, object_.diameter_mm, options_.proposals, rng);
-      out.push_back(BuildSample(obs, p, object_, options_.sample, options_.model.input_size,
-                                options_.model.RenderSize(), *worker.renderer));
+      out.push_back(MakeFrom(*worker.renderer, obs, rng));
     } else {
       out.push_back(Make(*worker.renderer, *train_, rng));
     }

@@ -43,7 +43,9 @@ class TrainingData {
   const SampleObject& object() const { return object_; }
 
  private:
+  // A sample of a random observation of `source` / of `obs`, under a proposal drawn with `rng`.
   TrainingSample Make(Renderer& renderer, const ObservationSource& source, Rng& rng) const;
+  TrainingSample MakeFrom(Renderer& renderer, const Observation& obs, Rng& rng) const;
 
   TrainOptions options_;
   std::unique_ptr<BopDataset> dataset_;
