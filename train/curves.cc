@@ -87,4 +87,46 @@ void WriteTrainingCurves(const std::vector<EpochRecord>& records, const std::str
   WriteFileAtomic(path, std::string(bytes.begin(), bytes.end()));
 }
 
+void WriteValScatter(const std::vector<ValPrediction>& predictions, const std::string& title, const std::string& path) {
+  constexpr double kMax = 60.0;
+  const cv::Rect area(70, 50, 440, 440);
+  cv::Mat img(560, 700, CV_8UC3, cv::Scalar(255, 255, 255));
+  const auto px = [&](double v) { return area.x + static_cast<int>(std::clamp(v, 0.0, kMax) / kMax * area.width); };
+  const auto py = [&](double v) {
+    return area.y + area.height - static_cast<int>(std::clamp(v, 0.0, kMax) / kMax * area.height);
+  };
+  const cv::Scalar black(0, 0, 0), grey(200, 200, 200);
+  for (int t = 0; t <= 6; ++t) {
+    const double v = 10.0 * t;
+    cv::line(img, {area.x, py(v)}, {area.x + area.width, py(v)}, grey, 1);
+    cv::line(img, {px(v), area.y}, {px(v), area.y + area.height}, grey, 1);
+    cv::putText(img, Format(v), {area.x - 30, py(v) + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1, cv::LINE_AA);
+    cv::putText(img, Format(v), {px(v) - 8, area.y + area.height + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
+                cv::LINE_AA);
+  }
+  cv::line(img, {px(0), py(0)}, {px(kMax), py(kMax)}, {120, 120, 120}, 1, cv::LINE_AA);
+  cv::line(img, {px(10), area.y}, {px(10), area.y + area.height}, {220, 40, 40}, 1, cv::LINE_AA);  // RGB
+  cv::rectangle(img, area, black, 1);
+  cv::putText(img, "true eq. (1) error, px (clipped at 60; red line: the 10 px near range)",
+              {area.x, area.y + area.height + 40}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
+  cv::putText(img, "predicted, px", {area.x, area.y - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
+  cv::putText(img, title, {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
+  const std::vector<std::pair<std::string, cv::Scalar>> kinds = {
+      {"rotation", {200, 60, 40}}, {"lateral", {40, 160, 40}}, {"depth", {40, 120, 220}}, {"joint", {160, 40, 160}}};
+  for (size_t k = 0; k < kinds.size(); ++k) {
+    int n = 0;
+    for (const ValPrediction& p : predictions) {
+      if (p.kind != kinds[k].first) continue;
+      cv::circle(img, {px(p.true_px), py(p.predicted_px)}, 2, kinds[k].second, cv::FILLED, cv::LINE_AA);
+      ++n;
+    }
+    const cv::Point legend(area.x + area.width + 20, area.y + 20 + 20 * static_cast<int>(k));
+    cv::circle(img, legend, 4, kinds[k].second, cv::FILLED, cv::LINE_AA);
+    cv::putText(img, kinds[k].first + " (" + std::to_string(n) + ")", legend + cv::Point(10, 5),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
+  }
+  std::vector<unsigned char> bytes = EncodeImage(img, ".png");
+  WriteFileAtomic(path, std::string(bytes.begin(), bytes.end()));
+}
+
 }  // namespace ppc

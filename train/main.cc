@@ -1,9 +1,10 @@
 // ppc_train --config FILE --dataset DIR --obj ID --shards DIR --out DIR
-//           [--real-split NAME --real-list FILE] [--resume] [--set key.path=value ...]
+//           [--real-split NAME --real-list FILE] [--resume] [--validate CRITIC] [--set key.path=value ...]
 // Trains one critic for one object (train/trainer.h lists what lands in OUT/).
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
+#include <fmt/format.h>
 #include <iostream>
 
 #include "core/util/config.h"
@@ -24,11 +25,22 @@ int main(int argc, char** argv) {
   app.add_option("--real-split", paths.real_split, "real BOP split to mix in (e.g. train)");
   app.add_option("--real-list", paths.real_list, "image list of the real split: 'scene_id im_id' per line");
   app.add_flag("--resume", paths.resume, "continue from OUT/checkpoints/last.pt");
+  std::string validate;
+  app.add_option("--validate", validate,
+                 "score this critic.pt on the config's validation samples (writes OUT/validation.json) instead of training");
   app.add_option("--set", overrides, "config override key.path=value (repeatable)");
   CLI11_PARSE(app, argc, argv);
   try {
     ppc::TrainOptions options;
     ppc::ReadOptions(ppc::LoadConfigYaml(config, overrides), config + ":", &options);
+    if (!validate.empty()) {
+      const ppc::ValMetrics m = ppc::ValidateCritic(options, paths, validate);
+      std::cout << fmt::format("ppc_train --validate {}: val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f} "
+                               "({} of {} samples)",
+                               validate, m.mae_px, m.spearman, m.spearman_near, m.count_near, m.count)
+                << std::endl;
+      return EXIT_SUCCESS;
+    }
     const ppc::TrainSummary summary = ppc::RunTraining(options, paths);
     std::cout << ppc::SummaryLine(summary, paths.obj_id) << std::endl;
     return EXIT_SUCCESS;

@@ -18,7 +18,7 @@ Eigen::Vector3d RandomAxis(Rng& rng) {
 Proposal JointProposal(const Rigid3d& gt, double diameter_mm, const ProposalOptions& o, Rng& rng) {
   Proposal p;
   p.kind = ProposalKind::kJoint;
-  p.magnitude = Uniform(rng, 0.0, 1.0);
+  p.magnitude = o.joint_log_min > 0 ? std::exp(Uniform(rng, std::log(o.joint_log_min), 0.0)) : Uniform(rng, 0.0, 1.0);
   const double angle = Normal(rng, 0.0, o.joint_rotation_sigma_deg * p.magnitude);
   p.cam_from_model.rotation = ExpSO3(RandomAxis(rng) * DegToRad(angle)) * gt.rotation;
   const double sigma = o.joint_lateral_sigma_diam * diameter_mm * p.magnitude;
@@ -28,6 +28,16 @@ Proposal JointProposal(const Rigid3d& gt, double diameter_mm, const ProposalOpti
 }
 
 }  // namespace
+
+const char* ProposalKindName(ProposalKind kind) {
+  switch (kind) {
+    case ProposalKind::kRotation: return "rotation";
+    case ProposalKind::kLateral: return "lateral";
+    case ProposalKind::kDepth: return "depth";
+    case ProposalKind::kJoint: return "joint";
+  }
+  return "?";
+}
 
 Proposal SampleProposal(const Rigid3d& gt, double diameter_mm, const ProposalOptions& options, Rng& rng) {
   PPC_CHECK_GT(diameter_mm, 0.0);

@@ -20,6 +20,9 @@ struct Proposal {
                            // joint: the common scale factor in [0, 1)
 };
 
+// "rotation", "lateral", "depth" or "joint".
+const char* ProposalKindName(ProposalKind kind);
+
 // Draws one proposal around `gt` (cam_from_model, mm) for an object of diameter `diameter_mm`.
 Proposal SampleProposal(const Rigid3d& gt, double diameter_mm, const ProposalOptions& options, Rng& rng);
 

@@ -79,6 +79,16 @@ void RunFiles::WriteEpochs() const {
   WriteFileAtomic(out_ + "/epochs.csv", text);
 }
 
+void RunFiles::WriteValPredictions(const std::vector<ValPrediction>& predictions) const {
+  std::string text = "sample,kind,magnitude,true_px,target_px,predicted_px\n";
+  for (size_t i = 0; i < predictions.size(); ++i) {
+    const ValPrediction& p = predictions[i];
+    text += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g}\n", i, p.kind, p.magnitude, p.true_px, p.target_px,
+                        p.predicted_px);
+  }
+  WriteFileAtomic(out_ + "/val_predictions.csv", text);
+}
+
 void RunFiles::WriteSummary(bool completed,
                             double val_mae_px,
                             double val_spearman,

@@ -1,5 +1,6 @@
 // The files a training run keeps in OUT/: train_log.csv (one row per optimiser step), epochs.csv
-// (one row per epoch, reloaded on --resume), checkpoints/last.pt and summary.json.
+// (one row per epoch, reloaded on --resume), val_predictions.csv (the latest epoch's validation
+// samples), checkpoints/last.pt and summary.json.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +24,8 @@ class RunFiles {
   void AppendStep(int64_t step, int epoch, int batch, double lr, double loss, double l1, double bce);
   void AppendEpoch(const EpochRecord& record);
   const std::vector<EpochRecord>& epochs() const { return epochs_; }
+  // val_predictions.csv: the latest epoch's validation samples (replaced each epoch).
+  void WriteValPredictions(const std::vector<ValPrediction>& predictions) const;
 
   void WriteSummary(bool completed,
                     double val_mae_px,

@@ -14,6 +14,8 @@ void ProposalOptions::Check() const {
   PPC_CHECK_GE(joint_rotation_sigma_deg, 0.0);
   PPC_CHECK_GE(joint_lateral_sigma_diam, 0.0);
   PPC_CHECK_GE(joint_depth_log_sigma, 0.0);
+  PPC_CHECK_GE(joint_log_min, 0.0);
+  PPC_CHECK_LT(joint_log_min, 1.0);
 }
 
 void SampleOptions::Check() const {

@@ -25,6 +25,9 @@ struct ProposalOptions {
   double joint_rotation_sigma_deg = 10.0;
   double joint_lateral_sigma_diam = 0.04;
   double joint_depth_log_sigma = 0.06;
+  // > 0: the joint factor is log-uniform on [joint_log_min, 1) instead of U(0, 1), so that every
+  // scale of error down to joint_log_min of the joint sigmas gets the same share of samples.
+  double joint_log_min = 0.0;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -37,6 +40,7 @@ struct ProposalOptions {
     v("joint_rotation_sigma_deg", joint_rotation_sigma_deg);
     v("joint_lateral_sigma_diam", joint_lateral_sigma_diam);
     v("joint_depth_log_sigma", joint_depth_log_sigma);
+    v("joint_log_min", joint_log_min);
   }
 };
 

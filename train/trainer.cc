@@ -29,6 +29,7 @@ namespace {
 struct Batch {
   torch::Tensor obs, rend, seg, target;
   std::vector<double> target_px, true_px;
+  std::vector<Proposal> proposals;
 };
 
 torch::Tensor ImagesToTensor(const std::vector<TrainingSample>& samples, bool rendered) {
@@ -52,6 +53,7 @@ Batch ToBatch(const std::vector<TrainingSample>& samples, const torch::Device& d
     b.target[static_cast<long>(i)] = samples[i].target_px;
     b.target_px.push_back(samples[i].target_px);
     b.true_px.push_back(samples[i].true_px);
+    b.proposals.push_back(samples[i].proposal);
   }
   b.obs = ImagesToTensor(samples, false).to(device);
   b.rend = ImagesToTensor(samples, true).to(device);
@@ -83,13 +85,20 @@ void UpdateAverage(Critic& averaged, Critic& critic, double decay) {
   }
 }
 
-ValMetrics Evaluate(Critic& critic, const std::vector<Batch>& val) {
+// Scores the validation set; `predictions` receives one row per sample (for val_predictions.csv).
+ValMetrics Evaluate(Critic& critic, const std::vector<Batch>& val, std::vector<ValPrediction>* predictions) {
   torch::NoGradGuard no_grad;
   critic->eval();
   std::vector<double> pred, target, truth;
+  predictions->clear();
   for (const Batch& b : val) {
     const torch::Tensor e = critic->EstimateError(b.obs, b.rend).to(torch::kCPU).to(torch::kDouble).contiguous();
-    for (long i = 0; i < e.size(0); ++i) pred.push_back(e[i].item<double>());
+    for (long i = 0; i < e.size(0); ++i) {
+      pred.push_back(e[i].item<double>());
+      const Proposal& p = b.proposals[static_cast<size_t>(i)];
+      predictions->push_back({ProposalKindName(p.kind), p.magnitude, b.true_px[static_cast<size_t>(i)],
+                              b.target_px[static_cast<size_t>(i)], pred.back()});
+    }
     target.insert(target.end(), b.target_px.begin(), b.target_px.end());
     truth.insert(truth.end(), b.true_px.begin(), b.true_px.end());
   }
@@ -179,7 +188,12 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
       files.AppendStep(step, epoch + 1, b, lr, loss_v, l1.item<double>(), bce.item<double>());
       progress.Add();
     }
-    const ValMetrics m = Evaluate(averaged_ptr ? averaged : critic, val);
+    std::vector<ValPrediction> predictions;
+    const ValMetrics m = Evaluate(averaged_ptr ? averaged : critic, val, &predictions);
+    files.WriteValPredictions(predictions);
+    WriteValScatter(predictions, fmt::format("epoch {}: Spearman {:.3f}, near (< 10 px) {:.3f} over {} samples",
+                                             epoch + 1, m.spearman, m.spearman_near, m.count_near),
+                    paths.out + "/val_scatter.png");
     files.AppendEpoch({epoch + 1, lr, loss_sum / sch.batches_per_epoch, m.mae_px, m.spearman, m.spearman_near});
     SaveCheckpoint(files.LastCheckpoint(), critic, &adam, {epoch + 1, step, "", config_yaml}, averaged_ptr);
     WriteTrainingCurves(files.epochs(), paths.out + "/training_curves.png");
@@ -207,6 +221,34 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   files.WriteSummary(summary.completed, summary.val_mae_px, summary.val_spearman, summary.val_spearman_near,
                      summary.samples_per_s, summary.data_wait_share, summary.seconds, summary.device);
   return summary;
+}
+
+ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, const std::string& critic_path) {
+  TrainOptions o = options;
+  Critic critic = LoadCriticForInference(critic_path, &o.model);  // samples at the critic's own sizes
+  o.data.online_share = 0;  // validation never observes online frames
+  o.Check();
+  if (o.train.intra_op_threads > 0) torch::set_num_threads(o.train.intra_op_threads);
+  const TrainingData data(o, paths);
+  std::vector<Batch> val;
+  for (const auto& samples : data.ValidationBatches(o.train.batch_size)) val.push_back(ToBatch(samples, torch::kCPU));
+  std::vector<ValPrediction> predictions;
+  const ValMetrics m = Evaluate(critic, val, &predictions);
+  EnsureDirectory(paths.out);
+  RunFiles(paths.out).WriteValPredictions(predictions);
+  WriteValScatter(predictions, fmt::format("{}: Spearman {:.3f}, near (< 10 px) {:.3f} over {} samples",
+                                           std::filesystem::path(critic_path).filename().string(),
+                                           m.spearman, m.spearman_near, m.count_near),
+                  paths.out + "/val_scatter.png");
+  nlohmann::json j;
+  j["critic"] = critic_path;
+  j["val_mae_px"] = m.mae_px;
+  j["val_spearman"] = m.spearman;
+  j["val_spearman_near"] = m.spearman_near;
+  j["count"] = m.count;
+  j["count_near"] = m.count_near;
+  WriteFileAtomic(paths.out + "/validation.json", j.dump(2) + "\n");
+  return m;
 }
 
 std::string SummaryLine(const TrainSummary& s, int obj_id) {

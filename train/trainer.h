@@ -1,12 +1,15 @@
 // ppc_train's library entry point: trains one critic per object (paper appendix A.2) on synthetic
 // shards, optionally mixed with real BOP frames, and writes into OUT/:
 //   resolved_config.yaml, train_log.csv (per step), epochs.csv (per epoch), checkpoints/last.pt
-//   (every epoch, for --resume), critic.pt (final), training_curves.png, summary.json.
+//   (every epoch, for --resume), critic.pt (final), training_curves.png, summary.json, and the latest
+//   epoch's validation samples: val_predictions.csv (kind, magnitude, true, target, predicted) and
+//   val_scatter.png (predicted against true error).
 #pragma once
 
 #include <string>
 
 #include "train/train_options.h"
+#include "train/val_metrics.h"
 
 namespace ppc {
 
@@ -24,6 +27,13 @@ struct TrainSummary {
 // Runs (or, with paths.resume, continues) a training run. Calls options.Check() first.
 // IoError/ConfigError on bad inputs, std::runtime_error on a NaN loss.
 TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths);
+
+// Scores a trained critic (critic.pt or last.pt) on the validation samples `options` define (the
+// shards' held-out tail, data.val_samples proposals of `options.proposals`, seed train.seed), built
+// at the critic's own input and render sizes; writes val_predictions.csv, val_scatter.png and
+// validation.json (val_mae_px, val_spearman, val_spearman_near, count, count_near) into paths.out.
+// Lets runs trained with different proposal mixtures be compared on one validation set.
+ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, const std::string& critic_path);
 
 // One line: "ppc_train obj 1: 10 epochs, val MAE 3.1 px, Spearman 0.91 / 0.72 (<10 px), ...".
 std::string SummaryLine(const TrainSummary& summary, int obj_id);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/geometry/so3.h"
 #include "core/io/bop/dataset.h"
@@ -15,6 +16,7 @@
 #include "tests/support/temp_dir.h"
 #include "train/trainer.h"
 #include "train/training_data.h"
+#include "train/val_metrics.h"
 
 // glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
 #undef CHECK
@@ -103,6 +105,33 @@ TEST_CASE("TrainPipeline.RunsAndResumesToTheSameWeights", "[train]") {
     CHECK(summary.contains(key));
   CHECK(summary["data_wait_share"].get<double>() >= 0.0);
   CHECK(summary["data_wait_share"].get<double>() <= 1.0);
+  CHECK(std::filesystem::exists(paths.out + "/val_scatter.png"));
+  // val_predictions.csv holds the samples the last epoch's figures came from.
+  std::ifstream csv(paths.out + "/val_predictions.csv");
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line == "sample,kind,magnitude,true_px,target_px,predicted_px");
+  std::vector<double> truth, predicted;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    REQUIRE(f.size() == 6u);
+    CHECK((f[1] == "rotation" || f[1] == "lateral" || f[1] == "depth" || f[1] == "joint"));
+    CHECK(std::stod(f[4]) == Approx(std::min(std::stod(f[3]), 50.0)).margin(1e-3));
+    truth.push_back(std::stod(f[3]));
+    predicted.push_back(std::stod(f[5]));
+  }
+  REQUIRE(truth.size() == 6u);
+  CHECK(SpearmanRho(predicted, truth) == Approx(summary["val_spearman"].get<double>()).margin(1e-4));
+  // --validate on the finished critic scores the same samples with the same weights.
+  TrainPaths check = paths;
+  check.out = dir.File("validate");
+  const ValMetrics v = ValidateCritic(TinyOptions(), check, paths.out + "/critic.pt");
+  CHECK(v.count == 6);
+  CHECK(v.spearman == Approx(summary["val_spearman"].get<double>()).margin(1e-4));
+  CHECK(v.mae_px == Approx(summary["val_mae_px"].get<double>()).epsilon(1e-4));
+  CHECK(ReadFile(check.out + "/val_predictions.csv") == ReadFile(paths.out + "/val_predictions.csv"));
 
   // Killed after one epoch, then resumed: the same final weights and the same log.
   TrainOptions first = TinyOptions();

@@ -85,6 +85,30 @@ TEST_CASE("ProposalSampler.JointMixture", "[train]") {
   CHECK(std::sqrt(angle2 / joint) == Approx(o.joint_rotation_sigma_deg / std::sqrt(3.0)).epsilon(0.05));
 }
 
+TEST_CASE("ProposalSampler.LogUniformJointFactor", "[train]") {
+  Rng rng = testing::SeededRng("ProposalSampler.LogUniformJointFactor");
+  const Rigid3d gt(RandomRotation(rng), Eigen::Vector3d(30, -20, 900));
+  ProposalOptions o;
+  o.joint_share = 0.9;
+  o.joint_log_min = 0.01;
+  int joint = 0, below_tenth = 0;
+  double angle2 = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Proposal p = SampleProposal(gt, 150, o, rng);
+    if (p.kind != ProposalKind::kJoint) continue;
+    ++joint;
+    CHECK(p.magnitude >= 0.01);
+    CHECK(p.magnitude < 1.0);
+    if (p.magnitude < 0.1) ++below_tenth;
+    const double angle = RotationAngleDeg(p.cam_from_model.rotation * gt.rotation.transpose());
+    angle2 += angle * angle;
+  }
+  // log-uniform on [0.01, 1): P(u < 0.1) = log(10) / log(100) = 1/2; E[u^2] = (1 - 1e-4) / (2 ln 100).
+  CHECK(below_tenth / double(joint) == Approx(0.5).margin(0.015));
+  CHECK(std::sqrt(angle2 / joint) ==
+        Approx(o.joint_rotation_sigma_deg * std::sqrt((1 - 1e-4) / (2 * std::log(100.0)))).epsilon(0.05));
+}
+
 TEST_CASE("TrainTarget.HandComputedLateralShift", "[train]") {
   // A pure lateral shift dx at depth z moves every point by fx' dx / z' patch pixels... for points
   // at the centre's depth. A one-point "model" at the origin gives the closed form exactly:
