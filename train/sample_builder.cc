@@ -18,31 +18,32 @@ Eigen::Matrix3Xd SubsampleVertices(const Eigen::Matrix3Xf& vertices, int max_poi
   return out;
 }
 
+PatchOptions SamplePatchOptions(const CriticOptions& model, const SampleOptions& sample) {
+  PatchOptions p;
+  p.zoom_scale = sample.zoom_scale;
+  p.patch_size = model.input_size;
+  p.render_size = model.RenderSize();
+  p.render_supersample = model.render_supersample;
+  return p;
+}
+
 TrainingSample BuildSample(const Observation& observation,
                            const Proposal& proposal,
                            const SampleObject& object,
                            const SampleOptions& options,
-                           int input_size,
-                           int render_size,
+                           const PatchOptions& patch,
                            Renderer& renderer) {
+  const int input_size = patch.patch_size;
   PPC_CHECK_MSG(input_size % 16 == 0, "input size " << input_size);
+  PPC_CHECK_EQ(patch.zoom_scale, options.zoom_scale);
   const Rigid3d& est = proposal.cam_from_model;
   const ZoomWindow window = ComputeZoomWindow(observation.k, est, object.diameter_mm, options.zoom_scale);
   TrainingSample s;
   s.proposal = proposal;
-  s.obs = WarpToPatch(observation.rgb, window, input_size, cv::INTER_LINEAR);
-
-  RenderRequest request;
-  PPC_CHECK_MSG(render_size > 0 && render_size <= input_size, "render size " << render_size);
-  request.items.push_back({object.mesh_id, est, 1});
-  request.k = PatchIntrinsics(observation.k, window, render_size);
-  request.width = request.height = render_size;
-  request.shading = Shading::kLambertian;
-  if (render_size == input_size) {
-    s.rend = renderer.Render(request).rgb;
-  } else {
-    cv::resize(renderer.Render(request).rgb, s.rend, cv::Size(input_size, input_size), 0, 0, cv::INTER_LINEAR);
-  }
+  PatchPair pair = std::move(
+      MakePatches(renderer, object.mesh_id, object.diameter_mm, observation.rgb, observation.k, {est}, patch).front());
+  s.obs = std::move(pair.observed);
+  s.rend = std::move(pair.rendered);
 
   cv::Mat mask = WarpToPatch(observation.mask_visib, window, input_size, cv::INTER_NEAREST);
   cv::Mat mask_f;

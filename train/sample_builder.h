@@ -1,6 +1,7 @@
 // One training sample (sec. 3 Parts I-II, appendix A.2): the observed patch by the PROPOSAL's
 // zoom-in (S x S, bilinear), the proposal rendered Lambertian on black at S/2 directly in patch
-// intrinsics and bilinearly upsampled to S, the target = eq. (1) in pixels of the reference patch
+// intrinsics and bilinearly upsampled to S (both by MakePatches, core/refine/patches.h, the function
+// refinement uses), the target = eq. (1) in pixels of the reference patch
 // (512) saturated at 50, and the segmentation target = the visible mask warped by the same window
 // and area-averaged to the seg-head resolution S/16 (values in [0, 1]).
 #pragma once
@@ -8,6 +9,8 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "core/model/critic_options.h"
+#include "core/refine/patches.h"
 #include "core/render/renderer.h"
 #include "train/proposal_sampler.h"
 #include "train/sample_sources.h"
@@ -37,15 +40,17 @@ struct SampleObject {
 // Evenly subsampled mesh vertices (at most `max_points`), as a 3 x M matrix in mm.
 Eigen::Matrix3Xd SubsampleVertices(const Eigen::Matrix3Xf& vertices, int max_points);
 
-// Builds the sample for `observation` under `proposal`.
-// @param input_size  S, the critic's input size (multiple of 64)
-// @param render_size side of the proposal's Lambertian rendering, bilinearly resized to S when smaller
+// The critic's patch geometry for these options: S = model.input_size, its render size and
+// supersampling, the sample's zoom scale.
+PatchOptions SamplePatchOptions(const CriticOptions& model, const SampleOptions& sample);
+
+// Builds the sample for `observation` under `proposal` with patches of `patch` (patch_size S a
+// multiple of 16).
 TrainingSample BuildSample(const Observation& observation,
                            const Proposal& proposal,
                            const SampleObject& object,
                            const SampleOptions& options,
-                           int input_size,
-                           int render_size,
+                           const PatchOptions& patch,
                            Renderer& renderer);
 
 }  // namespace ppc

@@ -52,6 +52,7 @@ void ScheduleOptions::Check() const {
                 "train.device must be auto, cpu or cuda, got '" << device << "'");
   PPC_CHECK_GE(intra_op_threads, 0);
   PPC_CHECK_GE(stop_after_epochs, 0);
+  PPC_CHECK_GE(reproj_log_offset_px, 0.0);
   PPC_CHECK_GE(weight_average, 0.0);
   PPC_CHECK_LT(weight_average, 1.0);
 }

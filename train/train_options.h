@@ -113,6 +113,10 @@ struct ScheduleOptions {
   int lr_step_epochs = 10;
   double weight_decay = 5e-4;   // L2 regularisation (Adam weight_decay)
   double reproj_weight = 0.01;  // weight of the L1 reprojection loss
+  // Not in the paper: > 0 takes the L1 loss between log(e + offset) of prediction and target instead
+  // of between e, so a 1 px miss at 3 px weighs as much as a 10 px miss at 40 px (relative accuracy,
+  // what ranking small errors needs). 0 = the paper's plain L1.
+  double reproj_log_offset_px = 0.0;
   double seg_weight = 0.3;      // weight of the per-pixel BCE segmentation loss
   uint64_t seed = 1;            // every random choice derives from it
   std::string pretrained;       // PPCW file of FlowNet2-S weights ("" = random init)
@@ -135,6 +139,7 @@ struct ScheduleOptions {
     v("lr_step_epochs", lr_step_epochs);
     v("weight_decay", weight_decay);
     v("reproj_weight", reproj_weight);
+    v("reproj_log_offset_px", reproj_log_offset_px);
     v("seg_weight", seg_weight);
     v("seed", seed);
     v("pretrained", pretrained);

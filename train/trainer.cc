@@ -62,6 +62,13 @@ Batch ToBatch(const std::vector<TrainingSample>& samples, const torch::Device& d
   return b;
 }
 
+// The paper's L1 between predicted and target error, or with offset > 0 the L1 between their
+// log(e + offset) (train.reproj_log_offset_px).
+torch::Tensor ReprojectionLoss(const torch::Tensor& predicted, const torch::Tensor& target, double offset) {
+  if (offset <= 0) return torch::l1_loss(predicted, target);
+  return torch::l1_loss(torch::log(predicted + offset), torch::log(target + offset));
+}
+
 torch::Device PickDevice(const std::string& wanted) {
   if (wanted == "cuda" && !torch::cuda::is_available())
     throw ConfigError("train.device = cuda but no CUDA device is available (libtorch CPU build?)");
@@ -171,7 +178,7 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
       const Batch batch = ToBatch(loader.Next(), device);
       torch::manual_seed(DeriveSeed(sch.seed, 2, static_cast<uint64_t>(epoch), static_cast<uint64_t>(b)));
       const CriticOutput out = critic->forward(batch.obs, batch.rend);
-      const torch::Tensor l1 = torch::l1_loss(out.error_px, batch.target);
+      const torch::Tensor l1 = ReprojectionLoss(out.error_px, batch.target, sch.reproj_log_offset_px);
       const torch::Tensor bce = torch::binary_cross_entropy_with_logits(out.seg_logits, batch.seg);
       const torch::Tensor loss = sch.reproj_weight * l1 + sch.seg_weight * bce;
       const double loss_v = loss.item<double>();

@@ -19,6 +19,9 @@ struct CriticOptions {
   int render_size = 0;                // side of the proposal's rendering before the bilinear resize
                                       // to S; 0: S/2 (paper). Stored with the checkpoint, so
                                       // refinement renders as training did.
+  int render_supersample = 1;         // not in the paper: rendered at this multiple of render_size
+                                      // and area-averaged down (anti-aliased silhouettes;
+                                      // core/refine/patches.h). Stored with the checkpoint too.
 
   int RenderSize() const { return render_size > 0 ? render_size : input_size / 2; }
 
@@ -33,6 +36,8 @@ struct CriticOptions {
     PPC_CHECK_GE(dropout, 0.0);
     PPC_CHECK_LT(dropout, 1.0);
     PPC_CHECK_GE(render_size, 0);
+    PPC_CHECK_GE(render_supersample, 1);
+    PPC_CHECK_LE(render_supersample, 8);
     PPC_CHECK_MSG(render_size <= input_size, "model.render_size " << render_size << " exceeds input_size " << input_size);
   }
   template <class V>
@@ -44,6 +49,7 @@ struct CriticOptions {
     v("dropout", dropout);
     v("batch_norm", batch_norm);
     v("render_size", render_size);
+    v("render_supersample", render_supersample);
   }
 };
 

@@ -66,13 +66,14 @@ CriticBackend::CriticBackend(const std::string& checkpoint,
   patch_options_.zoom_scale = options.zoom_scale;
   patch_options_.patch_size = impl_->critic_options.input_size;
   patch_options_.render_size = options.render_size > 0 ? options.render_size : impl_->critic_options.RenderSize();
+  patch_options_.render_supersample = impl_->critic_options.render_supersample;
   patch_options_.Check();
   max_batch_ = options.max_batch;
   pipeline_ = options.pipeline;
   pipeline_min_chunk_ = options.pipeline_min_chunk;
   if (!cuda && options.intra_op_threads > 0) torch::set_num_threads(options.intra_op_threads);
-  PPC_LOG_INFO("critic {}: input {} px, rendered at {} px, device {}", checkpoint, patch_options_.patch_size,
-               patch_options_.render_size, device());
+  PPC_LOG_INFO("critic {}: input {} px, rendered at {} px (x{} supersampled), device {}", checkpoint,
+               patch_options_.patch_size, patch_options_.render_size, patch_options_.render_supersample, device());
 }
 
 CriticBackend::~CriticBackend() = default;

@@ -83,6 +83,8 @@ class CriticBackend : public ErrorBackend {
   // Side the candidates are rendered at before the resize to input_size() (the checkpoint's
   // model.render_size unless critic.render_size overrides it).
   int render_size() const { return patch_options_.render_size; }
+  // The patch geometry the critic was trained with (input size, render size, supersampling).
+  const PatchOptions& patch_options() const { return patch_options_; }
   double diameter_mm() const { return diameter_mm_; }
   const CriticTiming& timing() const { return timing_; }
   std::string device() const;

@@ -2,7 +2,12 @@
 // zoom window (ComputeZoomWindow, scale 1.2), the observed patch Z_theta I_obs = WarpToPatch(image,
 // window, S) (bilinear), and the Lambertian rendering (light at the camera, black background) in
 // PatchIntrinsics at the render size (S/2 in the paper) bilinearly resized to S. All renderings of
-// one call go through ONE Renderer::RenderBatch.
+// one call go through ONE Renderer::RenderBatch. Training samples (train/sample_builder.h) are made
+// by the same function, so the critic sees at refinement exactly what it was trained on.
+// Not in the paper: render_supersample k > 1 renders at k x the render size and area-averages k x k
+// blocks down to it (supersampling anti-aliasing): the silhouette then moves continuously with the
+// pose instead of in whole-pixel steps, which at small render sizes (64 px: 1 px = 8 px of the
+// 512 reference patch) hides small errors, above all depth (scale) errors.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -18,12 +23,14 @@ struct PatchOptions {
   double zoom_scale = 1.2;   // window side / projected diameter
   int patch_size = 512;      // S: side of both patches, px
   int render_size = 256;     // side of the rendering before the resize to S, px (paper: S/2)
+  int render_supersample = 1;  // rendered at this multiple of render_size, area-averaged down (1: paper)
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
     v("zoom_scale", zoom_scale);
     v("patch_size", patch_size);
     v("render_size", render_size);
+    v("render_supersample", render_supersample);
   }
 };
 

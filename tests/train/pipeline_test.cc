@@ -248,15 +248,19 @@ TEST_CASE("TrainPipeline.SymmetryAwareTargetOfTheTwinPose", "[train]") {
   Proposal twin;
   twin.cam_from_model = obs.cam_from_model * sym[1];
   SampleOptions so;
-  const TrainingSample plain = BuildSample(obs, twin, object, so, 64, 32, renderer);
+  PatchOptions patch;
+  patch.patch_size = 64;
+  patch.render_size = 32;
+  patch.zoom_scale = so.zoom_scale;
+  const TrainingSample plain = BuildSample(obs, twin, object, so, patch, renderer);
   object.symmetries = sym;
-  const TrainingSample aware = BuildSample(obs, twin, object, so, 64, 32, renderer);
+  const TrainingSample aware = BuildSample(obs, twin, object, so, patch, renderer);
   CHECK(plain.true_px > 100.0);
   CHECK(aware.true_px == Approx(0.0).margin(1e-6));
   // Away from both, the symmetry-aware target is the smaller of the two plain errors.
   Proposal off = twin;
   off.cam_from_model.translation += Eigen::Vector3d(6, 0, 0);
-  const TrainingSample near_twin = BuildSample(obs, off, object, so, 64, 32, renderer);
+  const TrainingSample near_twin = BuildSample(obs, off, object, so, patch, renderer);
   CHECK(near_twin.true_px > 0.0);
   CHECK(near_twin.true_px < plain.true_px);
 }
