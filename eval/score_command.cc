@@ -86,7 +86,10 @@ void AddRegressions(const std::vector<RecallTable>& tables, const std::vector<st
     nlohmann::json r = nlohmann::json::object();
     for (Metric m : kAllMetrics) {
       const Regressions c = CountRegressions(tables[0], tables[i], m);
-      r[MetricKey(m)] = {{"passed_before", c.passed_before}, {"failed_after", c.failed_after}};
+      nlohmann::json lost = nlohmann::json::array();
+      for (const auto& [scene, im, obj, index] : c.lost)
+        lost.push_back({{"scene_id", scene}, {"im_id", im}, {"obj_id", obj}, {"gt_index", index}});
+      r[MetricKey(m)] = {{"passed_before", c.passed_before}, {"failed_after", c.failed_after}, {"lost", lost}};
     }
     (*j)[names[i]]["regressions_vs_" + names[0]] = r;
   }

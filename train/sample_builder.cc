@@ -27,12 +27,42 @@ PatchOptions SamplePatchOptions(const CriticOptions& model, const SampleOptions&
   return p;
 }
 
+cv::Mat SilhouetteMismatch(Renderer& renderer,
+                           const SampleObject& object,
+                           const Intrinsics& k,
+                           const ZoomWindow& window,
+                           int patch_size,
+                           const Rigid3d& proposal,
+                           const Rigid3d& gt) {
+  std::vector<RenderRequest> requests(2);
+  const double z_min = std::min(proposal.translation.z(), gt.translation.z());
+  const double z_max = std::max(proposal.translation.z(), gt.translation.z());
+  for (int i = 0; i < 2; ++i) {
+    RenderRequest& r = requests[static_cast<size_t>(i)];
+    r.items = {RenderItem{object.mesh_id, i == 0 ? proposal : gt, 1}};
+    r.k = PatchIntrinsics(k, window, patch_size);
+    r.width = r.height = patch_size;
+    r.near_mm = static_cast<float>(std::max(1.0, z_min - object.diameter_mm));
+    r.far_mm = static_cast<float>(z_max + object.diameter_mm);
+    r.want_rgb = false;
+    r.want_instance = true;
+  }
+  const std::vector<RenderOutput> out = renderer.RenderBatch(requests);
+  cv::Mat differ;
+  cv::compare(out[0].instance > 0, out[1].instance > 0, differ, cv::CMP_NE);
+  cv::Mat differ_f, share;
+  differ.convertTo(differ_f, CV_32F, 1.0 / 255.0);
+  cv::resize(differ_f, share, cv::Size(patch_size / 16, patch_size / 16), 0, 0, cv::INTER_AREA);
+  return share;
+}
+
 TrainingSample BuildSample(const Observation& observation,
                            const Proposal& proposal,
                            const SampleObject& object,
                            const SampleOptions& options,
                            const PatchOptions& patch,
-                           Renderer& renderer) {
+                           Renderer& renderer,
+                           bool with_mismatch) {
   const int input_size = patch.patch_size;
   PPC_CHECK_MSG(input_size % 16 == 0, "input size " << input_size);
   PPC_CHECK_EQ(patch.zoom_scale, options.zoom_scale);
@@ -51,13 +81,16 @@ TrainingSample BuildSample(const Observation& observation,
   cv::resize(mask_f, s.seg, cv::Size(input_size / 16, input_size / 16), 0, 0, cv::INTER_AREA);
 
   double e = std::numeric_limits<double>::infinity();
+  Rigid3d closest_gt = observation.cam_from_model;
   for (const Rigid3d& sym : object.symmetries) {
-    e = std::min(e, PatchReprojectionErrorPx(observation.k, object.points_in_model, object.diameter_mm,
-                                             options.zoom_scale, options.reference_patch, est,
-                                             observation.cam_from_model * sym));
+    const Rigid3d gt = observation.cam_from_model * sym;
+    const double e_sym = PatchReprojectionErrorPx(observation.k, object.points_in_model, object.diameter_mm,
+                                                  options.zoom_scale, options.reference_patch, est, gt);
+    if (e_sym < e) e = e_sym, closest_gt = gt;
   }
   s.true_px = static_cast<float>(e);
   s.target_px = static_cast<float>(std::min(e, options.target_saturation_px));
+  if (with_mismatch) s.mismatch = SilhouetteMismatch(renderer, object, observation.k, window, input_size, est, closest_gt);
   return s;
 }
 

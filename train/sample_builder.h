@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "core/geometry/zoom_in.h"
 #include "core/model/critic_options.h"
 #include "core/refine/patches.h"
 #include "core/render/renderer.h"
@@ -22,6 +23,8 @@ struct TrainingSample {
   cv::Mat obs;          // CV_8UC3 RGB, S x S
   cv::Mat rend;         // CV_8UC3 RGB, S x S
   cv::Mat seg;          // CV_32FC1 in [0, 1], S/16 x S/16
+  cv::Mat mismatch;     // CV_32FC1 in [0, 1], S/16 x S/16: share of each cell where the proposal's and
+                        // the (closest symmetric) true silhouette differ; empty unless asked for
   float target_px = 0;  // saturated eq. (1) error, reference-patch pixels
   float true_px = 0;    // unsaturated eq. (1) error
   Proposal proposal;
@@ -45,12 +48,23 @@ Eigen::Matrix3Xd SubsampleVertices(const Eigen::Matrix3Xf& vertices, int max_poi
 PatchOptions SamplePatchOptions(const CriticOptions& model, const SampleOptions& sample);
 
 // Builds the sample for `observation` under `proposal` with patches of `patch` (patch_size S a
-// multiple of 16).
+// multiple of 16); with `with_mismatch` also TrainingSample::mismatch (model.mismatch_head).
 TrainingSample BuildSample(const Observation& observation,
                            const Proposal& proposal,
                            const SampleObject& object,
                            const SampleOptions& options,
                            const PatchOptions& patch,
-                           Renderer& renderer);
+                           Renderer& renderer,
+                           bool with_mismatch = false);
+
+// Per S/16 cell of the patch in `window` (S = patch_size), the share of pixels where exactly one of
+// the silhouettes of `proposal` and `gt` is (unoccluded silhouettes, rendered at S).
+cv::Mat SilhouetteMismatch(Renderer& renderer,
+                           const SampleObject& object,
+                           const Intrinsics& k,
+                           const ZoomWindow& window,
+                           int patch_size,
+                           const Rigid3d& proposal,
+                           const Rigid3d& gt);
 
 }  // namespace ppc

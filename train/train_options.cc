@@ -53,6 +53,7 @@ void ScheduleOptions::Check() const {
   PPC_CHECK_GE(intra_op_threads, 0);
   PPC_CHECK_GE(stop_after_epochs, 0);
   PPC_CHECK_GE(reproj_log_offset_px, 0.0);
+  PPC_CHECK_GE(mismatch_weight, 0.0);
   PPC_CHECK_GE(weight_average, 0.0);
   PPC_CHECK_LT(weight_average, 1.0);
 }
@@ -63,6 +64,9 @@ void TrainOptions::Check() const {
   sample.Check();
   data.Check();
   train.Check();
+  PPC_CHECK_MSG(model.mismatch_head == (train.mismatch_weight > 0),
+                "model.mismatch_head and train.mismatch_weight > 0 go together (got " << model.mismatch_head << ", "
+                                                                                        << train.mismatch_weight << ")");
 }
 
 }  // namespace ppc

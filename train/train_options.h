@@ -118,6 +118,9 @@ struct ScheduleOptions {
   // what ranking small errors needs). 0 = the paper's plain L1.
   double reproj_log_offset_px = 0.0;
   double seg_weight = 0.3;      // weight of the per-pixel BCE segmentation loss
+  // Not in the paper: weight of the per-cell BCE loss of the silhouette-mismatch head
+  // (model.mismatch_head, which needs this > 0).
+  double mismatch_weight = 0.0;
   uint64_t seed = 1;            // every random choice derives from it
   std::string pretrained;       // PPCW file of FlowNet2-S weights ("" = random init)
   std::string device = "auto";  // auto (CUDA when available) | cpu | cuda
@@ -141,6 +144,7 @@ struct ScheduleOptions {
     v("reproj_weight", reproj_weight);
     v("reproj_log_offset_px", reproj_log_offset_px);
     v("seg_weight", seg_weight);
+    v("mismatch_weight", mismatch_weight);
     v("seed", seed);
     v("pretrained", pretrained);
     v("device", device);

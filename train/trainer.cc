@@ -27,7 +27,7 @@ namespace ppc {
 namespace {
 
 struct Batch {
-  torch::Tensor obs, rend, seg, target;
+  torch::Tensor obs, rend, seg, target, mismatch;  // mismatch: undefined without model.mismatch_head
   std::vector<double> target_px, true_px;
   std::vector<Proposal> proposals;
 };
@@ -54,6 +54,15 @@ Batch ToBatch(const std::vector<TrainingSample>& samples, const torch::Device& d
     b.target_px.push_back(samples[i].target_px);
     b.true_px.push_back(samples[i].true_px);
     b.proposals.push_back(samples[i].proposal);
+  }
+  if (!samples[0].mismatch.empty()) {
+    b.mismatch = torch::empty({static_cast<long>(samples.size()), 1, g, g}, torch::kFloat32);
+    for (size_t i = 0; i < samples.size(); ++i) {
+      const cv::Mat m = samples[i].mismatch.isContinuous() ? samples[i].mismatch : samples[i].mismatch.clone();
+      PPC_CHECK_EQ(m.rows, g);
+      std::memcpy(b.mismatch[static_cast<long>(i)].data_ptr(), m.data, static_cast<size_t>(g) * g * sizeof(float));
+    }
+    b.mismatch = b.mismatch.to(device);
   }
   b.obs = ImagesToTensor(samples, false).to(device);
   b.rend = ImagesToTensor(samples, true).to(device);
@@ -180,7 +189,9 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
       const CriticOutput out = critic->forward(batch.obs, batch.rend);
       const torch::Tensor l1 = ReprojectionLoss(out.error_px, batch.target, sch.reproj_log_offset_px);
       const torch::Tensor bce = torch::binary_cross_entropy_with_logits(out.seg_logits, batch.seg);
-      const torch::Tensor loss = sch.reproj_weight * l1 + sch.seg_weight * bce;
+      torch::Tensor loss = sch.reproj_weight * l1 + sch.seg_weight * bce;
+      if (sch.mismatch_weight > 0)
+        loss = loss + sch.mismatch_weight * torch::binary_cross_entropy_with_logits(out.mismatch_logits, batch.mismatch);
       const double loss_v = loss.item<double>();
       if (!std::isfinite(loss_v))
         throw std::runtime_error(fmt::format("non-finite loss at epoch {} batch {}; lower train.lr", epoch + 1, b));

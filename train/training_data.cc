@@ -65,7 +65,8 @@ TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths)
 
 std::unique_ptr<Renderer> TrainingData::MakeRenderer() const {
   RendererOptions ro;
-  ro.max_width = ro.max_height = std::max(options_.model.RenderSize() * options_.model.render_supersample, 64);
+  ro.max_width = ro.max_height =
+      std::max({options_.model.RenderSize() * options_.model.render_supersample, options_.model.input_size, 64});
   ro.software_threads = options_.data.render_threads;  // before the process's first context opens
   ro.atlas_max_pixels = std::max(ro.atlas_max_pixels, ro.max_width * ro.max_height);
   auto renderer = std::make_unique<Renderer>(ro);
@@ -89,7 +90,8 @@ TrainingSample TrainingData::Make(Renderer& renderer, const ObservationSource& s
 
 TrainingSample TrainingData::MakeFrom(Renderer& renderer, const Observation& obs, Rng& rng) const {
   const Proposal p = SampleProposal(obs.cam_from_model, object_.diameter_mm, options_.proposals, rng);
-  return BuildSample(obs, p, object_, options_.sample, SamplePatchOptions(options_.model, options_.sample), renderer);
+  return BuildSample(obs, p, object_, options_.sample, SamplePatchOptions(options_.model, options_.sample), renderer,
+                     options_.model.mismatch_head);
 }
 
 std::vector<TrainingSample> TrainingData::TrainBatch(SampleWorker& worker, int64_t epoch, int64_t batch) const {

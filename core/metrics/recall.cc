@@ -201,7 +201,10 @@ Regressions CountRegressions(const RecallTable& before, const RecallTable& after
     ++r.passed_before;
     const auto it = after.instance_passed.find(key);
     PPC_CHECK_MSG(it != after.instance_passed.end(), "CountRegressions: tables of different scoring sets");
-    if (!it->second[m]) ++r.failed_after;
+    if (!it->second[m]) {
+      ++r.failed_after;
+      r.lost.push_back(key);
+    }
   }
   return r;
 }

@@ -104,6 +104,7 @@ struct RecallTable {
 struct Regressions {
   int passed_before = 0;
   int failed_after = 0;
+  std::vector<InstanceKey> lost;  // the failed_after instances, ascending
   double Share() const { return passed_before > 0 ? static_cast<double>(failed_after) / passed_before : 0.0; }
 };
 Regressions CountRegressions(const RecallTable& before, const RecallTable& after, Metric metric);

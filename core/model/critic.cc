@@ -28,6 +28,8 @@ CriticImpl::CriticImpl(const CriticOptions& options) : options_(options) {
   const int64_t flat = static_cast<int64_t>(head_channels) * head_side * head_side;
   namespace nn = torch::nn;
   seg_head_ = register_module("seg_head", nn::Conv2d(nn::Conv2dOptions(seg_channels, 1, 3).padding(1)));
+  if (options_.mismatch_head)
+    mismatch_head_ = register_module("mismatch_head", nn::Conv2d(nn::Conv2dOptions(seg_channels, 1, 3).padding(1)));
   fc1_ = register_module("fc1", nn::Linear(flat, options_.fc_hidden));
   fc2_ = register_module("fc2", nn::Linear(options_.fc_hidden, options_.fc_hidden));
   fc3_ = register_module("fc3", nn::Linear(options_.fc_hidden, 1));
@@ -55,6 +57,7 @@ CriticOutput CriticImpl::forward(const torch::Tensor& obs, const torch::Tensor& 
   CriticOutput out;
   out.error_px = Head(f.head);
   out.seg_logits = seg_head_(f.seg);
+  if (mismatch_head_) out.mismatch_logits = mismatch_head_(f.seg);
   return out;
 }
 

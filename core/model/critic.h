@@ -29,6 +29,9 @@ namespace ppc {
 struct CriticOutput {
   torch::Tensor error_px;    // N, estimated eq. (1) error in 512-reference-patch pixels, >= 0
   torch::Tensor seg_logits;  // N x 1 x S/16 x S/16, foreground logits of the observed patch
+  // With model.mismatch_head (not in the paper): N x 1 x S/16 x S/16 logits of the share of each
+  // cell where the proposal's and the true silhouette disagree; undefined otherwise.
+  torch::Tensor mismatch_logits;
 };
 
 class CriticImpl : public torch::nn::Module {
@@ -55,7 +58,7 @@ class CriticImpl : public torch::nn::Module {
   CriticOptions options_;
   FlowNetSEncoder flownets_{nullptr};
   ResNet18Siamese resnet_{nullptr};
-  torch::nn::Conv2d seg_head_{nullptr};
+  torch::nn::Conv2d seg_head_{nullptr}, mismatch_head_{nullptr};
   torch::nn::Linear fc1_{nullptr}, fc2_{nullptr}, fc3_{nullptr};
   torch::nn::Dropout dropout_{nullptr};
 };

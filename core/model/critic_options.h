@@ -19,6 +19,11 @@ struct CriticOptions {
   int render_size = 0;                // side of the proposal's rendering before the bilinear resize
                                       // to S; 0: S/2 (paper). Stored with the checkpoint, so
                                       // refinement renders as training did.
+  // Not in the paper: a second 3x3 conv beside the segmentation head predicting, per S/16 cell, the
+  // share of pixels where the proposal's silhouette and the true one disagree (trained with
+  // train.mismatch_weight): dense supervision of exactly the render-vs-observation comparison that
+  // small errors need. Inference does not run it.
+  bool mismatch_head = false;
   int render_supersample = 1;         // not in the paper: rendered at this multiple of render_size
                                       // and area-averaged down (anti-aliased silhouettes;
                                       // core/refine/patches.h). Stored with the checkpoint too.
@@ -50,6 +55,7 @@ struct CriticOptions {
     v("batch_norm", batch_norm);
     v("render_size", render_size);
     v("render_supersample", render_supersample);
+    v("mismatch_head", mismatch_head);
   }
 };
 

@@ -116,9 +116,12 @@ TEST_CASE("Recall.RegressionsCountInstancesLostBetweenFiles", "[metrics]") {
   CHECK(r.passed_before == 2);
   CHECK(r.failed_after == 1);
   CHECK(r.Share() == Approx(0.5));
+  REQUIRE(r.lost.size() == 1u);
+  CHECK(r.lost[0] == InstanceKey{1, 1, 1, 0});  // scene 1, image 1, object 1, its first instance
   const Regressions none = CountRegressions(after, after, Metric::kAdd);
   CHECK(none.passed_before == 2);
   CHECK(none.failed_after == 0);
+  CHECK(none.lost.empty());
 }
 
 TEST_CASE("Recall.TargetsObjectsAndErrors", "[metrics]") {

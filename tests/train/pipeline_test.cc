@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/geometry/so3.h"
+#include "core/geometry/zoom_in.h"
 #include "core/io/bop/dataset.h"
 #include "core/io/mesh.h"
 #include "core/io/shards/manifest.h"
@@ -263,6 +264,56 @@ TEST_CASE("TrainPipeline.SymmetryAwareTargetOfTheTwinPose", "[train]") {
   const TrainingSample near_twin = BuildSample(obs, off, object, so, patch, renderer);
   CHECK(near_twin.true_px > 0.0);
   CHECK(near_twin.true_px < plain.true_px);
+}
+
+TEST_CASE("TrainPipeline.SilhouetteMismatchTarget", "[train]") {
+  // The demo box (object 2): no mismatch at the true pose, a band along the edges after a lateral
+  // shift, whose area grows with the shift.
+  BopDataset dataset(DemoRoot());
+  const Mesh mesh = LoadMesh(dataset.ModelPath(2));
+  Renderer renderer;
+  SampleObject object;
+  object.mesh_id = renderer.AddMesh(mesh);
+  object.diameter_mm = dataset.object_info(2).diameter_mm;
+  const Intrinsics k{300, 300, 160, 120};
+  const Rigid3d gt(ExpSO3(Eigen::Vector3d(0.4, -0.2, 0.3)), Eigen::Vector3d(0, 0, 600));
+  const ZoomWindow window = ComputeZoomWindow(k, gt, object.diameter_mm, 1.2);
+  const cv::Mat same = SilhouetteMismatch(renderer, object, k, window, 64, gt, gt);
+  REQUIRE(same.rows == 4);
+  CHECK(cv::sum(same)[0] == 0.0);
+  double previous = 0;
+  for (double shift_mm : {2.0, 6.0, 12.0}) {
+    Rigid3d moved = gt;
+    moved.translation.x() += shift_mm;
+    const cv::Mat m = SilhouetteMismatch(renderer, object, k, window, 64, moved, gt);
+    double lo, hi;
+    cv::minMaxLoc(m, &lo, &hi);
+    CHECK(lo >= 0.0);
+    CHECK(hi <= 1.0);
+    // Area of the symmetric difference ~ 2 * shift * silhouette height, in patch pixels.
+    const double area_px = cv::sum(m)[0] * 16 * 16;
+    const double shift_px = shift_mm * k.fx / gt.translation.z() * window.Scale(64);
+    INFO("shift " << shift_mm << " mm = " << shift_px << " patch px: mismatch area " << area_px << " px");
+    CHECK(area_px > previous);
+    CHECK(area_px > 2 * shift_px * 10);  // the box is more than 10 patch px tall
+    CHECK(area_px < 2 * shift_px * 64);
+    previous = area_px;
+  }
+}
+
+TEST_CASE("TrainPipeline.MismatchHeadTrains", "[train]") {
+  testing::TempDir dir;
+  TrainPaths paths = TinyRun(dir, 8, 1);
+  paths.out = dir.File("run");
+  TrainOptions o = TinyOptions();
+  o.model.mismatch_head = true;
+  o.train.mismatch_weight = 0.3;
+  const TrainSummary s = RunTraining(o, paths);
+  CHECK(s.completed);
+  Critic critic = LoadCriticForInference(paths.out + "/critic.pt");
+  CHECK(critic->named_parameters().contains("mismatch_head.weight"));
+  o.train.mismatch_weight = 0;  // a head without its loss is refused
+  CHECK_THROWS_WITH(RunTraining(o, paths), Catch::Contains("mismatch_head"));
 }
 
 TEST_CASE("TrainPipeline.MissingObjectInShards", "[train]") {
