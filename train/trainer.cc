@@ -244,7 +244,9 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
 ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, const std::string& critic_path) {
   TrainOptions o = options;
   Critic critic = LoadCriticForInference(critic_path, &o.model);  // samples at the critic's own sizes
-  o.data.online_share = 0;  // validation never observes online frames
+  o.data.online_share = 0;      // validation never observes online frames
+  o.model.mismatch_head = false;  // nor needs the mismatch targets (the critic keeps its head)
+  o.train.mismatch_weight = 0;
   o.Check();
   if (o.train.intra_op_threads > 0) torch::set_num_threads(o.train.intra_op_threads);
   const TrainingData data(o, paths);

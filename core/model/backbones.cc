@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/util/check.h"
+
 namespace ppc {
 namespace {
 
@@ -89,7 +91,7 @@ torch::Tensor ConvTranspose4x4Stride2(const torch::Tensor& x, const torch::Tenso
   return torch::pixel_shuffle(torch::conv2d(x, k, b, 1, 1), 2);
 }
 
-FlowNetSEncoderImpl::FlowNetSEncoderImpl(double width, bool batch_norm) {
+FlowNetSEncoderImpl::FlowNetSEncoderImpl(double width, bool batch_norm, int head_level) {
   const auto c = [width](int ch) { return ScaledChannels(ch, width); };
   const bool bn = batch_norm;
   conv1_ = register_module("conv1", Conv(bn, 6, c(64), 7, 2));
@@ -109,7 +111,9 @@ FlowNetSEncoderImpl::FlowNetSEncoderImpl(double width, bool batch_norm) {
   predict_flow5_ = register_module("predict_flow5", PredictFlow(concat5));
   upsampled_flow6_to_5_ = register_module("upsampled_flow6_to_5", UpsampleFlow());
   upsampled_flow5_to_4_ = register_module("upsampled_flow5_to_4", UpsampleFlow());
-  head_channels_ = c(1024);
+  PPC_CHECK_MSG(head_level >= 4 && head_level <= 6, "FlowNetS head level must be 4, 5 or 6, got " << head_level);
+  head_level_ = head_level;
+  head_channels_ = head_level == 6 ? c(1024) : c(512);
   seg_channels_ = c(512) + c(256) + 2;  // concat4: conv4_1, deconv4, flow5 upsampled (770)
 }
 
@@ -117,9 +121,12 @@ EncoderFeatures FlowNetSEncoderImpl::forward(const torch::Tensor& x, bool with_s
   const torch::Tensor out_conv2 = conv2_->forward(conv1_->forward(x));
   const torch::Tensor out_conv3 = conv3_1_->forward(conv3_->forward(out_conv2));
   const torch::Tensor out_conv4 = conv4_1_->forward(conv4_->forward(out_conv3));
+  if (!with_seg && head_level_ == 4) return {out_conv4, torch::Tensor()};
   const torch::Tensor out_conv5 = conv5_1_->forward(conv5_->forward(out_conv4));
+  if (!with_seg && head_level_ == 5) return {out_conv5, torch::Tensor()};
   const torch::Tensor out_conv6 = conv6_1_->forward(conv6_->forward(out_conv5));
-  if (!with_seg) return {out_conv6, torch::Tensor()};
+  const torch::Tensor head = head_level_ == 4 ? out_conv4 : head_level_ == 5 ? out_conv5 : out_conv6;
+  if (!with_seg) return {head, torch::Tensor()};
   // The transposed convolutions run in their sub-pixel form (same weights, same function).
   const auto deconv = [](nn::Sequential& layer, const torch::Tensor& in) {
     const auto ct = layer->ptr<nn::ConvTranspose2dImpl>(0);
@@ -132,7 +139,7 @@ EncoderFeatures FlowNetSEncoderImpl::forward(const torch::Tensor& x, bool with_s
   const torch::Tensor concat5 = torch::cat({out_conv5, deconv(deconv5_, out_conv6), flow6_up}, 1);
   const torch::Tensor flow5_up = upsample(upsampled_flow5_to_4_, predict_flow5_(concat5));
   const torch::Tensor concat4 = torch::cat({out_conv4, deconv(deconv4_, concat5), flow5_up}, 1);
-  return {out_conv6, concat4};
+  return {head, concat4};
 }
 
 ResNet18SiameseImpl::ResNet18SiameseImpl(double width) {

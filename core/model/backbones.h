@@ -37,8 +37,11 @@ torch::Tensor ConvTranspose4x4Stride2(const torch::Tensor& x, const torch::Tenso
 class FlowNetSEncoderImpl : public torch::nn::Module {
  public:
   // @param width channel multiplier (1.0 = FlowNet2-S shapes; pretrained weights need 1.0 and no BN)
-  explicit FlowNetSEncoderImpl(double width, bool batch_norm = false);
-  // With with_seg false, only `head` is computed (the decoder to level 4 is skipped; seg undefined).
+  // @param head_level which encoder output `head` is: 6 = conv6_1 at S/64 (the paper), 5 = conv5_1
+  //        at S/32, 4 = conv4_1 at S/16
+  explicit FlowNetSEncoderImpl(double width, bool batch_norm = false, int head_level = 6);
+  // With with_seg false, only `head` is computed (the decoder to level 4 and the encoder levels
+  // above head_level are skipped; seg undefined).
   EncoderFeatures forward(const torch::Tensor& x, bool with_seg = true);
   int head_channels() const { return head_channels_; }
   int seg_channels() const { return seg_channels_; }
@@ -49,7 +52,7 @@ class FlowNetSEncoderImpl : public torch::nn::Module {
       conv6_1_{nullptr}, deconv5_{nullptr}, deconv4_{nullptr};
   torch::nn::Conv2d predict_flow6_{nullptr}, predict_flow5_{nullptr};
   torch::nn::ConvTranspose2d upsampled_flow6_to_5_{nullptr}, upsampled_flow5_to_4_{nullptr};
-  int head_channels_ = 0, seg_channels_ = 0;
+  int head_channels_ = 0, seg_channels_ = 0, head_level_ = 6;
 };
 TORCH_MODULE(FlowNetSEncoder);
 

@@ -16,7 +16,7 @@ CriticImpl::CriticImpl(const CriticOptions& options) : options_(options) {
   options_.Check();
   int head_channels = 0, seg_channels = 0;
   if (options_.backbone == "flownets") {
-    flownets_ = register_module("encoder", FlowNetSEncoder(options_.width, options_.batch_norm));
+    flownets_ = register_module("encoder", FlowNetSEncoder(options_.width, options_.batch_norm, options_.head_level));
     head_channels = flownets_->head_channels();
     seg_channels = flownets_->seg_channels();
   } else {
@@ -24,7 +24,7 @@ CriticImpl::CriticImpl(const CriticOptions& options) : options_(options) {
     head_channels = resnet_->head_channels();
     seg_channels = resnet_->seg_channels();
   }
-  const int head_side = options_.input_size / 64;
+  const int head_side = options_.input_size >> (flownets_ ? options_.head_level : 6);
   const int64_t flat = static_cast<int64_t>(head_channels) * head_side * head_side;
   namespace nn = torch::nn;
   seg_head_ = register_module("seg_head", nn::Conv2d(nn::Conv2dOptions(seg_channels, 1, 3).padding(1)));

@@ -24,6 +24,10 @@ struct CriticOptions {
   // train.mismatch_weight): dense supervision of exactly the render-vs-observation comparison that
   // small errors need. Inference does not run it.
   bool mismatch_head = false;
+  // FlowNetS encoder level the FC head reads: 6 = conv6_1 at S/64 (the paper: 8 x 8 at 512 px),
+  // 5 = conv5_1 at S/32, 4 = conv4_1 at S/16 (8 x 8 at 128 px: the paper's spatial grid for a
+  // small input; inference then stops at conv4_1). Not in the paper for levels 4 and 5.
+  int head_level = 6;
   int render_supersample = 1;         // not in the paper: rendered at this multiple of render_size
                                       // and area-averaged down (anti-aliased silhouettes;
                                       // core/refine/patches.h). Stored with the checkpoint too.
@@ -41,6 +45,8 @@ struct CriticOptions {
     PPC_CHECK_GE(dropout, 0.0);
     PPC_CHECK_LT(dropout, 1.0);
     PPC_CHECK_GE(render_size, 0);
+    PPC_CHECK_MSG(head_level >= 4 && head_level <= 6, "model.head_level must be 4, 5 or 6, got " << head_level);
+    PPC_CHECK_MSG(head_level == 6 || backbone == "flownets", "model.head_level applies to the flownets backbone");
     PPC_CHECK_GE(render_supersample, 1);
     PPC_CHECK_LE(render_supersample, 8);
     PPC_CHECK_MSG(render_size <= input_size, "model.render_size " << render_size << " exceeds input_size " << input_size);
@@ -56,6 +62,7 @@ struct CriticOptions {
     v("render_size", render_size);
     v("render_supersample", render_supersample);
     v("mismatch_head", mismatch_head);
+    v("head_level", head_level);
   }
 };
 

@@ -58,6 +58,29 @@ TEST_CASE("Critic.OutputShapesAndNonNegative", "[model]") {
   }
 }
 
+TEST_CASE("Critic.HeadLevelsAndMismatchHead", "[model]") {
+  // head_level 4 / 5: the FC head reads conv4_1 (S/16) or conv5_1 (S/32); inference stops there and
+  // gives what the full forward gives. The mismatch head sits beside the seg head.
+  torch::manual_seed(2);
+  const torch::Tensor obs = torch::rand({2, 3, 128, 128}), rend = torch::rand({2, 3, 128, 128});
+  for (int level : {4, 5}) {
+    CriticOptions o = SmallOptions("flownets");
+    o.head_level = level;
+    o.mismatch_head = true;
+    Critic critic(o);
+    critic->eval();
+    const int side = 128 >> level;
+    const auto p = critic->named_parameters();
+    CHECK(p["fc1.weight"].size(1) == ScaledChannels(512, o.width) * side * side);
+    const CriticOutput out = critic->forward(obs, rend);
+    CHECK(out.mismatch_logits.sizes() == at::IntArrayRef({2, 1, 8, 8}));
+    CHECK((critic->EstimateError(obs, rend) - out.error_px).abs().max().item<float>() < 1e-5f);
+  }
+  CriticOptions bad = SmallOptions("resnet18");
+  bad.head_level = 4;
+  REQUIRE_THROWS_WITH(bad.Check(), Catch::Contains("flownets backbone"));
+}
+
 TEST_CASE("Critic.NormalisationRemovesThePairMean", "[model]") {
   const torch::Tensor obs = torch::rand({2, 3, 64, 64});
   const torch::Tensor rend = torch::rand({2, 3, 64, 64});
