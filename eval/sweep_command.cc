@@ -58,9 +58,15 @@ void SweepFrame(const SweepCommandOptions& args, const EvalConfig& config, const
   const cv::Mat rgb = ReadImageRgb(dataset.RgbPath(args.split, spec.scene_id, spec.im_id));
   std::vector<double> angles;
   std::vector<Rigid3d> poses;
+  const bool depth = args.axis == "depth";
   for (double a = -args.range_deg; a <= args.range_deg + 1e-9; a += args.step_deg) {
     angles.push_back(a);
-    poses.emplace_back(ExpSO3(Axis(args.axis) * DegToRad(a)) * gt->cam_from_model.rotation, gt->cam_from_model.translation);
+    if (depth) {  // t scaled by 1 + a %: the centre's projection stays, the object moves along its ray
+      poses.emplace_back(gt->cam_from_model.rotation, gt->cam_from_model.translation * (1.0 + a / 100.0));
+    } else {
+      poses.emplace_back(ExpSO3(Axis(args.axis) * DegToRad(a)) * gt->cam_from_model.rotation,
+                         gt->cam_from_model.translation);
+    }
   }
   std::unique_ptr<ErrorFunction> fn;
   if (object.critic) {
@@ -73,26 +79,28 @@ void SweepFrame(const SweepCommandOptions& args, const EvalConfig& config, const
   }
   const std::vector<double> estimated = fn->Evaluate(poses);
   std::vector<double> truth;
-  std::string csv = "angle_deg,estimated_px,true_px\n";
+  std::string csv = std::string(depth ? "depth_pct" : "angle_deg") + ",estimated_px,true_px\n";
   for (size_t i = 0; i < poses.size(); ++i) {
     truth.push_back(PatchReprojectionErrorPx(k, object.points, object.model.diameter_mm, config.refine.zoom_scale,
                                              config.refine.reference_patch_size, poses[i], gt->cam_from_model));
     csv += fmt::format("{:.6g},{:.6g},{:.6g}\n", angles[i], estimated[i], truth[i]);
   }
-  const std::string stem = fmt::format("{}/sweep_{:06d}_{:06d}_{:06d}", args.out, spec.scene_id, spec.im_id, spec.obj_id);
+  const std::string stem = fmt::format("{}/sweep_{:06d}_{:06d}_{:06d}{}", args.out, spec.scene_id, spec.im_id,
+                                       spec.obj_id, depth ? "_depth" : "");
   WriteFileAtomic(stem + ".csv", csv);
   const size_t best = std::min_element(estimated.begin(), estimated.end()) - estimated.begin();
   const std::vector<PlotCurve> curves = {{args.critics == "oracle" ? "estimated (oracle)" : "estimated (critic)", estimated, cv::Scalar(30, 90, 200)},
                                          {"true eq. (1)", truth, cv::Scalar(0, 0, 0)}};
   const std::vector<PlotMarker> markers = {
-      {angles[best], estimated[best], fmt::format("est. min {:+.0f} deg", angles[best]), cv::Scalar(200, 30, 30)}};
+      {angles[best], estimated[best], fmt::format("est. min {:+.{}f} {}", angles[best], depth ? 1 : 0, depth ? "%" : "deg"),
+       cv::Scalar(200, 30, 30)}};
+  const std::string what = depth ? "depth along the ray" : "rotation about camera " + args.axis + " axis";
   WriteImage(PlotCurves(angles, curves, markers,
-                        fmt::format("scene {} image {} object {}: rotation about camera {} axis", spec.scene_id,
-                                    spec.im_id, spec.obj_id, args.axis),
-                        "rotation (deg)", "error (px, 512 patch)"),
+                        fmt::format("scene {} image {} object {}: {}", spec.scene_id, spec.im_id, spec.obj_id, what),
+                        depth ? "depth change (%)" : "rotation (deg)", "error (px, 512 patch)"),
              stem + ".png");
-  PPC_LOG_INFO("sweep {}: estimated minimum at {:+.1f} deg ({:.2f} px), true error there {:.2f} px", stem, angles[best],
-               estimated[best], truth[best]);
+  PPC_LOG_INFO("sweep {}: estimated minimum at {:+.1f} {} ({:.2f} px), true error there {:.2f} px", stem, angles[best],
+               depth ? "%" : "deg", estimated[best], truth[best]);
 }
 
 }  // namespace
@@ -101,7 +109,8 @@ void SweepCommandOptions::Check() const {
   PPC_CHECK_MSG(!dataset.empty(), "--dataset is required");
   PPC_CHECK_MSG(!out.empty(), "--out is required");
   PPC_CHECK_MSG(!frames.empty(), "--frames is required");
-  PPC_CHECK_MSG(axis == "x" || axis == "y" || axis == "z", "--axis must be x, y or z");
+  PPC_CHECK_MSG(axis == "x" || axis == "y" || axis == "z" || axis == "depth", "--axis must be x, y, z or depth");
+  PPC_CHECK_MSG(axis != "depth" || range_deg < 100.0, "--axis depth: --range-deg (in percent) must be below 100");
   PPC_CHECK_GT(range_deg, 0.0);
   PPC_CHECK_GT(step_deg, 0.0);
 }
@@ -134,9 +143,9 @@ void SetupSweep(CLI::App& app) {
   sub->add_option("--split", opt->split, "split folder");
   sub->add_option("--critics", opt->critics, "folder of obj_XXXXXX/ critics, or 'oracle'");
   sub->add_option("--frames", opt->frames, "scene:im:obj (repeatable / comma separated)")->required()->delimiter(',');
-  sub->add_option("--axis", opt->axis, "camera axis x, y or z");
-  sub->add_option("--range-deg", opt->range_deg, "half range, degrees");
-  sub->add_option("--step-deg", opt->step_deg, "step, degrees");
+  sub->add_option("--axis", opt->axis, "camera axis x, y or z of the rotation, or depth (along the ray)");
+  sub->add_option("--range-deg", opt->range_deg, "half range, degrees (depth: percent)");
+  sub->add_option("--step-deg", opt->step_deg, "step, degrees (depth: percent)");
   sub->add_option("--out", opt->out, "output folder")->required();
   sub->callback([opt]() { RunSweep(*opt); });
 }

@@ -4,6 +4,8 @@
 // rotation of the ground truth about a fixed camera axis through the object centre, from -range to
 // +range degrees, beside the true eq. (1) error. Writes DIR/sweep_S_I_O.csv
 // (angle_deg,estimated_px,true_px) and DIR/sweep_S_I_O.png (both curves, estimated minimum marked).
+// --axis depth sweeps the depth instead: t scaled by 1 + a/100 for a in [-range, range] percent
+// (the centre's projection fixed), into DIR/sweep_S_I_O_depth.{csv,png} (depth_pct,...).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -19,7 +21,7 @@ struct SweepCommandOptions {
   std::string split = "test";
   std::string critics = "oracle";
   std::vector<std::string> frames;  // "scene:im:obj"
-  std::string axis = "y";           // camera axis of the rotation
+  std::string axis = "y";           // camera axis of the rotation, or "depth"
   double range_deg = 30.0;
   double step_deg = 1.0;
   std::string out;                  // output folder

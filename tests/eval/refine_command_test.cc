@@ -1,8 +1,10 @@
 #include "eval/refine_command.h"
+#include "eval/sweep_command.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/geometry/so3.h"
 #include "core/io/bop/dataset.h"
@@ -40,6 +42,48 @@ std::vector<Rigid3d> MakeDataset(const std::string& root, int frames, Rng& rng) 
   }
   WriteScene(scene, root + "/test/000001");
   return gts;
+}
+
+// Reads a sweep CSV: header, then (x, estimated, true) rows.
+std::vector<std::array<double, 3>> ReadSweep(const std::string& path, std::string* header) {
+  std::vector<std::array<double, 3>> rows;
+  std::istringstream in(ReadFile(path));
+  std::getline(in, *header);
+  std::array<double, 3> r{};
+  char c1, c2;
+  while (in >> r[0] >> c1 >> r[1] >> c2 >> r[2]) rows.push_back(r);
+  return rows;
+}
+
+TEST_CASE("SweepCommand.OracleRotationAndDepthSweepsBottomOutAtTheTruth", "[eval]") {
+  testing::TempDir tmp;
+  Rng rng = testing::SeededRng("SweepCommand.OracleRotationAndDepthSweepsBottomOutAtTheTruth");
+  MakeDataset(tmp.File("ds"), 2, rng);
+  for (const std::string axis : {"y", "depth"}) {
+    SweepCommandOptions o;
+    o.dataset = tmp.File("ds");
+    o.frames = {"1:1:1"};
+    o.axis = axis;
+    o.range_deg = 10;
+    o.step_deg = 2.5;
+    o.out = tmp.File("sweep");
+    REQUIRE(RunSweep(o) == 0);
+    const std::string stem = tmp.File("sweep") + "/sweep_000001_000001_000001" + (axis == "depth" ? "_depth" : "");
+    CHECK(std::filesystem::exists(stem + ".png"));
+    std::string header;
+    const auto rows = ReadSweep(stem + ".csv", &header);
+    CHECK(header == (axis == "depth" ? "depth_pct,estimated_px,true_px" : "angle_deg,estimated_px,true_px"));
+    REQUIRE(rows.size() == 9u);
+    for (size_t i = 0; i < rows.size(); ++i) {
+      INFO(axis << " " << rows[i][0]);
+      CHECK(rows[i][0] == Approx(-10 + 2.5 * static_cast<double>(i)));
+      CHECK(rows[i][1] == Approx(rows[i][2]).margin(0.05 * rows[i][2] + 0.01));  // the oracle is eq. (1)
+      // Zero at the truth and growing away from it on both sides.
+      if (i == 4) CHECK(rows[i][2] == Approx(0.0).margin(1e-6));
+      if (i < 4) CHECK(rows[i][2] > rows[i + 1][2]);
+      if (i > 4) CHECK(rows[i][2] > rows[i - 1][2]);
+    }
+  }
 }
 
 TEST_CASE("RefineCommand.OracleOneRowPerInputRow", "[eval]") {
