@@ -86,7 +86,10 @@ TrainingSample BuildSample(const Observation& observation,
     const Rigid3d gt = observation.cam_from_model * sym;
     const double e_sym = PatchReprojectionErrorPx(observation.k, object.points_in_model, object.diameter_mm,
                                                   options.zoom_scale, options.reference_patch, est, gt);
-    if (e_sym < e) e = e_sym, closest_gt = gt;
+    if (e_sym < e) {
+      e = e_sym;
+      closest_gt = gt;
+    }
   }
   s.true_px = static_cast<float>(e);
   s.target_px = static_cast<float>(std::min(e, options.target_saturation_px));
