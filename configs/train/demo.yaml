@@ -11,11 +11,7 @@
 # symmetries in models_info.json the target is the symmetry-aware eq. (1) (sample.symmetric_target).
 # Measured numbers: docs/training.md.
 # ppc_train --config configs/train/demo.yaml --dataset tools/demo_assets --obj 1 --shards SHARDS --out OUT/obj_000001
-# The proposal is rendered at S = 128 (model.render_size), not the paper's S/2: at a 128 px input S/2
-# is 64 px and loses the fine detail small errors live in (held-out object 5, 12-minute schedule,
-# 1,200 validation samples: near-range Spearman 0.427 instead of 0.307, overall 0.884 instead of
-# 0.847); refinement time unchanged (the critic, not the renderer, paces it).
-model: {backbone: flownets, input_size: 128, width: 0.25, fc_hidden: 256, dropout: 0.3, batch_norm: true, render_size: 128}
+model: {backbone: flownets, input_size: 128, width: 0.25, fc_hidden: 256, dropout: 0.3, batch_norm: true}
 proposals: {rotation_share: 0.3, lateral_share: 0.3, rotation_sigma_deg: 45, lateral_sigma_diam: 0.1, depth_log_sigma: 0.05,
             joint_share: 0.5, joint_rotation_sigma_deg: 10, joint_lateral_sigma_diam: 0.04, joint_depth_log_sigma: 0.06}
 sample: {zoom_scale: 1.2, reference_patch: 512, target_saturation_px: 50, model_points: 500, symmetric_target: true}
