@@ -42,31 +42,32 @@ torch::Tensor ImagesToTensor(const std::vector<TrainingSample>& samples, bool re
   return t.permute({0, 3, 1, 2}).to(torch::kFloat32).div_(255.0);
 }
 
+// N x 1 x G x G float tensor of the samples' CV_32FC1 G x G maps `field` (seg or mismatch).
+torch::Tensor MapsToTensor(const std::vector<TrainingSample>& samples, cv::Mat TrainingSample::*field) {
+  const int g = (samples[0].*field).rows;
+  torch::Tensor t = torch::empty({static_cast<long>(samples.size()), 1, g, g}, torch::kFloat32);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const cv::Mat& src = samples[i].*field;
+    PPC_CHECK(src.rows == g && src.cols == g && src.type() == CV_32FC1);
+    const cv::Mat m = src.isContinuous() ? src : src.clone();
+    std::memcpy(t[static_cast<long>(i)].data_ptr(), m.data, static_cast<size_t>(g) * g * sizeof(float));
+  }
+  return t;
+}
+
 Batch ToBatch(const std::vector<TrainingSample>& samples, const torch::Device& device) {
   Batch b;
-  const int g = samples[0].seg.rows;
-  b.seg = torch::empty({static_cast<long>(samples.size()), 1, g, g}, torch::kFloat32);
   b.target = torch::empty({static_cast<long>(samples.size())}, torch::kFloat32);
   for (size_t i = 0; i < samples.size(); ++i) {
-    const cv::Mat seg = samples[i].seg.isContinuous() ? samples[i].seg : samples[i].seg.clone();
-    std::memcpy(b.seg[static_cast<long>(i)].data_ptr(), seg.data, static_cast<size_t>(g) * g * sizeof(float));
     b.target[static_cast<long>(i)] = samples[i].target_px;
     b.target_px.push_back(samples[i].target_px);
     b.true_px.push_back(samples[i].true_px);
     b.proposals.push_back(samples[i].proposal);
   }
-  if (!samples[0].mismatch.empty()) {
-    b.mismatch = torch::empty({static_cast<long>(samples.size()), 1, g, g}, torch::kFloat32);
-    for (size_t i = 0; i < samples.size(); ++i) {
-      const cv::Mat m = samples[i].mismatch.isContinuous() ? samples[i].mismatch : samples[i].mismatch.clone();
-      PPC_CHECK_EQ(m.rows, g);
-      std::memcpy(b.mismatch[static_cast<long>(i)].data_ptr(), m.data, static_cast<size_t>(g) * g * sizeof(float));
-    }
-    b.mismatch = b.mismatch.to(device);
-  }
   b.obs = ImagesToTensor(samples, false).to(device);
   b.rend = ImagesToTensor(samples, true).to(device);
-  b.seg = b.seg.to(device);
+  b.seg = MapsToTensor(samples, &TrainingSample::seg).to(device);
+  if (!samples[0].mismatch.empty()) b.mismatch = MapsToTensor(samples, &TrainingSample::mismatch).to(device);
   b.target = b.target.to(device);
   return b;
 }
@@ -105,21 +106,32 @@ void UpdateAverage(Critic& averaged, Critic& critic, double decay) {
 ValMetrics Evaluate(Critic& critic, const std::vector<Batch>& val, std::vector<ValPrediction>* predictions) {
   torch::NoGradGuard no_grad;
   critic->eval();
-  std::vector<double> pred, target, truth;
   predictions->clear();
   for (const Batch& b : val) {
     const torch::Tensor e = critic->EstimateError(b.obs, b.rend).to(torch::kCPU).to(torch::kDouble).contiguous();
-    for (long i = 0; i < e.size(0); ++i) {
-      pred.push_back(e[i].item<double>());
-      const Proposal& p = b.proposals[static_cast<size_t>(i)];
-      predictions->push_back({ProposalKindName(p.kind), p.magnitude, b.true_px[static_cast<size_t>(i)],
-                              b.target_px[static_cast<size_t>(i)], pred.back()});
+    for (size_t i = 0; i < b.proposals.size(); ++i) {
+      const Proposal& p = b.proposals[i];
+      predictions->push_back({ProposalKindName(p.kind), p.magnitude, b.true_px[i], b.target_px[i],
+                              e[static_cast<long>(i)].item<double>()});
     }
-    target.insert(target.end(), b.target_px.begin(), b.target_px.end());
-    truth.insert(truth.end(), b.true_px.begin(), b.true_px.end());
   }
   critic->train();
+  std::vector<double> pred, target, truth;
+  for (const ValPrediction& p : *predictions) {
+    pred.push_back(p.predicted_px);
+    target.push_back(p.target_px);
+    truth.push_back(p.true_px);
+  }
   return ComputeValMetrics(pred, target, truth);
+}
+
+// val_predictions.csv and val_scatter.png (titled `label`: figures appended) of one scoring.
+void WriteValidationFiles(const std::string& out, const std::vector<ValPrediction>& predictions,
+                          const ValMetrics& m, const std::string& label) {
+  RunFiles(out).WriteValPredictions(predictions);
+  WriteValScatter(predictions, fmt::format("{}: Spearman {:.3f}, near (< 10 px) {:.3f} over {} samples", label,
+                                           m.spearman, m.spearman_near, m.count_near),
+                  out + "/val_scatter.png");
 }
 
 }  // namespace
@@ -208,10 +220,7 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
     }
     std::vector<ValPrediction> predictions;
     const ValMetrics m = Evaluate(averaged_ptr ? averaged : critic, val, &predictions);
-    files.WriteValPredictions(predictions);
-    WriteValScatter(predictions, fmt::format("epoch {}: Spearman {:.3f}, near (< 10 px) {:.3f} over {} samples",
-                                             epoch + 1, m.spearman, m.spearman_near, m.count_near),
-                    paths.out + "/val_scatter.png");
+    WriteValidationFiles(paths.out, predictions, m, fmt::format("epoch {}", epoch + 1));
     files.AppendEpoch({epoch + 1, lr, loss_sum / sch.batches_per_epoch, m.mae_px, m.spearman, m.spearman_near});
     SaveCheckpoint(files.LastCheckpoint(), critic, &adam, {epoch + 1, step, "", config_yaml}, averaged_ptr);
     WriteTrainingCurves(files.epochs(), paths.out + "/training_curves.png");
@@ -255,11 +264,7 @@ ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, 
   std::vector<ValPrediction> predictions;
   const ValMetrics m = Evaluate(critic, val, &predictions);
   EnsureDirectory(paths.out);
-  RunFiles(paths.out).WriteValPredictions(predictions);
-  WriteValScatter(predictions, fmt::format("{}: Spearman {:.3f}, near (< 10 px) {:.3f} over {} samples",
-                                           std::filesystem::path(critic_path).filename().string(),
-                                           m.spearman, m.spearman_near, m.count_near),
-                  paths.out + "/val_scatter.png");
+  WriteValidationFiles(paths.out, predictions, m, std::filesystem::path(critic_path).filename().string());
   nlohmann::json j;
   j["critic"] = critic_path;
   j["val_mae_px"] = m.mae_px;

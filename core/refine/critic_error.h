@@ -80,10 +80,8 @@ class CriticBackend : public ErrorBackend {
   std::vector<double> Forward(const std::vector<PatchPair>& pairs);
 
   int input_size() const;
-  // Side the candidates are rendered at before the resize to input_size() (the checkpoint's
-  // model.render_size unless critic.render_size overrides it).
-  int render_size() const { return patch_options_.render_size; }
-  // The patch geometry the critic was trained with (input size, render size, supersampling).
+  // The patch geometry of the candidates: the checkpoint's input size, render size (critic.render_size
+  // overrides it) and supersampling.
   const PatchOptions& patch_options() const { return patch_options_; }
   double diameter_mm() const { return diameter_mm_; }
   const CriticTiming& timing() const { return timing_; }
