@@ -6,6 +6,7 @@ add_subdirectory(render)
 add_subdirectory(model)
 add_subdirectory(metrics)
 add_subdirectory(refine)
+add_subdirectory(cli)
 
 add_library(ppc_core INTERFACE)
 target_link_libraries(ppc_core INTERFACE ppc_util ppc_geometry ppc_io)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "core/cli/cli_app.h"
 #include "core/io/image.h"
 #include "core/io/shards/manifest.h"
 #include "core/io/shards/shard_reader.h"
@@ -35,13 +36,13 @@ int main(int argc, char** argv) {
   std::string out;
   int per_dir = 6, cols = 6, tile_width = 320;
   CLI::App app{"contact sheet of ppc_datagen shards"};
+  ppc::SetupCommonOptions(app, "ppc_datagen_contact_sheet");
   app.add_option("--shards", dirs, "shard folder(s) with manifest.json")->required();
   app.add_option("--out", out, "output PNG")->required();
   app.add_option("--per-dir", per_dir, "frames taken from each folder (first occluded and clean alternate)");
   app.add_option("--cols", cols, "tiles per row");
   app.add_option("--tile-width", tile_width, "tile width, pixels");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return ppc::RunApp(app, "ppc_datagen_contact_sheet", argc, argv, [&] {
     std::vector<cv::Mat> tiles;
     for (const std::string& dir : dirs) {
       std::vector<ppc::ShardSample> occluded, clean;
@@ -68,9 +69,5 @@ int main(int argc, char** argv) {
     }
     ppc::WriteImage(sheet, out);
     std::printf("ppc_datagen_contact_sheet: %zu frames -> %s\n", tiles.size(), out.c_str());
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ppc_datagen_contact_sheet: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -18,12 +18,12 @@ namespace ppc {
 namespace {
 
 void CheckArgs(const DatagenArgs& a) {
-  if (a.dataset.empty()) throw ConfigError("--dataset is required (a BOP root with models/models_info.json)");
-  if (a.out.empty()) throw ConfigError("--out is required");
-  if (a.obj_ids.empty()) throw ConfigError("--obj is required (one or more object ids, e.g. --obj 1,2)");
-  if (a.format != "hdf5" && a.format != "bop") throw ConfigError("--format must be hdf5 or bop, got " + a.format);
-  if (a.num_shards < 0) throw ConfigError("--num-shards must be positive");
-  if (a.frames < 0) throw ConfigError("--frames must be positive");
+  if (a.dataset.empty()) throw UsageError("--dataset is required (a BOP root with models/models_info.json)");
+  if (a.out.empty()) throw UsageError("--out is required");
+  if (a.obj_ids.empty()) throw UsageError("--obj is required (one or more object ids, e.g. --obj 1,2)");
+  if (a.format != "hdf5" && a.format != "bop") throw UsageError("--format must be hdf5 or bop, got " + a.format);
+  if (a.num_shards < 0) throw UsageError("--num-shards must be positive");
+  if (a.frames < 0) throw UsageError("--frames must be positive");
 }
 
 // The whole configuration as written to resolved_config.yaml; its hash identifies the shards.
@@ -62,8 +62,8 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
   const BackgroundSource backgrounds(args.backgrounds, options.output.background_image_set);
   const ShardPlan plan = MakeShardPlan(options.output.frames, options.output.frames_per_shard, args.num_shards);
   if (args.shard_index >= plan.num_shards) {
-    throw ConfigError("--shard-index " + std::to_string(args.shard_index) + " is out of range: there are " +
-                      std::to_string(plan.num_shards) + " shards");
+    throw UsageError("--shard-index " + std::to_string(args.shard_index) + " is out of range: there are " +
+                     std::to_string(plan.num_shards) + " shards");
   }
   const YAML::Node resolved = ResolvedConfig(options, args, plan);
   EnsureDirectory(args.out);
@@ -91,6 +91,7 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
   context.progress = &progress;
   context.on_frame = AbortHook();
   const OutputStats stats = args.format == "hdf5" ? WriteHdf5Shards(context) : WriteBopSplit(context);
+  progress.Finish();
   DatagenSummary summary;
   summary.shards_built = stats.shards_built;
   summary.shards_skipped = stats.shards_skipped;

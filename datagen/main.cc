@@ -4,9 +4,8 @@
 //               [--shard-index I --num-shards N] [--format hdf5|bop] [--frames N] [--seed S]
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <cstdlib>
-#include <exception>
 
+#include "core/cli/cli_app.h"
 #include "core/util/logging.h"
 #include "datagen/datagen_run.h"
 
@@ -14,6 +13,7 @@ int main(int argc, char** argv) {
   ppc::InitLogging();
   ppc::DatagenArgs args;
   CLI::App app{"ppc_datagen: synthetic training observations (HDF5 shards) or BOP test splits"};
+  ppc::SetupCommonOptions(app, "ppc_datagen");
   app.add_option("--config", args.config, "datagen YAML (configs/datagen/*.yaml)")->required();
   app.add_option("--dataset", args.dataset, "BOP dataset root (models/models_info.json)")->required();
   app.add_option("--obj", args.obj_ids, "target object id(s), comma separated")->required()->delimiter(',');
@@ -26,16 +26,11 @@ int main(int argc, char** argv) {
   app.add_option("--frames", args.frames, "frames (per object for hdf5), overrides output.frames");
   app.add_option("--seed", args.seed, "base seed");
   app.add_option("--set", args.overrides, "config override key.path=value (repeatable)");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return ppc::RunApp(app, "ppc_datagen", argc, argv, [&args] {
     const ppc::DatagenSummary s = ppc::RunDatagen(args);
     std::printf("ppc_datagen: %lld frames (%lld occluded) in %d shards built, %d already finished; %.1f s, "
                 "%.2f frames/s; out %s\n",
                 static_cast<long long>(s.frames), static_cast<long long>(s.occluded_frames), s.shards_built,
                 s.shards_skipped, s.seconds, s.frames_per_s, args.out.c_str());
-    return EXIT_SUCCESS;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ppc_datagen: error: %s\n", e.what());
-    return EXIT_FAILURE;
-  }
+  });
 }

@@ -3,15 +3,15 @@
 ppc_add_library(ppc_eval_lib
   SRCS eval_config.cc eval_objects.cc montage.cc plot.cc refine_command.cc sweep_command.cc
        perturb_command.cc
-  PUBLIC_LINK_LIBS ppc_refine_critic ppc_refine ppc_model ppc_render ppc_io CLI11::CLI11
+  PUBLIC_LINK_LIBS ppc_refine_critic ppc_refine ppc_model ppc_render ppc_io ppc_cli CLI11::CLI11
                    nlohmann_json::nlohmann_json)
 # `score` (IO engineer) is its own torch-free library so its tests need no libtorch.
 ppc_add_library(ppc_eval_score
   SRCS score_command.cc
-  PUBLIC_LINK_LIBS ppc_metrics ppc_io CLI11::CLI11)
+  PUBLIC_LINK_LIBS ppc_metrics ppc_io ppc_cli CLI11::CLI11)
 # `bench` (BENCH engineer) times every stage, so it also links the train and datagen libraries.
 ppc_add_library(ppc_eval_bench
   SRCS bench_command.cc bench_pipeline.cc bench_model.cc bench_refine.cc bench_score.cc
   PUBLIC_LINK_LIBS ppc_eval_lib ppc_train_lib ppc_datagen_lib ppc_metrics CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE_LINK_LIBS fmt::fmt)
-ppc_add_executable(ppc_eval SRCS main.cc LINK_LIBS ppc_eval_bench ppc_eval_lib ppc_eval_score)
+ppc_add_executable(ppc_eval SRCS main.cc LINK_LIBS ppc_eval_bench ppc_eval_lib ppc_eval_score ppc_cli)

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 
+#include "core/cli/cli_app.h"
 #include "core/util/check.h"
 #include "core/util/config.h"
 #include "core/util/fs.h"
@@ -133,7 +134,10 @@ void SetupBench(CLI::App& app) {
   sub->add_option("--critic-batch", opt->critic_batch, "critic: the small batch size")->capture_default_str();
   sub->add_option("--train-batches", opt->train_batches, "train: timed batches")->capture_default_str();
   sub->add_option("--datagen-frames", opt->datagen_frames, "datagen: frames (>= 10)")->capture_default_str();
-  sub->callback([opt]() { RunBench(*opt); });
+  sub->callback([opt]() {
+    CheckCommandLine(*opt);
+    RunBench(*opt);
+  });
 }
 
 }  // namespace ppc

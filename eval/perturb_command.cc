@@ -2,12 +2,15 @@
 
 #include <cmath>
 #include <algorithm>
+#include <fmt/format.h>
+
+#include <iostream>
 #include <memory>
 
 #include "core/geometry/so3.h"
 #include "core/io/bop/dataset.h"
 #include "core/io/bop/results_csv.h"
-#include "core/util/check.h"
+#include "core/util/errors.h"
 #include "core/util/logging.h"
 
 namespace ppc {
@@ -25,12 +28,15 @@ Eigen::Vector3d RandomUnitVector(Rng& rng) {
 }  // namespace
 
 void PerturbOptions::Check() const {
-  PPC_CHECK_MSG(!dataset.empty(), "--dataset is required");
-  PPC_CHECK_MSG(!out.empty(), "--out is required");
-  PPC_CHECK_GE(rot_deg, 0.0);
-  PPC_CHECK_GE(lateral_frac, 0.0);
-  PPC_CHECK_GE(depth_frac, 0.0);
-  PPC_CHECK_LT(depth_frac, 1.0);
+  if (dataset.empty()) throw UsageError("ppc_eval perturb: --dataset is required");
+  if (out.empty()) throw UsageError("ppc_eval perturb: --out is required");
+  if (!(rot_deg >= 0.0)) throw UsageError(fmt::format("ppc_eval perturb: --rot-deg must be >= 0, got {}", rot_deg));
+  if (!(lateral_frac >= 0.0)) {
+    throw UsageError(fmt::format("ppc_eval perturb: --lateral-frac must be >= 0, got {}", lateral_frac));
+  }
+  if (!(depth_frac >= 0.0 && depth_frac < 1.0)) {
+    throw UsageError(fmt::format("ppc_eval perturb: --depth-frac must be in [0, 1), got {}", depth_frac));
+  }
 }
 
 Rigid3d PerturbPose(const Rigid3d& gt, double diameter_mm, const PerturbOptions& options, Rng& rng) {
@@ -54,7 +60,9 @@ void SetupPerturb(CLI::App& app) {
   sub->add_option("--dataset", options->dataset, "BOP dataset root")->required();
   sub->add_option("--split", options->split, "split folder (test, train, ...)");
   sub->add_option("--out", options->out, "output results CSV")->required();
-  sub->add_option("--objects", options->objects, "object ids (default: all)")->delimiter(',');
+  sub->add_option("--obj", options->objects, "object ids, comma separated (default: all)")->delimiter(',');
+  // Deprecated spelling, kept so that older scripts still run (docs/cli.md).
+  sub->add_option("--objects", options->objects)->delimiter(',')->group("");
   sub->add_option("--rot-deg", options->rot_deg, "rotation error, degrees");
   sub->add_option("--lateral-frac", options->lateral_frac, "lateral error / diameter");
   sub->add_option("--depth-frac", options->depth_frac, "relative depth error");
@@ -89,8 +97,10 @@ int RunPerturb(const PerturbOptions& options) {
     }
   }
   WriteResultsCsv(out, options.out);
-  PPC_LOG_INFO("perturb: {} proposals ({:.1f} deg, {:.1f} % lateral, {:.1f} % depth) -> {}", out.size(),
-               options.rot_deg, 100 * options.lateral_frac, 100 * options.depth_frac, options.out);
+  std::cout << fmt::format("ppc_eval perturb: {} proposals ({:.1f} deg, {:.1f} % lateral, {:.1f} % depth) -> {}",
+                           out.size(), options.rot_deg, 100 * options.lateral_frac, 100 * options.depth_frac,
+                           options.out)
+            << std::endl;
   return 0;
 }
 

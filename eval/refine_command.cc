@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/cli/cli_app.h"
 #include "core/io/bop/dataset.h"
 #include "core/io/bop/results_csv.h"
 #include "core/io/image.h"
@@ -46,8 +48,22 @@ struct FrameData {
   CameraInfo camera;
 };
 
+// The proposal's time of a frame: the rows' `time` (BOP: one per image; the largest if they
+// differ), -1 if any row has none.
+double ProposalTime(const std::vector<PoseEstimate>& proposals, const std::vector<size_t>& rows, bool* differ) {
+  double t = proposals[rows.front()].time_s;
+  for (const size_t row : rows) {
+    const double ti = proposals[row].time_s;
+    if (ti < 0 || t < 0) return -1.0;
+    *differ = *differ || ti != t;
+    t = std::max(t, ti);
+  }
+  return t;
+}
+
 struct RunTotals {
   std::map<std::string, int> status;
+  int frames_without_proposal_time = 0, frames_with_differing_times = 0;
   std::vector<double> frame_times, initial_errors, final_errors;
   int iterations = 0, frames = 0, twins = 0, depth_corrected = 0;
   double error_time = 0.0, refine_time = 0.0;
@@ -132,13 +148,24 @@ void RefineRun::RefineFrames(std::vector<FrameData>& frames, uint64_t seed_key) 
   }
   const std::vector<RefineResult> results = refiner_.RefineMany(problems, seed_key);
   const double t = results.empty() ? 0.0 : results.front().stats.time_s;
-  totals_.frame_times.push_back(t / std::max<size_t>(1, frames.size()));
+  const double frame_refine_s = t / std::max<size_t>(1, frames.size());
+  totals_.frame_times.push_back(frame_refine_s);
   totals_.frames += static_cast<int>(frames.size());
+  std::vector<double> frame_time(frames.size(), frame_refine_s);
+  if (args_.time_mode == RefineTimeMode::kTotal) {
+    for (size_t fi = 0; fi < frames.size(); ++fi) {
+      bool differ = false;
+      const double proposal_s = ProposalTime(proposals_, frames[fi].rows, &differ);
+      totals_.frames_with_differing_times += differ;
+      if (proposal_s < 0) ++totals_.frames_without_proposal_time;
+      else frame_time[fi] += proposal_s;
+    }
+  }
   for (size_t i = 0; i < results.size(); ++i) {
     const RefineResult& r = results[i];
     PoseEstimate& out = refined_[where[i].second];
     out.cam_from_model = r.cam_from_model;
-    out.time_s = t / std::max<size_t>(1, frames.size());
+    out.time_s = frame_time[where[i].first];
     ++totals_.status[RefineStatusName(r.stats.status)];
     if (r.stats.status != RefineStatus::kOk) continue;
     totals_.iterations = std::max(totals_.iterations, r.stats.iterations);
@@ -176,9 +203,12 @@ void RefineRun::WriteSummary(double wall_s) const {
   j["mean_final_estimated_error_px"] = Mean(totals_.final_errors);
   const std::string path = (fs::path(args_.out).replace_extension("").string()) + ".summary.json";
   WriteFileAtomic(path, j.dump(2) + "\n");
-  PPC_LOG_INFO("refine: {} rows, {} frames, {:.3f} s/frame, {:.4f} s/iteration, est. error {:.2f} -> {:.2f} px; {}",
-               refined_.size(), totals_.frames, j["mean_frame_s"].get<double>(), j["mean_iteration_s"].get<double>(),
-               Mean(totals_.initial_errors), Mean(totals_.final_errors), path);
+  std::cout << fmt::format("ppc_eval refine: {} rows, {} frames, {:.3f} s/frame, {:.4f} s/iteration, est. error "
+                           "{:.2f} -> {:.2f} px; {} and {}",
+                           refined_.size(), totals_.frames, j["mean_frame_s"].get<double>(),
+                           j["mean_iteration_s"].get<double>(), Mean(totals_.initial_errors),
+                           Mean(totals_.final_errors), args_.out, path)
+            << std::endl;
 }
 
 int RefineRun::Run() {
@@ -207,6 +237,16 @@ int RefineRun::Run() {
     progress.Add(static_cast<int64_t>(batch.size()));
   }
   progress.Finish();
+  if (totals_.frames_without_proposal_time > 0) {
+    PPC_LOG_WARN("{} of {} frames have proposals with time -1 (unknown) in {}: their refined time is the "
+                 "refinement's alone, not the whole method's",
+                 totals_.frames_without_proposal_time, totals_.frames, args_.proposals);
+  }
+  if (totals_.frames_with_differing_times > 0) {
+    PPC_LOG_WARN("{} frames of {} have rows with different times (BOP expects one per image): the largest was "
+                 "added to the refinement time",
+                 totals_.frames_with_differing_times, args_.proposals);
+  }
   WriteResultsCsv(refined_, args_.out);
   WriteSummary(NowSeconds() - t0);
   return 0;
@@ -243,7 +283,14 @@ void SetupRefine(CLI::App& app) {
   sub->add_option("--montage-dir", opt->montage_dir, "write iterate montages (PNG) here");
   sub->add_option("--montage-count", opt->montage_count, "number of montages");
   sub->add_option("--batch-frames", opt->batch_frames, "frames refined jointly (batched)");
-  sub->callback([opt]() { RunRefine(*opt); });
+  auto time = std::make_shared<std::string>("total");
+  sub->add_option("--time", *time, "the output's time column: total (proposal + refinement per image, BOP) or refine")
+      ->check(CLI::IsMember({"total", "refine"}));
+  sub->callback([opt, time]() {
+    opt->time_mode = *time == "refine" ? RefineTimeMode::kRefine : RefineTimeMode::kTotal;
+    CheckCommandLine(*opt);
+    RunRefine(*opt);
+  });
 }
 
 }  // namespace ppc

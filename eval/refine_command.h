@@ -1,7 +1,8 @@
 // `ppc_eval refine --config FILE --dataset DIR --split NAME --proposals FILE --critics DIR|oracle
 // --out FILE` (ARCHITECTURE.md): refines every row of a BOP results CSV and writes one row per
-// input row, in the same order, time = the refinement seconds of the row's frame (the BOP
-// convention: one time per image). All instances of a frame are refined jointly (one render batch
+// input row, in the same order. `time` is per image, as BOP defines it for the whole method: the
+// proposal's time of the row's frame plus the refinement seconds of that frame (`--time refine`
+// keeps the refinement's alone; proposals with time -1 give the refinement's alone and a warning). All instances of a frame are refined jointly (one render batch
 // and one forward pass per object and iteration). Beside the output: <out>.summary.json
 // (per-frame and per-iteration time, status counts, estimated errors) and resolved_config.yaml.
 // `--montage-dir DIR --montage-count K`: PNGs of the observed/rendered patches at the start, at
@@ -14,6 +15,12 @@
 
 namespace ppc {
 
+// What the refined CSV's `time` column holds.
+enum class RefineTimeMode {
+  kTotal,   // proposal time + refinement time of the image (BOP: the whole method)
+  kRefine,  // refinement time of the image alone
+};
+
 struct RefineCommandOptions {
   std::string config;                  // configs/eval/*.yaml (empty: defaults)
   std::vector<std::string> overrides;  // "refine.iterations=50", ...
@@ -25,6 +32,7 @@ struct RefineCommandOptions {
   std::string montage_dir;             // empty: no montages
   int montage_count = 4;
   int batch_frames = 1;                // frames refined jointly
+  RefineTimeMode time_mode = RefineTimeMode::kTotal;
   void Check() const;
 };
 

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
+#include "core/cli/cli_app.h"
 #include "core/geometry/reprojection.h"
 #include "core/geometry/so3.h"
 #include "core/io/bop/dataset.h"
@@ -99,8 +101,9 @@ void SweepFrame(const SweepCommandOptions& args, const EvalConfig& config, const
                         fmt::format("scene {} image {} object {}: {}", spec.scene_id, spec.im_id, spec.obj_id, what),
                         depth ? "depth change (%)" : "rotation (deg)", "error (px, 512 patch)"),
              stem + ".png");
-  PPC_LOG_INFO("sweep {}: estimated minimum at {:+.1f} {} ({:.2f} px), true error there {:.2f} px", stem, angles[best],
-               depth ? "%" : "deg", estimated[best], truth[best]);
+  std::cout << fmt::format("ppc_eval sweep {}: estimated minimum at {:+.1f} {} ({:.2f} px), true error there {:.2f} px",
+                           stem, angles[best], depth ? "%" : "deg", estimated[best], truth[best])
+            << std::endl;
 }
 
 }  // namespace
@@ -147,7 +150,10 @@ void SetupSweep(CLI::App& app) {
   sub->add_option("--range-deg", opt->range_deg, "half range, degrees (depth: percent)");
   sub->add_option("--step-deg", opt->step_deg, "step, degrees (depth: percent)");
   sub->add_option("--out", opt->out, "output folder")->required();
-  sub->callback([opt]() { RunSweep(*opt); });
+  sub->callback([opt]() {
+    CheckCommandLine(*opt);
+    RunSweep(*opt);
+  });
 }
 
 }  // namespace ppc

@@ -61,7 +61,7 @@ done
 
 step "proposals: perturbed ground truth (8 deg, 3 % lateral, 6 % depth)"
 "$eval" perturb --dataset "$dataset" --split test --out "$out/proposals.csv" --seed 3 \
-  --objects "$objects"
+  --obj "$objects"
 
 critic_summaries=("$out"/critics/obj_*/summary.json)
 step "refine with the trained critics"

@@ -16,13 +16,19 @@ PACKAGES=(
   catch2
   nlohmann-json3-dev
   libspdlog-dev libfmt-dev
-  python3 python3-numpy
+  git
+  # The test suite's independent checks: h5py opens the shards, torch writes a FlowNet2-S-shaped
+  # checkpoint for the converter round trip, numpy recomputes the metrics.
+  python3 python3-numpy python3-h5py python3-torch
 )
-# Optional helpers (weight conversion, h5py cross-checks); installed with --with-python.
-PYTHON_PACKAGES=(python3-torch python3-h5py)
 
 want=("${PACKAGES[@]}")
-if [[ "${1:-}" == "--with-python" ]]; then want+=("${PYTHON_PACKAGES[@]}"); fi
+for arg in "$@"; do
+  case "$arg" in
+    --with-python) ;;  # accepted for older scripts: the Python packages are in the default list now
+    *) echo "install_deps: unknown option '$arg' (usage: tools/install_deps.sh)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${want[@]}"; do

@@ -5,4 +5,4 @@ ppc_add_library(ppc_train_lib
        val_metrics.cc curves.cc run_files.cc training_data.cc trainer.cc
   PUBLIC_LINK_LIBS ppc_datagen_lib ppc_refine_critic ppc_model ppc_render ppc_shards ppc_io ppc_geometry ppc_util
   PRIVATE_LINK_LIBS nlohmann_json::nlohmann_json fmt::fmt)
-ppc_add_executable(ppc_train SRCS main.cc LINK_LIBS ppc_train_lib CLI11::CLI11)
+ppc_add_executable(ppc_train SRCS main.cc LINK_LIBS ppc_train_lib ppc_cli)

@@ -3,10 +3,10 @@
 // Trains one critic for one object (train/trainer.h lists what lands in OUT/).
 #include <CLI/CLI.hpp>
 
-#include <cstdlib>
 #include <fmt/format.h>
 #include <iostream>
 
+#include "core/cli/cli_app.h"
 #include "core/util/config.h"
 #include "core/util/logging.h"
 #include "train/trainer.h"
@@ -14,6 +14,7 @@
 int main(int argc, char** argv) {
   ppc::InitLogging();
   CLI::App app{"ppc_train: train a pose proposal critic for one object"};
+  ppc::SetupCommonOptions(app, "ppc_train");
   std::string config;
   std::vector<std::string> overrides;
   ppc::TrainPaths paths;
@@ -29,8 +30,7 @@ int main(int argc, char** argv) {
   app.add_option("--validate", validate,
                  "score this critic.pt on the config's validation samples (writes OUT/validation.json) instead of training");
   app.add_option("--set", overrides, "config override key.path=value (repeatable)");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return ppc::RunApp(app, "ppc_train", argc, argv, [&] {
     ppc::TrainOptions options;
     ppc::ReadOptions(ppc::LoadConfigYaml(config, overrides), config + ":", &options);
     if (!validate.empty()) {
@@ -39,13 +39,9 @@ int main(int argc, char** argv) {
                                "({} of {} samples)",
                                validate, m.mae_px, m.spearman, m.spearman_near, m.count_near, m.count)
                 << std::endl;
-      return EXIT_SUCCESS;
+      return;
     }
     const ppc::TrainSummary summary = ppc::RunTraining(options, paths);
     std::cout << ppc::SummaryLine(summary, paths.obj_id) << std::endl;
-    return EXIT_SUCCESS;
-  } catch (const std::exception& e) {
-    std::cerr << "ppc_train: " << e.what() << std::endl;
-    return EXIT_FAILURE;
-  }
+  });
 }

@@ -26,4 +26,11 @@ class ConfigError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// The command line cannot work as given: a required flag is missing, a value is out of range, two
+// flags contradict each other. Executables exit with 2 for it (core/cli/cli_app.h), 1 otherwise.
+class UsageError : public ConfigError {
+ public:
+  using ConfigError::ConfigError;
+};
+
 }  // namespace ppc

@@ -26,7 +26,7 @@ for f in summary.json critic.pt training_curves.png resolved_config.yaml train_l
   [[ -f $work/critics/obj_000001/$f ]] || fail "ppc_train wrote no $f"
 done
 
-"$build/eval/ppc_eval" perturb --dataset "$work/ds" --split test --objects 1 --out "$work/proposals.csv" --seed 3
+"$build/eval/ppc_eval" perturb --dataset "$work/ds" --split test --obj 1 --out "$work/proposals.csv" --seed 3
 rows=$(($(wc -l < "$work/proposals.csv") - 1))
 (( rows > 0 )) || fail "no proposals"
 "$build/eval/ppc_eval" refine --config "$src/configs/eval/demo.yaml" --set refine.iterations=3 \

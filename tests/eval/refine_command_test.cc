@@ -128,6 +128,35 @@ TEST_CASE("RefineCommand.OracleOneRowPerInputRow", "[eval]") {
   CHECK(std::filesystem::exists(tmp.File("out/resolved_config.yaml")));
 }
 
+TEST_CASE("RefineCommand.TimeIsTheWholeMethodPerImage", "[eval]") {
+  // BOP's time is the whole method's per image: the proposal's time plus the refinement's. Two
+  // frames refined jointly share one refinement time; the second frame's proposal has none (-1).
+  testing::TempDir tmp;
+  Rng rng = testing::SeededRng("RefineCommand.TimeIsTheWholeMethodPerImage");
+  const std::vector<Rigid3d> gts = MakeDataset(tmp.File("ds"), 2, rng);
+  std::vector<PoseEstimate> proposals{PoseEstimate{1, 0, 1, 1.0, gts[0], 0.5}, PoseEstimate{1, 1, 1, 1.0, gts[1], -1.0}};
+  for (PoseEstimate& p : proposals) p.cam_from_model.translation *= 1.03;
+  WriteResultsCsv(proposals, tmp.File("proposals.csv"));
+  RefineCommandOptions o;
+  o.dataset = tmp.File("ds");
+  o.proposals = tmp.File("proposals.csv");
+  o.overrides = {"refine.iterations=5"};
+  o.batch_frames = 2;
+  o.out = tmp.File("total.csv");
+  REQUIRE(RunRefine(o) == 0);
+  const std::vector<PoseEstimate> total = ReadResultsCsv(o.out);
+  const double refine_s = total[1].time_s;  // no proposal time: the refinement's alone
+  CHECK(refine_s >= 0.0);
+  CHECK(refine_s < 0.5);
+  CHECK(total[0].time_s == Approx(0.5 + refine_s).epsilon(1e-9));
+  o.time_mode = RefineTimeMode::kRefine;
+  o.out = tmp.File("refine.csv");
+  REQUIRE(RunRefine(o) == 0);
+  const std::vector<PoseEstimate> alone = ReadResultsCsv(o.out);
+  CHECK(alone[0].time_s < 0.5);
+  CHECK(alone[0].time_s == alone[1].time_s);
+}
+
 TEST_CASE("RefineCommand.BadConfigKeyIsRejected", "[eval]") {
   testing::TempDir tmp;
   Rng rng = testing::SeededRng("RefineCommand.BadConfigKeyIsRejected");

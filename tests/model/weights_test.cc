@@ -129,7 +129,6 @@ TEST_CASE("Checkpoint.RoundTripWithOptimizer", "[model]") {
   REQUIRE_THROWS_AS(LoadCheckpoint(dir.File("ck/last.pt"), d, nullptr), IoError);
 }
 
-#ifdef PPC_CONVERTER
 TEST_CASE("Weights.PythonConverterOutputLoads", "[model]") {
   // tools/convert_flownet2s.py on a FlowNet2-S-shaped checkpoint it writes itself.
   testing::TempDir dir;
@@ -145,7 +144,6 @@ TEST_CASE("Weights.PythonConverterOutputLoads", "[model]") {
   for (const auto& [name, t] : file)
     if (name == "conv6_1.0.weight") CHECK(torch::equal(critic->FlowNetParameters()[name], t));
 }
-#endif
 
 }  // namespace
 }  // namespace ppc
