@@ -64,7 +64,8 @@ struct MetricObject {
   bool symmetric = false;              // ADD(-S) uses ADD-S when true
   Eigen::Matrix3Xd points;             // model vertices, mm
   std::vector<Rigid3d> symmetries;     // identity first (ObjectInfo::SymmetryTransforms)
-  std::shared_ptr<const PointKdTree> tree;  // over `points`; built only when symmetric
+  std::vector<Rigid3d> bop_symmetries; // BOP's sampling (BopSymmetryTransforms, max_sym_disc_step 0.01)
+  std::shared_ptr<const PointKdTree> tree;  // over `points` (ADD-S, and the adi column of every object)
 };
 
 }  // namespace ppc

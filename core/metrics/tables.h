@@ -1,5 +1,6 @@
 // Recall tables laid out like the paper's (Tables 1-3): objects as rows (symmetric objects marked
-// with a star), one column per results file, the mean over objects last; one table per metric.
+// with a star), one column per results file, the mean over objects last; one table per metric,
+// then, when scored, one per BOP 19 average recall (AR_VSD, AR_MSSD, AR_MSPD, AR; "-" = unavailable).
 // Recalls in percent with one decimal. And the JSON of ARCHITECTURE.md.
 #pragma once
 
@@ -25,8 +26,11 @@ std::string FormatTables(const std::vector<RecallTable>& tables,
                          TableFormat format);
 
 // {"<obj_id>": {"add_s_0.1d": .., "add_0.1d": .., "reproj_5px": .., "reproj_s_5px": ..,
-//  "cm5_deg5": .., "cm5_deg5_s": .., "instances": n, "symmetric": bool}, ..., "mean": {...}}
-// (recall in percent; the mean's "instances" is the total).
+//  "cm5_deg5": .., "cm5_deg5_s": .., "ar_vsd": .., "ar_mssd": .., "ar_mspd": .., "ar": ..,
+//  "instances": n, "bop_instances": n_valid, "symmetric": bool}, ..., "mean": {...}}
+// (recall and AR in percent; AR null when not available (BOP metrics off, no depth for VSD, no
+// valid instance); bop_instances only when the BOP metrics were scored; the mean's counts are
+// totals, its AR the mean over the objects that have one).
 nlohmann::json RecallJson(const RecallTable& table);
 
 // RecallJson of the single table, or for several {"<name>": RecallJson, ...}.

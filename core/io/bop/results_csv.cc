@@ -116,6 +116,7 @@ std::vector<PoseEstimate> ReadResultsCsv(const std::string& path) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     out.push_back(ParseLine(path, line_no, line));
+    out.back().line_no = line_no;
   }
   return out;
 }

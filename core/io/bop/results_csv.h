@@ -18,6 +18,7 @@ struct PoseEstimate {
   double score = 0.0;
   Rigid3d cam_from_model;  // R, t (mm)
   double time_s = -1.0;    // seconds, -1 if unknown
+  int line_no = 0;         // 1-based line in the file it was read from (0: not read from a file)
 };
 
 // Reads a results file. IoError naming the file, the line (with scene/image/object when read) and

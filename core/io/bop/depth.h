@@ -1,0 +1,19 @@
+// BOP depth images: depth/{im_id:06d}.png in a scene folder, single-channel uint16, depth in mm =
+// value * depth_scale (scene_camera.json, CameraInfo::depth_scale); 0 marks a pixel without depth.
+// Used by the VSD metric (core/metrics/bop_errors.h). Writing depth is ppc_datagen's business.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace ppc {
+
+// <scene_dir>/depth/{im_id:06d}.png, no check.
+std::string DepthPath(const std::string& scene_dir, int im_id);
+
+// Reads a BOP depth PNG as CV_32FC1 depth in mm (value * depth_scale; 0 = no depth). IoError naming
+// the file for a missing or unreadable file, or an image that is not single-channel 16-bit.
+// Precondition: depth_scale > 0 and finite.
+cv::Mat ReadDepthMm(const std::string& path, double depth_scale);
+
+}  // namespace ppc
