@@ -5,10 +5,12 @@ ppc_add_library(ppc_eval_lib
        perturb_command.cc
   PUBLIC_LINK_LIBS ppc_refine_critic ppc_refine ppc_model ppc_render ppc_io CLI11::CLI11
                    nlohmann_json::nlohmann_json)
-# `score` (IO engineer) is its own torch-free library so its tests need no libtorch.
+# `score` (IO engineer) is its own torch-free library so its tests need no libtorch; VSD's depth
+# renders use the EGL renderer.
 ppc_add_library(ppc_eval_score
-  SRCS score_command.cc
-  PUBLIC_LINK_LIBS ppc_metrics ppc_io CLI11::CLI11)
+  SRCS score_command.cc score_depth.cc
+  PUBLIC_LINK_LIBS ppc_metrics ppc_render ppc_io CLI11::CLI11
+  PRIVATE_LINK_LIBS fmt::fmt)
 # `bench` (BENCH engineer) times every stage, so it also links the train and datagen libraries.
 ppc_add_library(ppc_eval_bench
   SRCS bench_command.cc bench_pipeline.cc bench_model.cc bench_refine.cc bench_score.cc

@@ -185,7 +185,7 @@ TEST_CASE("ScoreCommand.AgreesWithIndependentChecker", "[eval]") {
     RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--targets", g.targets,
             "--json", json, "--table", "csv"});
     CHECK(RunChecker(g, json, "--targets " + Quote(g.targets)) == 0);
-    RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--objects", "1,3",
+    RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--obj", "1,3",
             "--symmetric", "1", "--json", json, "--table", "latex"});
     CHECK(RunChecker(g, json, "--objects 1,3 --symmetric 1") == 0);
   }
@@ -213,9 +213,15 @@ TEST_CASE("ScoreCommand.OutputsAndBadInput", "[eval]") {
   const std::string json = dir.File("bad.json");
   REQUIRE_THROWS_WITH(RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--results", bad,
                               "--json", json, "--out", dir.File("out2")}),
-                      Contains("bad.csv: scene 1, image 0: field 'obj_id': object 9 has no model"));
+                      Contains("bad.csv: line 2 (scene 1, image 0): field 'obj_id': object 9 has no model"));
   CHECK_FALSE(std::filesystem::exists(json));  // nothing written
   CHECK_FALSE(std::filesystem::exists(dir.File("out2")));
+  // The deprecated --objects still selects objects.
+  const std::string alias = dir.File("alias.json");
+  RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--objects", "2", "--json", alias});
+  const nlohmann::json a = nlohmann::json::parse(std::ifstream(alias));
+  CHECK(a.size() == 2);  // object 2 and the mean
+  CHECK(a.contains("2"));
   REQUIRE_THROWS_WITH(RunCli({"score", "--dataset", g.root, "--split", "val", "--results", g.results}),
                       Contains("no split folder"));
   REQUIRE_THROWS_WITH(RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--table", "html"}),
