@@ -166,8 +166,9 @@ std::optional<BopOptions> ResolveBop(const ScoreOptions& o, const BopDataset& da
   std::string why;
   if (!set.scenes_without_gt_info.empty()) {
     const int scene_id = *set.scenes_without_gt_info.begin();
-    why = dataset.SceneDir(o.split, scene_id) + "/scene_gt_info.json is missing or lacks a scored image "
-          "(the BOP metrics count instances with visib_fract >= " + fmt::format("{:g}", o.bop_metrics.visib_gt_min) + ")";
+    const std::string path = dataset.SceneDir(o.split, scene_id) + "/scene_gt_info.json";
+    why = path + (std::filesystem::exists(path) ? " lacks a scored image" : " is missing") +
+          " (the BOP metrics count instances with visib_fract >= " + fmt::format("{:g}", o.bop_metrics.visib_gt_min) + ")";
   }
   BopOptions b = o.bop_metrics;
   b.image_width = o.im_width > 0 ? o.im_width : DatasetImageWidth(dataset.root());

@@ -8,6 +8,12 @@
 
 namespace ppc {
 
+std::vector<double> ArangeLike(double start, double step, int count) {
+  std::vector<double> out;
+  for (int i = 0; i < count; ++i) out.push_back(start + i * step);
+  return out;
+}
+
 void BopOptions::Check() const {
   for (const std::vector<double>* list : {&mssd_th, &mspd_th, &vsd_tau, &vsd_th}) {
     PPC_CHECK(!list->empty());

@@ -20,11 +20,15 @@
 
 namespace ppc {
 
+// {start + i step : i = 0 .. count-1}, the values numpy.arange gives (bop_toolkit's thresholds are
+// np.arange(0.05, 0.51, 0.05): 0.15000000000000002, not 0.15, which decides errors equal to 0.15).
+std::vector<double> ArangeLike(double start, double step, int count);
+
 struct BopOptions {
-  std::vector<double> mssd_th = {0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5};  // x diameter
-  std::vector<double> mspd_th = {5, 10, 15, 20, 25, 30, 35, 40, 45, 50};  // px at 640 px image width
-  std::vector<double> vsd_tau = {0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5};  // x diameter
-  std::vector<double> vsd_th = {0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5};   // VSD error
+  std::vector<double> mssd_th = ArangeLike(0.05, 0.05, 10);  // x diameter: 0.05 .. 0.5
+  std::vector<double> mspd_th = ArangeLike(5, 5, 10);        // px at 640 px image width: 5 .. 50
+  std::vector<double> vsd_tau = ArangeLike(0.05, 0.05, 10);  // x diameter: 0.05 .. 0.5
+  std::vector<double> vsd_th = ArangeLike(0.05, 0.05, 10);   // VSD error: 0.05 .. 0.5
   double vsd_delta_mm = 15.0;   // visibility tolerance (mm)
   double visib_gt_min = 0.1;    // valid instances: visib_fract >= this
   int image_width = 0;          // px, for the MSPD normalisation (BOP: the dataset's width); > 0

@@ -177,7 +177,10 @@ TEST_CASE("ScoreCommand.AgreesWithIndependentChecker", "[eval]") {
     RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--json", json});
     CHECK(RunChecker(g, json, "") == 0);
     nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
-    for (const auto& [key, value] : j["mean"].items()) recall_sum[key] += value.get<double>();
+    for (const auto& [key, value] : j["mean"].items()) {
+      if (!value.is_null()) recall_sum[key] += value.get<double>();
+    }
+    CHECK(j["mean"]["ar"].is_null());  // no scene_gt_info.json: BOP metrics reported null (auto)
     // The checker notices a single changed recall.
     j["mean"]["reproj_s_5px"] = j["mean"]["reproj_s_5px"].get<double>() + 1e-9;
     std::ofstream(dir.File("tampered.json")) << j.dump();
