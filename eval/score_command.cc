@@ -62,7 +62,7 @@ void SetupScore(CLI::App& app) {
   sub->add_option("--instances", opt->instances, "write the per-instance CSV (errors, pass flags) here");
   sub->add_option("--bop", opt->bop, "BOP 19 metrics: auto (when scene_gt_info and the image width are there), on, off")
       ->capture_default_str();
-  sub->add_flag("--no-vsd{false}", opt->vsd, "skip VSD (no depth reading or rendering)");
+  sub->add_flag("--no-vsd", opt->no_vsd, "skip VSD (no depth reading or rendering)");
   BopOptions& b = opt->bop_metrics;
   sub->add_option("--mssd-th", b.mssd_th, "MSSD thresholds, x diameter")->delimiter(',')->capture_default_str();
   sub->add_option("--mspd-th", b.mspd_th, "MSPD thresholds, px at 640 px width")->delimiter(',')->capture_default_str();
@@ -183,7 +183,7 @@ std::optional<BopOptions> ResolveBop(const ScoreOptions& o, const BopDataset& da
 
 // The VSD depth source, or null (with a warning when depth/ is missing).
 std::unique_ptr<RenderedDepthSource> ResolveVsd(const ScoreOptions& o, const BopDataset& dataset, const ScoringSet& set) {
-  if (!o.vsd) return nullptr;
+  if (o.no_vsd) return nullptr;
   std::set<int> scenes;
   for (const auto& [key, group] : set.groups) scenes.insert(std::get<0>(key));
   std::string missing;

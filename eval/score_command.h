@@ -39,7 +39,7 @@ struct ScoreOptions {
   std::string out;                   // output folder for scores.{json,md,tex,csv} (optional)
   std::string instances;             // per-instance CSV path (optional; one results file)
   std::string bop = "auto";          // BOP 19 metrics: auto, on or off
-  bool vsd = true;                   // --no-vsd: false
+  bool no_vsd = false;               // --no-vsd: skip VSD
   int im_width = 0;                  // px for MSPD; 0: <dataset>/camera.json "width"
   std::string vsd_dump;              // hidden --vsd-dump DIR: depth arrays for tools/check_bop_metrics.py
   MetricOptions metrics;             // thresholds (paper values by default)

@@ -6,6 +6,7 @@
 #include "core/io/bop/depth.h"
 #include "core/io/mesh.h"
 #include "core/util/check.h"
+#include "core/util/errors.h"
 #include "core/util/fs.h"
 
 namespace ppc {
@@ -34,7 +35,11 @@ Renderer& RenderedDepthSource::RendererFor(cv::Size size) {
     o.max_width = std::max(size.width, renderer_size_.width);
     o.max_height = std::max(size.height, renderer_size_.height);
     o.atlas_max_pixels = o.max_width * o.max_height;
-    renderer_ = std::make_unique<Renderer>(o);
+    try {
+      renderer_ = std::make_unique<Renderer>(o);
+    } catch (const RenderError& e) {
+      throw RenderError(std::string(e.what()) + "; VSD needs the EGL renderer for its depth renders (--no-vsd skips VSD)");
+    }
     renderer_size_ = {o.max_width, o.max_height};
     mesh_ids_.clear();
   }

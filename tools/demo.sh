@@ -94,7 +94,7 @@ PY
 
 step "scores: proposals vs refined vs oracle"
 "$eval" score --dataset "$dataset" --split test --results "$out/proposals.csv" \
-  --results "$out/refined.csv" --results "$out/refined_oracle.csv" --objects "$objects" \
+  --results "$out/refined.csv" --results "$out/refined_oracle.csv" --obj "$objects" \
   --table md --out "$out/scores"
 
 cat <<TXT

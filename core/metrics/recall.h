@@ -6,7 +6,9 @@
 // earlier line of the results file first) are taken in score order, each is assigned to the
 // still-unassigned instance with the lowest error of that metric (ties: the lowest GT index), and
 // the instance passes if that error meets the threshold. Recall = 100 passed / instances; the
-// mean is over objects (in ascending obj_id).
+// mean is over objects (in ascending obj_id). The BOP 19 average recalls (bop_recall.h) are scored
+// beside them with BOP's own instance filter and matching, and every instance gets an
+// InstanceRecord for the per-instance CSV (instances_csv.h).
 #pragma once
 
 #include <array>

@@ -38,7 +38,7 @@ for f in refined oracle; do
   [[ $(($(wc -l < "$work/$f.csv") - 1)) == "$rows" ]] || fail "$f.csv does not have one row per proposal"
 done
 
-"$build/eval/ppc_eval" score --dataset "$work/ds" --split test --objects 1 --results "$work/proposals.csv" \
+"$build/eval/ppc_eval" score --dataset "$work/ds" --split test --obj 1 --results "$work/proposals.csv" \
   --results "$work/refined.csv" --results "$work/oracle.csv" --json "$work/scores.json" --table md
 python3 - "$work/scores.json" <<'PY'
 import json, sys

@@ -197,6 +197,11 @@ TEST_CASE("ScoreCommand.BopMetricsAgreeWithIndependentChecker", "[eval]") {
     const std::string extra = "--vsd-dump " + Quote(dir.File("dump")) + " --instances " + Quote(dir.File("inst.csv"));
     CHECK(RunChecker(root, results, json, extra) == 0);
     nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+    // One CSV row per scored instance, plus the header.
+    std::ifstream inst(dir.File("inst.csv"));
+    int lines = 0;
+    for (std::string line; std::getline(inst, line);) ++lines;
+    CHECK(lines == 1 + j["mean"]["instances"].get<int>());
     for (const char* key : {"ar_vsd", "ar_mssd", "ar_mspd", "ar"}) sum[key] += j["mean"][key].get<double>();
     // The checker notices one changed AR.
     j["1"]["ar_mssd"] = j["1"]["ar_mssd"].get<double>() + 1e-3;
