@@ -173,8 +173,9 @@ RecallTable ScoreEstimates(const ScoringSet& set,
   std::map<GroupKey, std::vector<const PoseEstimate*>> by_group;
   for (const PoseEstimate& e : estimates) {
     if (!models_info.count(e.obj_id)) {
-      throw IoError(source + ": line " + std::to_string(e.line_no) + " (scene " + std::to_string(e.scene_id) +
-                    ", image " + std::to_string(e.im_id) + "): field 'obj_id': object " + std::to_string(e.obj_id) +
+      const std::string frame = "scene " + std::to_string(e.scene_id) + ", image " + std::to_string(e.im_id);
+      const std::string record = e.line_no > 0 ? "line " + std::to_string(e.line_no) + " (" + frame + ")" : frame;
+      throw IoError(source + ": " + record + ": field 'obj_id': object " + std::to_string(e.obj_id) +
                     " has no model in the dataset's models_info.json");
     }
     const GroupKey key{e.scene_id, e.im_id, e.obj_id};
