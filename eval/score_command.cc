@@ -101,9 +101,10 @@ std::vector<std::string> ColumnNames(const std::vector<std::string>& paths) {
 std::string BopSummary(const RecallTable& t) {
   if (!t.bop_scored) return "";
   auto cell = [](const std::optional<double>& v) { return v ? fmt::format("{:.1f}", *v) : std::string("-"); };
-  return fmt::format(", AR {} (VSD {}, MSSD {}, MSPD {})", cell(t.MeanBopRecall(BopMetric::kAr)),
-                     cell(t.MeanBopRecall(BopMetric::kVsd)), cell(t.MeanBopRecall(BopMetric::kMssd)),
-                     cell(t.MeanBopRecall(BopMetric::kMspd)));
+  return fmt::format(", AR {} (VSD {}, MSSD {}, MSPD {}; pooled as BOP reports it {})",
+                     cell(t.MeanBopRecall(BopMetric::kAr)), cell(t.MeanBopRecall(BopMetric::kVsd)),
+                     cell(t.MeanBopRecall(BopMetric::kMssd)), cell(t.MeanBopRecall(BopMetric::kMspd)),
+                     cell(t.PooledBopRecall(BopMetric::kAr)));
 }
 
 std::string Summary(const std::vector<RecallTable>& tables, const std::vector<std::string>& names) {

@@ -8,6 +8,7 @@
 #include "core/util/check.h"
 #include "core/util/errors.h"
 #include "core/util/fs.h"
+#include "core/util/logging.h"
 
 namespace ppc {
 
@@ -41,6 +42,7 @@ Renderer& RenderedDepthSource::RendererFor(cv::Size size) {
       throw RenderError(std::string(e.what()) + "; VSD needs the EGL renderer for its depth renders (--no-vsd skips VSD)");
     }
     renderer_size_ = {o.max_width, o.max_height};
+    PPC_LOG_INFO("VSD depth renders: {} ({}x{})", renderer_->gl_renderer(), o.max_width, o.max_height);
     mesh_ids_.clear();
   }
   return *renderer_;

@@ -11,7 +11,8 @@ pose_matching and score modules, not the C++ code):
   valid instances visib_fract >= 0.1; per (frame, object) the inst_count best-scored estimates,
   greedy matching per threshold in score order to the unmatched valid instance of lowest error
   strictly below the threshold; MSSD / diameter, MSPD * 640 / width; AR_X = mean recall over the
-  thresholds (VSD: over (tau, threshold) pairs), AR = mean of the three, the mean over objects.
+  thresholds (VSD: over (tau, threshold) pairs), AR = mean of the three, the mean over objects, and
+  eval_bop19_pose.py's pooled figure (recall over the valid instances of all objects).
 
 Usage: check_bop_metrics.py --dataset DIR --split NAME --results CSV [--targets FILE] [--obj 1,2]
           [--vsd-dump DIR] --compare PPC_JSON [--instances PPC_CSV]
@@ -273,6 +274,15 @@ def summarise(counts, with_vsd):
     for key in ["ar_mssd", "ar_mspd", "ar_vsd", "ar"]:
         vals = [e[key] for e in out.values() if e[key] is not None]
         mean[key] = float(np.mean(vals)) if vals else None
+    # eval_bop19_pose.py's figure: scores["recall"] pools the instances of all objects.
+    total = {"targets": sum(c["targets"] for c in counts.values())}
+    for m in ["mssd", "mspd", "vsd"]:
+        total[m] = [sum(c[m][i] for c in counts.values()) for i in range(len(next(iter(counts.values()))[m]))]
+    pooled = {"ar_mssd": ar(total["mssd"], total["targets"]), "ar_mspd": ar(total["mspd"], total["targets"]),
+              "ar_vsd": ar(total["vsd"], total["targets"]) if with_vsd else None}
+    pooled["ar"] = None if None in pooled.values() else (pooled["ar_mssd"] + pooled["ar_mspd"] + pooled["ar_vsd"]) / 3.0
+    for key, value in pooled.items():
+        mean["bop19_" + key] = value
     out["mean"] = mean
     return out
 
@@ -340,7 +350,8 @@ def main():
     ppc = json.load(open(args.compare))
     diffs = []
     for key in sorted(set(out) | set(k for k in ppc if k.isdigit() or k == "mean")):
-        for field in ["ar_mssd", "ar_mspd", "ar_vsd", "ar"]:
+        fields = ["ar_mssd", "ar_mspd", "ar_vsd", "ar"]
+        for field in fields + (["bop19_" + f for f in fields] if key == "mean" else []):
             a, b = out.get(key, {}).get(field), ppc.get(key, {}).get(field)
             if not close(a, b):
                 diffs.append("%s %s: check %r, ppc_eval %r" % (key, field, a, b))

@@ -127,6 +127,15 @@ void BopCounts::Add(const BopGroupResult& group) {
   if (!group.vsd_tp.empty()) add(group.vsd_tp, &vsd_tp);
 }
 
+void BopCounts::Merge(const BopCounts& other) {
+  BopGroupResult as_group;
+  as_group.targets = other.targets;
+  as_group.mssd_tp = other.mssd_tp;
+  as_group.mspd_tp = other.mspd_tp;
+  as_group.vsd_tp = other.vsd_tp;
+  Add(as_group);
+}
+
 namespace {
 
 std::optional<double> MeanRecall(const std::vector<int>& tp, int targets) {

@@ -84,6 +84,7 @@ struct BopCounts {
   int targets = 0;
   std::vector<int> mssd_tp, mspd_tp, vsd_tp;
   void Add(const BopGroupResult& group);
+  void Merge(const BopCounts& other);  // sums another object's counts (pooled AR)
   // Average recalls in percent; nullopt when targets == 0 (or, for VSD, when it was not computed).
   std::optional<double> ArMssd() const;
   std::optional<double> ArMspd() const;

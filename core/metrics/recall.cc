@@ -166,16 +166,31 @@ double RecallTable::MeanRecall(Metric metric) const {
   return sum / static_cast<double>(objects.size());
 }
 
+namespace {
+
+std::optional<double> ArOf(const BopCounts& c, BopMetric metric) {
+  switch (metric) {
+    case BopMetric::kVsd: return c.ArVsd();
+    case BopMetric::kMssd: return c.ArMssd();
+    case BopMetric::kMspd: return c.ArMspd();
+    case BopMetric::kAr: return c.Ar();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<double> RecallTable::BopRecall(int obj_id, BopMetric metric) const {
   const auto it = bop.find(obj_id);
   if (it == bop.end()) return std::nullopt;
-  switch (metric) {
-    case BopMetric::kVsd: return it->second.ArVsd();
-    case BopMetric::kMssd: return it->second.ArMssd();
-    case BopMetric::kMspd: return it->second.ArMspd();
-    case BopMetric::kAr: return it->second.Ar();
-  }
-  return std::nullopt;
+  return ArOf(it->second, metric);
+}
+
+std::optional<double> RecallTable::PooledBopRecall(BopMetric metric) const {
+  if (!bop_scored) return std::nullopt;
+  BopCounts pooled;
+  for (const auto& [obj_id, counts] : bop) pooled.Merge(counts);
+  return ArOf(pooled, metric);
 }
 
 std::optional<double> RecallTable::MeanBopRecall(BopMetric metric) const {

@@ -137,6 +137,9 @@ struct RecallTable {
   std::optional<double> BopRecall(int obj_id, BopMetric metric) const;
   // Mean of BopRecall over the objects that have one; nullopt when none has.
   std::optional<double> MeanBopRecall(BopMetric metric) const;
+  // BOP's own dataset figure (eval_bop19_pose.py's scores["recall"]): the counts of all objects
+  // pooled, i.e. recall over all valid instances rather than the mean over objects.
+  std::optional<double> PooledBopRecall(BopMetric metric) const;
   int TotalInstances() const;
 };
 

@@ -175,7 +175,10 @@ nlohmann::json RecallJson(const RecallTable& table) {
   }
   nlohmann::json mean = {{"instances", table.TotalInstances()}};
   for (Metric m : kAllMetrics) mean[MetricKey(m)] = table.MeanRecall(m);
-  for (BopMetric m : kAllBopMetrics) mean[BopMetricKey(m)] = OrNull(table.MeanBopRecall(m));
+  for (BopMetric m : kAllBopMetrics) {
+    mean[BopMetricKey(m)] = OrNull(table.MeanBopRecall(m));
+    mean[std::string("bop19_") + BopMetricKey(m)] = OrNull(table.PooledBopRecall(m));  // BOP's pooled figure
+  }
   if (table.bop_scored) {
     int n = 0;
     for (const auto& [obj_id, c] : table.bop) n += c.targets;

@@ -30,7 +30,8 @@ std::string FormatTables(const std::vector<RecallTable>& tables,
 //  "instances": n, "bop_instances": n_valid, "symmetric": bool}, ..., "mean": {...}}
 // (recall and AR in percent; AR null when not available (BOP metrics off, no depth for VSD, no
 // valid instance); bop_instances only when the BOP metrics were scored; the mean's counts are
-// totals, its AR the mean over the objects that have one).
+// totals, its AR the mean over the objects that have one; the mean also holds bop19_ar_vsd,
+// bop19_ar_mssd, bop19_ar_mspd, bop19_ar: BOP's pooled figures, PooledBopRecall).
 nlohmann::json RecallJson(const RecallTable& table);
 
 // RecallJson of the single table, or for several {"<name>": RecallJson, ...}.

@@ -3,6 +3,7 @@
 // GT scene rendered by the EGL renderer, with a background, holes and noise), scene_gt_info with
 // some instances below 10 % visibility, random estimates near the ground truth (symmetric twins
 // included). The checker decodes the depth PNGs itself and uses ppc's dumped depth renders.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -186,7 +187,8 @@ int RunChecker(const std::string& root, const std::string& results, const std::s
 
 TEST_CASE("ScoreCommand.BopMetricsAgreeWithIndependentChecker", "[eval]") {
   std::map<std::string, double> sum;
-  const int trials = 3;
+  const char* env = std::getenv("PPC_CHECK_TRIALS");  // more random datasets for a longer check
+  const int trials = env ? std::max(1, std::atoi(env)) : 3;
   for (int trial = 0; trial < trials; ++trial) {
     Rng rng = testing::SeededRng("ScoreCommand.BopMetricsAgreeWithIndependentChecker" + std::to_string(trial));
     testing::TempDir dir;

@@ -96,6 +96,18 @@ TEST_CASE("BopCounts.AverageRecall", "[metrics]") {
   CHECK(*both.ArVsd() == Approx(100.0 * 4 / 16));
   CHECK(*both.Ar() == Approx((25.0 + 50.0 + 100.0) / 3));
   CHECK_FALSE(BopCounts().Ar().has_value());  // no valid instance: null, not 0
+  // Pooling two objects weighs them by their instances (BOP's dataset figure), unlike the mean.
+  BopCounts pooled = both;                     // 4 targets, MSSD 6 of 12
+  BopCounts small;
+  BopGroupResult one;
+  one.targets = 1;
+  one.mssd_tp = {1, 1, 1};
+  one.mspd_tp = {0, 0, 0};
+  one.vsd_tp = {0, 0, 0, 0};
+  small.Add(one);
+  pooled.Merge(small);
+  CHECK(pooled.targets == 5);
+  CHECK(*pooled.ArMssd() == Approx(100.0 * 9 / 15));  // the object mean would be (50 + 100) / 2
 }
 
 }  // namespace
