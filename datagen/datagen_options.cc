@@ -58,6 +58,7 @@ void OutputOptions::Check() const {
   PPC_CHECK_MSG(rgb_format == ".jpg" || rgb_format == ".png", "output.rgb_format: .jpg or .png");
   PPC_CHECK(1 <= jpeg_quality && jpeg_quality <= 100);
   PPC_CHECK_GE(targets_per_frame, 1);
+  PPC_CHECK_GT(depth_scale, 0.0);
 }
 
 void DatagenOptions::Check() const {

@@ -132,13 +132,16 @@ struct HsvNoiseOptions {
 };
 
 // What is written. hdf5: `frames` per target object in shards of `frames_per_shard`; bop: `frames`
-// in all, one scene per shard, `targets_per_frame` of the --obj objects per frame.
+// in all, one scene per shard, `targets_per_frame` of the --obj objects per frame. `depth_scale`:
+// the depth images store mm / depth_scale in 16 bits (0.1: 0.1 mm steps up to 6.5 m);
+// the visibility masks of both formats are computed against that stored depth.
 struct OutputOptions {
   int frames = 1000;
   int frames_per_shard = 250;
   std::string rgb_format = ".jpg";  // ".jpg" or ".png"
   int jpeg_quality = 95;
   int targets_per_frame = 1;
+  double depth_scale = 0.1;          // mm per depth-image unit (BOP's depth_scale)
   std::string background_image_set;  // VOC image set name or list file; empty: all photos
   void Check() const;
   template <class V>
@@ -148,6 +151,7 @@ struct OutputOptions {
     v("rgb_format", rgb_format);
     v("jpeg_quality", jpeg_quality);
     v("targets_per_frame", targets_per_frame);
+    v("depth_scale", depth_scale);
     v("background_image_set", background_image_set);
   }
 };

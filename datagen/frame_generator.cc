@@ -13,23 +13,7 @@
 
 namespace ppc {
 
-void MaskStats(const cv::Mat& mask, std::array<int, 4>* bbox, int* px_count) {
-  *px_count = cv::countNonZero(mask);
-  if (*px_count == 0) {
-    *bbox = {-1, -1, -1, -1};
-    return;
-  }
-  const cv::Rect r = cv::boundingRect(mask);
-  *bbox = {r.x, r.y, r.width, r.height};
-}
-
 namespace {
-
-void Annotate(FrameObject* o) {
-  MaskStats(o->mask, &o->bbox_obj, &o->px_count_all);
-  MaskStats(o->mask_visib, &o->bbox_visib, &o->px_count_visib);
-  o->visib_fract = o->px_count_all > 0 ? static_cast<double>(o->px_count_visib) / o->px_count_all : 0.0;
-}
 
 cv::Mat InstanceMask(const cv::Mat& instance, int id) { return instance == id; }
 
@@ -140,6 +124,7 @@ RenderRequest FrameGenerator::Request(const std::vector<RenderItem>& items, bool
   r.shading = Shading::kPhong;
   r.phong = phong_;
   r.want_rgb = rgb;
+  r.want_depth = true;
   r.want_instance = true;
   return r;
 }
@@ -194,19 +179,28 @@ bool FrameGenerator::TryPlace(const std::vector<int>& targets, Rng& rng, Frame* 
   } else {
     *out = renderer_->Render(Request(items, true));
   }
-  // Visible masks from the frame, full masks from each object rendered alone.
+  // Full masks from each object rendered alone, visible masks against the frame's depth image.
   const size_t annotated = annotate_occluders_ ? items.size() : targets.size();
-  for (size_t i = 0; i < annotated; ++i) {
-    if (i >= targets.size()) solo.push_back(Request({items[i]}, false));
-    frame->objects[i].mask_visib = InstanceMask(out->instance, items[i].instance_id);
-  }
-  const std::vector<RenderOutput> alone = renderer_->RenderBatch(solo);
+  for (size_t i = targets.size(); i < annotated; ++i) solo.push_back(Request({items[i]}, false));
+  return Annotate(*out, renderer_->RenderBatch(solo), targets.size(), frame);
+}
+
+bool FrameGenerator::Annotate(const RenderOutput& scene,
+                              const std::vector<RenderOutput>& alone,
+                              size_t num_targets,
+                              Frame* frame) const {
+  frame->depth_scale = options_.output.depth_scale;
+  frame->depth = DepthToBop(scene.depth, frame->depth_scale, "frame of seed " + std::to_string(frame->seed));
+  // The depth as the file stores it, so that the files and the numbers agree.
+  const cv::Mat scene_mm = DepthFromBop(frame->depth, frame->depth_scale);
   bool ok = true;
   for (size_t i = 0; i < alone.size(); ++i) {
     FrameObject& o = frame->objects[i];
-    o.mask = alone[i].instance > 0;
-    Annotate(&o);
-    ok = ok && (i >= targets.size() || o.px_count_visib >= options_.occlusion.min_visible_px);
+    GtAnnotation a = AnnotateInstance(alone[i].depth, scene_mm, frame->k);
+    o.mask = a.mask;
+    o.mask_visib = a.mask_visib;
+    o.info = a.info;
+    ok = ok && (i >= num_targets || o.info.px_count_visib >= options_.occlusion.min_visible_px);
   }
   return ok;
 }
@@ -231,9 +225,10 @@ Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
     const cv::Mat layer = frame.transparent_occluders
                               ? (out.instance > 0) & (out.instance <= static_cast<int>(targets.size()))
                               : out.instance > 0;
-    const auto& box = frame.objects[0].bbox_obj;
+    // The extent in pixels: a BOP box spans w + 1 columns and h + 1 rows.
+    const auto& box = frame.objects[0].info.bbox_obj;
     const double object_sigma = Uniform(rng, options_.blur.object_sigma_min, options_.blur.object_sigma_max) *
-                                std::max(box[2], box[3]) / options_.blur.object_reference_px;
+                                (std::max(box[2], box[3]) + 1) / options_.blur.object_reference_px;
     frame.rgb = CompositeOverBackground(out.rgb, layer, background, object_sigma, options_.blur.border_sigma_px);
     ApplyHsvNoise(options_.hsv_noise, rng, &frame.rgb);
     return frame;

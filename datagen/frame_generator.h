@@ -13,24 +13,26 @@
 #include "core/geometry/rigid3.h"
 #include "core/io/backgrounds.h"
 #include "core/io/bop/dataset.h"
+#include "core/io/bop/gt_info.h"
 #include "core/render/renderer.h"
 #include "datagen/datagen_options.h"
 
 namespace ppc {
 
-// One object of a frame with its annotation (BOP scene_gt / scene_gt_info semantics).
+// One object of a frame with its annotation (BOP scene_gt / scene_gt_info semantics, computed by
+// BOP's calc_gt_info rules: core/io/bop/gt_info.h).
 struct FrameObject {
   int obj_id = 0;
   Rigid3d cam_from_model;  // mm, OpenCV camera
-  cv::Mat mask;            // CV_8UC1 0/255: full silhouette (the object alone)
-  cv::Mat mask_visib;      // CV_8UC1 0/255: its visible pixels in the frame
-  std::array<int, 4> bbox_obj{{-1, -1, -1, -1}}, bbox_visib{{-1, -1, -1, -1}};  // x, y, w, h
-  int px_count_all = 0, px_count_visib = 0;
-  double visib_fract = 0.0;
+  cv::Mat mask;            // CV_8UC1 0/255: full silhouette (the object rendered alone)
+  cv::Mat mask_visib;      // CV_8UC1 0/255: its visible pixels against the frame's depth image
+  GtInfo info;             // BOP boxes (w = max - min), pixel counts, visib_fract
 };
 
 struct Frame {
   cv::Mat rgb;                       // CV_8UC3 RGB observation
+  cv::Mat depth;                     // CV_16UC1 BOP depth image of the whole frame: mm / depth_scale, 0 = empty
+  double depth_scale = 1.0;          // output.depth_scale
   Intrinsics k;                      // its camera
   std::vector<FrameObject> objects;  // the targets first, then the occluders
   int num_targets = 0;
@@ -38,9 +40,6 @@ struct Frame {
   bool transparent_occluders = false;  // their pixels show the background (no masks then)
   uint64_t seed = 0;
 };
-
-// The rectangle and counts of a 0/255 mask (x, y, w, h; -1s when empty).
-void MaskStats(const cv::Mat& mask, std::array<int, 4>* bbox, int* px_count);
 
 class FrameGenerator {
  public:
@@ -72,6 +71,9 @@ class FrameGenerator {
   RenderRequest Request(const std::vector<RenderItem>& items, bool rgb) const;
   // One placement attempt (poses, occluders, renders, masks); false if a target stays hidden.
   bool TryPlace(const std::vector<int>& targets, Rng& rng, Frame* frame, RenderOutput* out);
+  // The frame's depth image from the scene render and every annotated object's masks and GtInfo
+  // from its render alone; false if a target keeps fewer than min_visible_px visible pixels.
+  bool Annotate(const RenderOutput& scene, const std::vector<RenderOutput>& alone, size_t num_targets, Frame* frame) const;
   bool PlaceOccluders(const std::vector<int>& targets, Frame* frame, std::vector<RenderItem>* items, Rng& rng,
                       RenderOutput* out);
 

@@ -24,10 +24,10 @@ ShardSample ToSample(const Frame& frame) {
     s.occluder_ids.push_back(frame.objects[i].obj_id);
     s.occluder_poses.push_back(frame.objects[i].cam_from_model);
   }
-  s.bbox_obj = target.bbox_obj;
-  s.bbox_visib = target.bbox_visib;
-  s.px_count_all = target.px_count_all;
-  s.px_count_visib = target.px_count_visib;
+  s.bbox_obj = target.info.bbox_obj;
+  s.bbox_visib = target.info.bbox_visib;
+  s.px_count_all = target.info.px_count_all;
+  s.px_count_visib = target.info.px_count_visib;
   s.seed = frame.seed;
   return s;
 }

@@ -38,7 +38,8 @@ step "training shards (seed 1) for objects $objects"
   --out "$out/shards" --seed 1
 
 step "occluded BOP test split, $test_frames frames (seed 1001, never seen in training)"
-if [[ ! -f $dataset/test/test_targets_bop19.json ]]; then
+# the targets file sits at the dataset root (BOP's place); older ppc splits kept it in test/
+if [[ ! -f $dataset/test_targets_bop19.json && ! -f $dataset/test/test_targets_bop19.json ]]; then
   "$datagen" --config "$root/configs/datagen/demo.yaml" --dataset "$dataset" --obj "$objects" \
     --out "$dataset/test" --format bop --frames "$test_frames" --seed 1001
 else

@@ -55,10 +55,10 @@ std::vector<unsigned char> EncodeImage(const cv::Mat& image, const std::string& 
   return bytes;
 }
 
-void WriteImage(const cv::Mat& image, const std::string& path) {
+void WriteImage(const cv::Mat& image, const std::string& path, int jpeg_quality) {
   const auto dot = path.rfind('.');
   const std::string ext = dot == std::string::npos ? ".png" : path.substr(dot);
-  const std::vector<unsigned char> bytes = EncodeImage(image, ext);
+  const std::vector<unsigned char> bytes = EncodeImage(image, ext, jpeg_quality);
   WriteFileAtomic(path, std::string(bytes.begin(), bytes.end()));
 }
 

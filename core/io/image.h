@@ -12,8 +12,9 @@ namespace ppc {
 cv::Mat ReadImageRgb(const std::string& path);
 // Reads a single-channel 8- or 16-bit image unchanged (masks, depth).
 cv::Mat ReadImageGray(const std::string& path);
-// Writes an RGB (CV_8UC3) or single-channel image; format from the extension; atomic.
-void WriteImage(const cv::Mat& image, const std::string& path);
+// Writes an RGB (CV_8UC3) or single-channel (8- or 16-bit) image; format from the extension
+// (`jpeg_quality` for .jpg); atomic.
+void WriteImage(const cv::Mat& image, const std::string& path, int jpeg_quality = 95);
 
 // Encodes to bytes (".png" or ".jpg"; `jpeg_quality` for JPEG) and decodes back to RGB/gray.
 std::vector<unsigned char> EncodeImage(const cv::Mat& image, const std::string& ext, int jpeg_quality = 95);

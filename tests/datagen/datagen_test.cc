@@ -68,7 +68,7 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
   const BopDataset dataset(dir.path());
   std::map<int, Mesh> meshes;
   for (int id : {1, 2, 3}) meshes[id] = LoadMesh(dataset.ModelPath(id));
-  const auto targets = ReadTargets(args.out + "/test_targets_bop19.json");
+  const auto targets = ReadTargets(dir.File("test_synth_targets_bop19.json"));  // at the root, per split
   REQUIRE(targets.size() == 40);
   int checked = 0, occluded = 0;
   for (int scene_id : dataset.SceneIds("test_synth")) {
@@ -90,7 +90,7 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
         CHECK(info.visib_fract == Approx(info.px_count_all ? double(info.px_count_visib) / info.px_count_all : 0.0));
         if (info.px_count_visib > 0) {
           const cv::Rect r = cv::boundingRect(visib);
-          CHECK(info.bbox_visib == std::array<int, 4>{r.x, r.y, r.width, r.height});
+          CHECK(info.bbox_visib == std::array<int, 4>{r.x, r.y, r.width - 1, r.height - 1});  // BOP: max - min
         }
         if (i == 0) CHECK(info.px_count_visib >= 200);  // the target of the frame
         ++checked;
@@ -106,7 +106,7 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
   args.frames = 4;
   args.overrides = {"output.targets_per_frame=2", "occlusion.share=0"};
   RunDatagen(args);
-  const auto multi = ReadTargets(args.out + "/test_targets_bop19.json");
+  const auto multi = ReadTargets(BopDataset(dir.path()).TargetsPath("multi"));
   REQUIRE(multi.size() == 8);
   CHECK(multi[0].obj_id == 1);
   CHECK(multi[1].obj_id == 2);

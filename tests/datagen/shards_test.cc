@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
+#include <thread>
 
 #include "core/geometry/so3.h"
 #include "core/io/shards/manifest.h"
@@ -86,6 +87,53 @@ TEST_CASE("Shards.RoundTrip", "[datagen]") {
   CHECK_THROWS_AS(reader.Read(5), std::out_of_range);
 }
 
+// Rewrites a shard as schema 1 wrote it: fixed-length ASCII string attributes, schema_version 1.
+void MakeSchema1(const std::string& path) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  for (const auto& [name, value] : std::vector<std::pair<std::string, std::string>>{{"config_hash", "abc123"},
+                                                                                      {"rgb_format", ".png"}}) {
+    H5Adelete(f, name.c_str());
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, value.size());
+    H5Tset_strpad(type, H5T_STR_NULLPAD);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t attr = H5Acreate2(f, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+    REQUIRE(H5Awrite(attr, type, value.data()) >= 0);
+    H5Aclose(attr);
+    H5Sclose(space);
+    H5Tclose(type);
+  }
+  const int64_t one = 1;
+  const hid_t version = H5Aopen(f, "schema_version", H5P_DEFAULT);
+  REQUIRE(H5Awrite(version, H5T_NATIVE_INT64, &one) >= 0);
+  H5Aclose(version);
+  H5Fclose(f);
+}
+
+TEST_CASE("Shards.ReadsSchema1", "[datagen]") {
+  testing::TempDir dir;
+  const std::string path = dir.File("shard_00002.h5");
+  WriteShard(path, 7, 2);
+  MakeSchema1(path);
+  {
+    const ShardReader reader(path);
+    CHECK(reader.header().config_hash == "abc123");
+    CHECK(reader.header().rgb_format == ".png");
+    // Schema-1 boxes were one pixel wider and taller (w = max - min + 1): read as BOP's.
+    CHECK(reader.ReadMeta(0).bbox_obj == std::array<int, 4>{1, 2, 2, 3});
+    CHECK(reader.ReadMeta(1).bbox_visib == std::array<int, 4>{5, 6, 6, 7});
+    CHECK(reader.Read(1).rgb.cols == 64);
+  }
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const int64_t three = 3;
+  const hid_t version = H5Aopen(f, "schema_version", H5P_DEFAULT);
+  H5Awrite(version, H5T_NATIVE_INT64, &three);
+  H5Aclose(version);
+  H5Fclose(f);
+  CHECK_THROWS_WITH(ShardReader(path), Catch::Contains("schema_version 3") && Catch::Contains(path));
+}
+
 TEST_CASE("Shards.SameInputSameBytes", "[datagen]") {
   testing::TempDir dir;
   const std::string a = WriteShard(dir.File("a.h5"), 11, 4);
@@ -132,6 +180,7 @@ TEST_CASE("Shards.Manifest", "[datagen]") {
   AddToManifest(other.path(), {ShardFileName(0), 0, 2, 3, "abc123", 1});
   AddToManifest(other.path(), {ShardFileName(2), 2, 2, 3, "abc123", 1});
   CHECK(ReadFile(other.File("manifest.json")) == bytes);
+  CHECK_FALSE(std::filesystem::exists(dir.File("manifest.json.lock")));  // the lock leaves nothing behind
   CHECK(ShardDirForObject("/x", 12) == "/x/obj_000012");
   CHECK(ListCompleteShardsForObject(dir.path(), 3).size() == 2);  // a shard folder itself
   CHECK(ListCompleteShardsForObject(dir.path(), 4).empty());
@@ -158,10 +207,35 @@ TEST_CASE("Shards.OpensInH5py", "[datagen]") {
                            "    n += 1\n"
                            "assert bytes(f['mask'][0][:8]) == b'\\x89PNG\\r\\n\\x1a\\n'\n"
                            "assert f['K'].shape == (3, 9) and f['occluder_R'].shape == (3, 4, 9)\n"
+                           "for key, want in (('rgb_format', '.png'), ('config_hash', 'abc123')):\n"
+                           "    got = f.attrs[key]\n"
+                           "    assert isinstance(got, str) and got == want, (key, got)\n"
+                           "assert f.attrs['schema_version'] == 2\n"
                            "assert n == 16, n\n"
                            "print('ok', n)\n";
   const int rc = std::system(("/usr/bin/python3 " + script + " " + path).c_str());
   CHECK(rc == 0);
+}
+
+TEST_CASE("Shards.ManifestConcurrentWriters", "[datagen]") {
+  testing::TempDir dir;
+  std::vector<std::thread> writers;
+  for (int t = 0; t < 6; ++t) {
+    writers.emplace_back([&dir, t] {
+      for (int i = 0; i < 15; ++i) {
+        const int index = t * 100 + i;
+        AddToManifest(dir.path(), {ShardFileName(index), index, 1, 3, "abc123", 1});
+      }
+    });
+  }
+  for (std::thread& w : writers) w.join();
+  CHECK(ReadManifest(dir.path()).size() == 90);  // no update lost
+  CHECK_FALSE(std::filesystem::exists(dir.File("manifest.json.lock")));
+  // A lock file left by a killed writer is taken over and removed.
+  WriteFileAtomic(dir.File("manifest.json.lock"), "");
+  AddToManifest(dir.path(), {ShardFileName(999), 999, 1, 3, "abc123", 1});
+  CHECK(ReadManifest(dir.path()).size() == 91);
+  CHECK_FALSE(std::filesystem::exists(dir.File("manifest.json.lock")));
 }
 
 }  // namespace

@@ -16,7 +16,12 @@ ln -s "$src/tools/demo_assets/models" "$work/ds/models"
   --out "$work/shards" --frames 12 --seed 1 --set output.frames_per_shard=6
 "$build/datagen/ppc_datagen" --config "$src/configs/datagen/demo.yaml" --dataset "$work/ds" --obj 1,2 \
   --out "$work/ds/test" --format bop --frames 4 --seed 99
-[[ -f $work/ds/test/test_targets_bop19.json ]] || fail "no targets file in the BOP split"
+[[ -f $work/ds/test_targets_bop19.json ]] || fail "no targets file at the dataset root"
+[[ -f $work/ds/camera.json ]] || fail "no camera.json at the dataset root"
+[[ -f $work/ds/test/000000/depth/000000.png ]] || fail "no depth image in the BOP split"
+[[ ! -e $work/ds/test/test_targets_bop19.json ]] || fail "a targets file inside the split"
+[[ -z $(find "$work/shards" -name '*.lock') ]] || fail "a lock file left in the shards"
+/usr/bin/python3 "$src/tools/check_bop_gt_info.py" --dataset "$work/ds" --split test
 
 "$build/train/ppc_train" --config "$src/configs/train/demo.yaml" --dataset "$work/ds" --obj 1 \
   --shards "$work/shards" --out "$work/critics/obj_000001" \
@@ -47,5 +52,14 @@ prop, oracle = s["proposals"]["mean"], s["oracle"]["mean"]
 assert oracle["reproj_5px"] > prop["reproj_5px"], (prop, oracle)
 assert oracle["cm5_deg5"] >= 90.0, oracle
 print("e2e: proposals reproj", prop["reproj_5px"], "-> oracle", oracle["reproj_5px"])
+PY
+# Only the split's targets (ROOT/test_targets_bop19.json): object 1 is the target of 2 of the 4 frames.
+"$build/eval/ppc_eval" score --dataset "$work/ds" --split test --objects 1 --split-targets \
+  --results "$work/proposals.csv" --json "$work/targets.json" > /dev/null
+python3 - "$work/targets.json" "$work/ds/test_targets_bop19.json" <<'PY'
+import json, sys
+s, t = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+want = sum(x["inst_count"] for x in t if x["obj_id"] == 1)
+assert s["mean"]["instances"] == want, (s["mean"]["instances"], want)
 PY
 echo "pipeline e2e: OK"

@@ -1,5 +1,8 @@
 #include "core/io/bop/dataset.h"
 
+#include "core/io/bop/camera.h"
+#include "core/io/bop/targets.h"
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 
@@ -68,6 +71,41 @@ TEST_CASE("BopDataset.Errors", "[io]") {
   REQUIRE_THROWS_WITH(ds.LoadScene("test", 5), Contains("scene_gt.json") && Contains("scene 5, image 4, instance 1") &&
                                                    Contains("'obj_id': object 8 has no model"));
   REQUIRE_THROWS_AS(ds.LoadScene("test", 5), IoError);  // not cached after a failure
+}
+
+TEST_CASE("BopDataset.RootFiles", "[io]") {
+  testing::TempDir dir;
+  MakeDataset(dir.path());
+  const BopDataset ds(dir.path());
+  CHECK_THAT(ds.DepthPath("test", 2, 7), EndsWith("test/000002/depth/000007.png"));
+  CHECK(TargetsFileName("test") == "test_targets_bop19.json");
+  CHECK(TargetsFileName("train_synth") == "train_synth_targets_bop19.json");
+  REQUIRE_THROWS_WITH(ds.TargetsPath("test"), Contains(dir.File("test_targets_bop19.json")) &&
+                                                  Contains(dir.File("test/test_targets_bop19.json")));
+  // Splits ppc wrote before keep the file inside the split; it is still found.
+  WriteTargets({{2, 0, 1, 1}}, dir.File("test/test_targets_bop19.json"));
+  CHECK(ds.TargetsPath("test") == dir.File("test/test_targets_bop19.json"));
+  // BOP's place, the dataset root, comes first.
+  WriteTargets({{11, 0, 1, 1}, {2, 0, 1, 1}}, dir.File("test_targets_bop19.json"));
+  CHECK(ds.TargetsPath("test") == dir.File("test_targets_bop19.json"));
+  CHECK(ReadTargets(ds.TargetsPath("test")).size() == 2);
+
+  DatasetCamera camera;
+  camera.k = Intrinsics{572.4114, 573.57043, 325.2611, 242.04899};
+  camera.width = 640;
+  camera.height = 480;
+  camera.depth_scale = 0.1;
+  WriteDatasetCamera(camera, ds.CameraPath());
+  CHECK(ReadFile(ds.CameraPath()).find("\"cx\": 325.2611") != std::string::npos);
+  const DatasetCamera back = ReadDatasetCamera(ds.CameraPath());
+  CHECK(SameIntrinsics(back, camera));
+  CHECK(back.depth_scale == 0.1);
+  camera.width = 641;
+  CHECK_FALSE(SameIntrinsics(back, camera));
+  WriteFileAtomic(ds.CameraPath(), R"({"cx": 1, "cy": 2, "fx": 3, "fy": 4, "width": 10})");
+  REQUIRE_THROWS_WITH(ReadDatasetCamera(ds.CameraPath()), Contains("camera.json") && Contains("'height': missing"));
+  WriteFileAtomic(ds.CameraPath(), R"({"cx": 1, "cy": 2, "fx": -3, "fy": 4, "width": 10, "height": 5})");
+  REQUIRE_THROWS_WITH(ReadDatasetCamera(ds.CameraPath()), Contains("'fx': must be positive"));
 }
 
 }  // namespace

@@ -108,4 +108,21 @@ std::string BopDataset::MaskVisibPath(const std::string& split, int scene_id, in
   return SceneDir(split, scene_id) + "/mask_visib/" + SixDigits(im_id) + "_" + SixDigits(gt_index) + ".png";
 }
 
+std::string BopDataset::DepthPath(const std::string& split, int scene_id, int im_id) const {
+  return SceneDir(split, scene_id) + "/depth/" + SixDigits(im_id) + ".png";
+}
+
+std::string BopDataset::CameraPath() const { return root_ + "/camera.json"; }
+
+std::string BopDataset::TargetsPath(const std::string& split) const {
+  const std::string at_root = root_ + "/" + TargetsFileName(split);
+  if (fs::exists(at_root)) return at_root;
+  const std::string in_split = root_ + "/" + split + "/test_targets_bop19.json";
+  if (fs::exists(in_split)) return in_split;
+  throw IoError("no targets file for split " + split + ": neither " + at_root + " nor " + in_split +
+                " exists; is --split right, or pass the targets file itself?");
+}
+
+std::string TargetsFileName(const std::string& split) { return split + "_targets_bop19.json"; }
+
 }  // namespace ppc

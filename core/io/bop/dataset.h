@@ -41,6 +41,15 @@ class BopDataset {
   // mask/{im_id:06d}_{gt_index:06d}.png and mask_visib/...; paths only, existence not checked.
   std::string MaskPath(const std::string& split, int scene_id, int im_id, int gt_index) const;
   std::string MaskVisibPath(const std::string& split, int scene_id, int im_id, int gt_index) const;
+  // depth/{im_id:06d}.png; path only.
+  std::string DepthPath(const std::string& split, int scene_id, int im_id) const;
+
+  // <root>/camera.json; path only.
+  std::string CameraPath() const;
+  // The targets file of `split`: <root>/TargetsFileName(split) as BOP keeps it, else
+  // <root>/<split>/test_targets_bop19.json (where ppc_datagen wrote it before); IoError naming both
+  // paths if neither exists.
+  std::string TargetsPath(const std::string& split) const;
 
  private:
   std::string root_;
@@ -49,6 +58,11 @@ class BopDataset {
   mutable std::mutex mutex_;
   mutable std::map<std::pair<std::string, int>, std::unique_ptr<Scene>> cache_;
 };
+
+// The root-level targets file name of a split: "test_targets_bop19.json" for "test" (BOP's name),
+// "<split>_targets_bop19.json" for any other split (so a synthetic split never replaces the real
+// test targets beside it).
+std::string TargetsFileName(const std::string& split);
 
 // "000042" for 42 (BOP's six-digit ids).
 std::string SixDigits(int id);

@@ -79,6 +79,14 @@ void WriteAttr(hid_t obj, const std::string& name, hid_t type, const void* value
   Check(H5Awrite(attr.get(), type, value), "H5Awrite " + name, path);
 }
 
+// A variable-length UTF-8 string type (h5py reads it as str).
+Handle VlenUtf8String(const std::string& path) {
+  Handle type = Checked(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy", path);
+  Check(H5Tset_size(type.get(), H5T_VARIABLE), "H5Tset_size", path);
+  Check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "H5Tset_cset", path);
+  return type;
+}
+
 Handle OpenAttr(hid_t obj, const std::string& name, const std::string& path) {
   if (!HasAttr(obj, name)) {
     throw IoError(path + ": attribute '" + name + "' is missing; is it a ppc shard?");
@@ -97,11 +105,9 @@ void WriteAttrUint(hid_t obj, const std::string& name, uint64_t value, const std
 }
 
 void WriteAttrString(hid_t obj, const std::string& name, const std::string& value, const std::string& path) {
-  Handle type = Checked(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy", path);
-  Check(H5Tset_size(type.get(), std::max<size_t>(1, value.size())), "H5Tset_size", path);
-  Check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), "H5Tset_strpad", path);
-  std::string padded = value.empty() ? std::string(1, '\0') : value;
-  WriteAttr(obj, name, type.get(), padded.data(), path);
+  Handle type = VlenUtf8String(path);
+  const char* data = value.c_str();
+  WriteAttr(obj, name, type.get(), &data, path);
 }
 
 bool HasAttr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
@@ -123,6 +129,21 @@ uint64_t ReadAttrUint(hid_t obj, const std::string& name, const std::string& pat
 std::string ReadAttrString(hid_t obj, const std::string& name, const std::string& path) {
   Handle attr = OpenAttr(obj, name, path);
   Handle type = Checked(H5Aget_type(attr.get()), H5Tclose, "H5Aget_type " + name, path);
+  if (H5Tget_class(type.get()) != H5T_STRING) {
+    throw IoError(path + ": attribute '" + name + "' is not a string; is it a ppc shard?");
+  }
+  const htri_t variable = H5Tis_variable_str(type.get());
+  Check(variable < 0 ? -1 : 0, "H5Tis_variable_str " + name, path);
+  if (variable > 0) {  // schema 2: variable-length UTF-8
+    Handle mem = VlenUtf8String(path);
+    char* data = nullptr;
+    Check(H5Aread(attr.get(), mem.get(), &data), "H5Aread " + name, path);
+    std::string value = data ? data : "";
+    Handle space = Checked(H5Aget_space(attr.get()), H5Sclose, "H5Aget_space " + name, path);
+    H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, &data);
+    return value;
+  }
+  // schema 1: fixed-length, NUL-padded
   const size_t size = H5Tget_size(type.get());
   std::string value(size, '\0');
   Check(H5Aread(attr.get(), type.get(), value.data()), "H5Aread " + name, path);

@@ -2,7 +2,11 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <algorithm>
 #include <cstdio>
@@ -18,23 +22,39 @@ namespace {
 
 std::string ManifestPath(const std::string& dir) { return dir + "/manifest.json"; }
 
-// An exclusive flock held for the object's lifetime.
+// An exclusive lock on DIR/manifest.json.lock that leaves no file behind. The holder unlinks the
+// lock file before releasing it. A waiter that opened the same file before the unlink then wakes
+// holding a lock on an inode no longer reachable by name, while a newcomer may create and lock a
+// fresh file: so, after flock returns, the waiter checks that the path still names the inode it
+// locked (fstat vs stat) and otherwise closes and starts again. Only the holder of the inode the path
+// names may touch the manifest, and at most one process can hold that one. A process killed while
+// holding leaves the file (its flock is released by the kernel); the next writer locks and removes it.
 class DirLock {
  public:
-  explicit DirLock(const std::string& path) {
-    fd_ = ::open(path.c_str(), O_CREAT | O_RDWR, 0644);
-    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) {
-      throw IoError("cannot lock " + path + "; is the shard directory writable?");
+  explicit DirLock(std::string path) : path_(std::move(path)) {
+    for (;;) {
+      fd_ = ::open(path_.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+      if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) {
+        if (fd_ >= 0) ::close(fd_);
+        throw IoError("cannot lock " + path_ + " (" + std::strerror(errno) + "); is the shard directory writable?");
+      }
+      struct stat locked {}, named {};
+      if (::fstat(fd_, &locked) == 0 && ::stat(path_.c_str(), &named) == 0 && locked.st_dev == named.st_dev &&
+          locked.st_ino == named.st_ino) {
+        return;  // the path names the locked inode: ours
+      }
+      ::close(fd_);  // unlinked (or replaced) by the previous holder: try again
     }
   }
   ~DirLock() {
-    ::flock(fd_, LOCK_UN);
+    ::unlink(path_.c_str());  // while holding the lock: waiters on this inode will retry
     ::close(fd_);
   }
   DirLock(const DirLock&) = delete;
   DirLock& operator=(const DirLock&) = delete;
 
  private:
+  std::string path_;
   int fd_ = -1;
 };
 

@@ -2,8 +2,10 @@
 //   {"schema_version": 1, "shards": [{"file": "shard_00000.h5", "shard_index": 0, "count": 250,
 //    "obj_id": 1, "config_hash": "...", "base_seed": 1}, ...]}
 // sorted by shard index, so the same set of shards gives the same bytes whatever the build order.
-// Updates are atomic (temporary file + rename) under an exclusive lock on DIR/manifest.json.lock, so
-// array jobs finishing at the same time do not lose each other's entries.
+// Updates are atomic (temporary file + rename) under an exclusive flock on DIR/manifest.json.lock, so
+// array jobs finishing at the same time do not lose each other's entries. The lock file is removed
+// by its holder before unlocking; waiters re-check that they locked the file the path names (see
+// manifest.cc), so nothing is left behind after a run and no two writers ever hold the lock.
 #pragma once
 
 #include <cstdint>

@@ -55,9 +55,10 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
                   "interrupted; rerun ppc_datagen with the same arguments to rebuild it");
   }
   const int64_t version = h5::ReadAttrInt(f, "schema_version", path);
-  if (version != kShardSchemaVersion) {
+  if (version < kOldestShardSchemaVersion || version > kShardSchemaVersion) {
     throw IoError("shard " + path + " has schema_version " + std::to_string(version) + ", this build reads " +
-                  std::to_string(kShardSchemaVersion) + "; regenerate it with this ppc_datagen");
+                  std::to_string(kOldestShardSchemaVersion) + " to " + std::to_string(kShardSchemaVersion) +
+                  "; regenerate it with this ppc_datagen");
   }
   d.header.shard_index = static_cast<int>(h5::ReadAttrInt(f, "shard_index", path));
   d.header.base_seed = h5::ReadAttrUint(f, "base_seed", path);
@@ -82,6 +83,17 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
   read("px_count_all", H5T_NATIVE_INT32, n, d.px_all);
   read("px_count_visib", H5T_NATIVE_INT32, n, d.px_visib);
   read("seed", H5T_NATIVE_UINT64, n, d.seed);
+  if (version == 1) {  // boxes one pixel wider and taller than BOP's: convert
+    for (std::vector<int32_t>* boxes : {&d.bbox_obj, &d.bbox_visib}) {
+      for (size_t i = 0; i < n; ++i) {
+        int32_t* b = &(*boxes)[i * 4];
+        if (b[2] > 0 && b[3] > 0) {
+          --b[2];
+          --b[3];
+        }
+      }
+    }
+  }
 }
 
 ShardReader::~ShardReader() {

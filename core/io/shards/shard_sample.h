@@ -14,8 +14,13 @@
 
 namespace ppc {
 
-// Shard schema version, stored as the `schema_version` attribute; readers refuse other versions.
-inline constexpr int kShardSchemaVersion = 1;
+// Shard schema version, stored as the `schema_version` attribute. 2: boxes by BOP's definition
+// (w = max - min, h = max - min: bop_toolkit misc.calc_2d_bbox), mask_visib and px_count_visib by
+// BOP's visibility test against the frame's depth (core/io/bop/gt_info.h), string attributes as
+// variable-length UTF-8. 1: boxes one pixel wider and taller (w = max - min + 1), mask_visib by a
+// strict depth test, fixed-length ASCII strings. Readers accept both and return version-2 boxes.
+inline constexpr int kShardSchemaVersion = 2;
+inline constexpr int kOldestShardSchemaVersion = 1;
 // Occluder slots per sample in the fixed-shape occluder arrays (unused slots: id 0, identity pose).
 inline constexpr int kMaxShardOccluders = 4;
 
@@ -28,8 +33,8 @@ struct ShardSample {
   Rigid3d cam_from_model;               // target pose, mm, OpenCV camera
   std::vector<int> occluder_ids;        // BOP ids of the objects drawn in front (<= kMaxShardOccluders)
   std::vector<Rigid3d> occluder_poses;  // their cam_from_model, one per id
-  std::array<int, 4> bbox_obj{{-1, -1, -1, -1}};    // x, y, w, h of `mask` (BOP scene_gt_info)
-  std::array<int, 4> bbox_visib{{-1, -1, -1, -1}};  // x, y, w, h of `mask_visib`
+  std::array<int, 4> bbox_obj{{-1, -1, -1, -1}};    // x, y, w, h of `mask` (BOP's: w = max - min)
+  std::array<int, 4> bbox_visib{{-1, -1, -1, -1}};  // x, y, w, h of `mask_visib` (BOP's)
   int px_count_all = 0;    // non-zero pixels of `mask`
   int px_count_visib = 0;  // non-zero pixels of `mask_visib`
   uint64_t seed = 0;       // the frame's own seed (DeriveSeed of the shard's base seed)

@@ -8,10 +8,11 @@
 //   obj_id, occluder_count  N        int32
 //   occluder_ids            N x M    int32        0 in unused slots
 //   occluder_R, occluder_t  N x M x 9, N x M x 3 float64
-//   bbox_obj, bbox_visib    N x 4    int32        x, y, w, h
+//   bbox_obj, bbox_visib    N x 4    int32        x, y, w, h (BOP's: w = max - min)
 //   px_count_all, px_count_visib N   int32
 //   seed                    N        uint64
-//   attributes: schema_version, config_hash, shard_index, base_seed, count, rgb_format, complete
+//   attributes: schema_version (kShardSchemaVersion), config_hash, shard_index, base_seed, count,
+//               rgb_format, complete; strings are variable-length UTF-8 (h5py returns str)
 // Object time tracking is disabled, so the same samples give byte-identical files.
 #pragma once
 

@@ -1,0 +1,56 @@
+// BOP's ground-truth annotations of one rendered instance, by the rules of the BOP toolkit
+// (bop_toolkit scripts/calc_gt_info.py, bop_toolkit_lib/visibility.py, misc.calc_2d_bbox), and
+// BOP's 16-bit depth images (inout.save_depth / load_depth).
+//  - Boxes: [x, y, w, h] with x, y the smallest and w = max - min, h = max - min of the pixel
+//    coordinates (calc_2d_bbox; a one-pixel mask has w = h = 0); [-1, -1, -1, -1] when the instance
+//    has no visible pixel (calc_gt_info sets both boxes only when px_count_visib > 0).
+//  - Visibility ("bop19" mode of estimate_visib_mask_gt, tolerance delta = 15 mm): a pixel of the
+//    model's silhouette is visible where the scene has no depth or where
+//    dist_model - dist_scene <= delta, dist being the distance from the camera centre,
+//    z * sqrt(1 + ((u - cx) / fx)^2 + ((v - cy) / fy)^2) (misc.depth_im_to_dist_im_fast).
+//  - Depth images: uint16, value = round(depth_mm / depth_scale), 0 where there is no depth.
+// Difference to calc_gt_info: px_count_all and bbox_obj count the in-image silhouette only (BOP
+// renders a 3x canvas to include truncated parts); ppc_datagen keeps objects inside the frame with
+// placement.max_outside_fraction 0.
+#pragma once
+
+#include <array>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "core/geometry/intrinsics.h"
+#include "core/io/bop/scene.h"
+
+namespace ppc {
+
+// Visibility tolerance of calc_gt_info (p["delta"]), mm.
+inline constexpr double kBopVisibDeltaMm = 15.0;
+
+// The BOP box of the non-zero pixels of a CV_8UC1 mask; -1s if it has none.
+std::array<int, 4> BopBox(const cv::Mat& mask);
+
+// What calc_gt_info computes for one instance, and the masks it implies.
+struct GtAnnotation {
+  GtInfo info;
+  cv::Mat mask;        // CV_8UC1 0/255: the model's silhouette (model depth > 0)
+  cv::Mat mask_visib;  // CV_8UC1 0/255: its visible pixels by the rule above
+};
+
+// Annotates one instance. `model_depth_mm`: CV_32FC1 depth of the model alone in its pose (0 where
+// empty); `scene_depth_mm`: CV_32FC1 depth of the whole frame (0 where empty), same size.
+// @param model_depth_mm  the instance rendered alone, camera z in mm
+// @param scene_depth_mm  the scene as the depth image stores it (DepthFromBop of the file), mm
+// @param k               intrinsics of both images
+// @param delta_mm        visibility tolerance (kBopVisibDeltaMm)
+GtAnnotation AnnotateInstance(const cv::Mat& model_depth_mm,
+                              const cv::Mat& scene_depth_mm,
+                              const Intrinsics& k,
+                              double delta_mm = kBopVisibDeltaMm);
+
+// CV_32FC1 depth in mm -> CV_16UC1 BOP depth image (round(depth / depth_scale)). Throws
+// std::runtime_error naming `what` and the largest depth if a value does not fit 16 bits.
+cv::Mat DepthToBop(const cv::Mat& depth_mm, double depth_scale, const std::string& what);
+// CV_16UC1 BOP depth image -> CV_32FC1 depth in mm, as load_depth(...) * depth_scale in float32.
+cv::Mat DepthFromBop(const cv::Mat& depth_png, double depth_scale);
+
+}  // namespace ppc
