@@ -77,6 +77,7 @@ void WriteNpy(const cv::Mat& depth, const std::string& path) {
 
 struct SplitFigures {
   int instances = 0, max_box_diff = 0, changed_by_tolerance = 0;
+  int64_t visib_px = 0, strict_px = 0;  // visible pixels in all: BOP's rule, the strict test
   double max_fract_diff = 0.0, largest_change = 0.0, change_old = 0.0, change_new = 0.0;
 };
 
@@ -120,12 +121,18 @@ void CheckImage(const BopDataset& ds, const Scene& scene, int im_id, Renderer& r
     INFO("scene " << scene.scene_id << " image " << im_id << " instance " << i);
     CHECK(cv::countNonZero(mask != (alone[i].depth > 0)) == 0);
     CHECK(cv::countNonZero(visib != visib_file) == 0);
-    fig->max_box_diff = std::max({fig->max_box_diff, MaxBoxDifference(info.bbox_obj, ReferenceBox(mask)),
+    // calc_gt_info sets both boxes only for an instance with visible pixels.
+    const std::array<int, 4> none{{-1, -1, -1, -1}};
+    const bool visible = cv::countNonZero(visib_file) > 0;
+    fig->max_box_diff = std::max({fig->max_box_diff, MaxBoxDifference(info.bbox_obj, visible ? ReferenceBox(mask) : none),
                                   MaxBoxDifference(info.bbox_visib, ReferenceBox(visib_file))});
     const double fract = cv::countNonZero(visib) / static_cast<double>(cv::countNonZero(mask));
     fig->max_fract_diff = std::max(fig->max_fract_diff, std::abs(fract - info.visib_fract));
     // The strict test of schema 1: visible = the instance wins the frame's depth test.
-    const double strict = cv::countNonZero(whole.instance == g + 1) / static_cast<double>(cv::countNonZero(mask));
+    const int strict_px = cv::countNonZero(whole.instance == g + 1);
+    const double strict = strict_px / static_cast<double>(cv::countNonZero(mask));
+    fig->visib_px += cv::countNonZero(visib);
+    fig->strict_px += strict_px;
     CHECK(fract >= strict - 0.002);
     fig->changed_by_tolerance += fract > strict + 1e-9;
     if (fract - strict > fig->largest_change) {
@@ -173,9 +180,9 @@ TEST_CASE("BopSplit.AsBopToolkitComputesIt", "[datagen]") {
     }
   }
   std::printf("BopSplit: %d instances, max box difference to calc_2d_bbox %d px, max |visib_fract - BOP rule| %.6f, "
-              "%d instances more visible than by the strict test (largest: %.3f -> %.3f)\n",
+              "%d instances more visible than by the strict test (largest: %.3f -> %.3f), visible px %lld vs %lld\n",
               fig.instances, fig.max_box_diff, fig.max_fract_diff, fig.changed_by_tolerance, fig.change_old,
-              fig.change_new);
+              fig.change_new, static_cast<long long>(fig.visib_px), static_cast<long long>(fig.strict_px));
   CHECK(fig.instances > 20);
   CHECK(fig.max_box_diff == 0);
   CHECK(fig.max_fract_diff <= 0.01);
