@@ -81,13 +81,17 @@ struct SplitFigures {
   double max_fract_diff = 0.0, largest_change = 0.0, change_old = 0.0, change_new = 0.0;
 };
 
-// Checks one image against fresh renders of its written poses; writes the model depths as .npy.
-void CheckImage(const BopDataset& ds, const Scene& scene, int im_id, Renderer& renderer, const DatasetCamera& cam,
-                const std::string& npy_dir, SplitFigures* fig) {
-  const auto& gts = scene.gt.at(im_id);
-  const CameraInfo& c = scene.camera.at(im_id);
+// The written poses of one image rendered afresh: the whole frame, and each instance alone in one
+// batch as ppc_datagen renders them (same requests, so the same pixels).
+struct ImageRenders {
+  RenderOutput whole;
+  std::vector<RenderOutput> alone;
+};
+
+ImageRenders RenderImage(const std::vector<GtInstance>& gts, const Intrinsics& k, const DatasetCamera& cam,
+                         Renderer& renderer) {
   RenderRequest r;
-  r.k = c.k;
+  r.k = k;
   r.width = cam.width;
   r.height = cam.height;
   r.shading = Shading::kPhong;
@@ -100,48 +104,69 @@ void CheckImage(const BopDataset& ds, const Scene& scene, int im_id, Renderer& r
     one.items = {r.items.back()};
     solo.push_back(one);
   }
-  const RenderOutput whole = renderer.Render(r);
-  const std::vector<RenderOutput> alone = renderer.RenderBatch(solo);  // as ppc_datagen batches them
+  return {renderer.Render(r), renderer.RenderBatch(solo)};
+}
+
+// One instance: masks, boxes and visib_fract against BOP's rules, and the strict test of schema 1.
+void CheckInstance(const cv::Mat& mask, const cv::Mat& visib_file, const GtInfo& info, const cv::Mat& model_mm,
+                   const cv::Mat& scene_mm, const Intrinsics& k, int strict_px, SplitFigures* fig) {
+  const cv::Mat visib = ReferenceVisib(model_mm, scene_mm, k);
+  CHECK(cv::countNonZero(mask != (model_mm > 0)) == 0);
+  CHECK(cv::countNonZero(visib != visib_file) == 0);
+  // calc_gt_info sets both boxes only for an instance with visible pixels.
+  const std::array<int, 4> none{{-1, -1, -1, -1}};
+  const bool visible = cv::countNonZero(visib_file) > 0;
+  fig->max_box_diff = std::max({fig->max_box_diff, MaxBoxDifference(info.bbox_obj, visible ? ReferenceBox(mask) : none),
+                                MaxBoxDifference(info.bbox_visib, ReferenceBox(visib_file))});
+  const double fract = cv::countNonZero(visib) / static_cast<double>(cv::countNonZero(mask));
+  fig->max_fract_diff = std::max(fig->max_fract_diff, std::abs(fract - info.visib_fract));
+  const double strict = strict_px / static_cast<double>(cv::countNonZero(mask));
+  fig->visib_px += cv::countNonZero(visib);
+  fig->strict_px += strict_px;
+  CHECK(fract >= strict - 0.002);
+  fig->changed_by_tolerance += fract > strict + 1e-9;
+  if (fract - strict > fig->largest_change) {
+    fig->largest_change = fract - strict, fig->change_old = strict, fig->change_new = fract;
+  }
+  ++fig->instances;
+}
+
+// Checks one image against fresh renders of its written poses; writes the model depths as .npy.
+void CheckImage(const BopDataset& ds, const Scene& scene, int im_id, Renderer& renderer, const DatasetCamera& cam,
+                const std::string& npy_dir, SplitFigures* fig) {
+  const auto& gts = scene.gt.at(im_id);
+  const CameraInfo& c = scene.camera.at(im_id);
+  const ImageRenders renders = RenderImage(gts, c.k, cam, renderer);
   const cv::Mat png = ReadImageGray(ds.DepthPath("test", scene.scene_id, im_id));
   REQUIRE(png.type() == CV_16UC1);
-  cv::Mat scene_mm;
+  cv::Mat scene_mm, err;
   png.convertTo(scene_mm, CV_32FC1, c.depth_scale);
-  cv::Mat err;
-  cv::absdiff(scene_mm, whole.depth, err);
+  cv::absdiff(scene_mm, renders.whole.depth, err);
   double max_err = 0;
-  cv::minMaxLoc(err, nullptr, &max_err, nullptr, nullptr, whole.depth > 0);
+  cv::minMaxLoc(err, nullptr, &max_err, nullptr, nullptr, renders.whole.depth > 0);
   CHECK(max_err <= c.depth_scale / 2 + 1e-3);
-  CHECK(cv::countNonZero((png > 0) != (whole.depth > 0)) == 0);  // 0 exactly where nothing was rendered
+  CHECK(cv::countNonZero((png > 0) != (renders.whole.depth > 0)) == 0);  // 0 exactly where nothing was rendered
   for (size_t i = 0; i < gts.size(); ++i) {
     const int g = static_cast<int>(i);
-    const GtInfo& info = scene.gt_info.at(im_id)[i];
-    const cv::Mat mask = ReadImageGray(ds.MaskPath("test", scene.scene_id, im_id, g));
-    const cv::Mat visib_file = ReadImageGray(ds.MaskVisibPath("test", scene.scene_id, im_id, g));
-    const cv::Mat visib = ReferenceVisib(alone[i].depth, scene_mm, c.k);
     INFO("scene " << scene.scene_id << " image " << im_id << " instance " << i);
-    CHECK(cv::countNonZero(mask != (alone[i].depth > 0)) == 0);
-    CHECK(cv::countNonZero(visib != visib_file) == 0);
-    // calc_gt_info sets both boxes only for an instance with visible pixels.
-    const std::array<int, 4> none{{-1, -1, -1, -1}};
-    const bool visible = cv::countNonZero(visib_file) > 0;
-    fig->max_box_diff = std::max({fig->max_box_diff, MaxBoxDifference(info.bbox_obj, visible ? ReferenceBox(mask) : none),
-                                  MaxBoxDifference(info.bbox_visib, ReferenceBox(visib_file))});
-    const double fract = cv::countNonZero(visib) / static_cast<double>(cv::countNonZero(mask));
-    fig->max_fract_diff = std::max(fig->max_fract_diff, std::abs(fract - info.visib_fract));
-    // The strict test of schema 1: visible = the instance wins the frame's depth test.
-    const int strict_px = cv::countNonZero(whole.instance == g + 1);
-    const double strict = strict_px / static_cast<double>(cv::countNonZero(mask));
-    fig->visib_px += cv::countNonZero(visib);
-    fig->strict_px += strict_px;
-    CHECK(fract >= strict - 0.002);
-    fig->changed_by_tolerance += fract > strict + 1e-9;
-    if (fract - strict > fig->largest_change) {
-      fig->largest_change = fract - strict, fig->change_old = strict, fig->change_new = fract;
-    }
-    ++fig->instances;
-    WriteNpy(alone[i].depth, npy_dir + "/" + SixDigits(scene.scene_id) + "/" + SixDigits(im_id) + "_" +
-                                 SixDigits(g) + ".npy");
+    CheckInstance(ReadImageGray(ds.MaskPath("test", scene.scene_id, im_id, g)),
+                  ReadImageGray(ds.MaskVisibPath("test", scene.scene_id, im_id, g)), scene.gt_info.at(im_id)[i],
+                  renders.alone[i].depth, scene_mm, c.k, cv::countNonZero(renders.whole.instance == g + 1), fig);
+    WriteNpy(renders.alone[i].depth, npy_dir + "/" + SixDigits(scene.scene_id) + "/" + SixDigits(im_id) + "_" +
+                                         SixDigits(g) + ".npy");
   }
+}
+
+DatagenArgs SplitArgs(const testing::TempDir& dir) {
+  testing::WriteConvexModelSet(dir.path());
+  DatagenArgs args;
+  args.config = testing::WriteConfig(dir.File("bop.yaml"), kConfig);
+  args.dataset = dir.path();
+  args.obj_ids = {1, 2, 3};
+  args.out = dir.File("test");
+  args.format = "bop";
+  args.seed = 4;
+  return args;
 }
 
 int RunPythonCheck(const std::string& root, const std::string& npy_dir) {
@@ -152,15 +177,7 @@ int RunPythonCheck(const std::string& root, const std::string& npy_dir) {
 
 TEST_CASE("BopSplit.AsBopToolkitComputesIt", "[datagen]") {
   testing::TempDir dir;
-  testing::WriteConvexModelSet(dir.path());
-  DatagenArgs args;
-  args.config = testing::WriteConfig(dir.File("bop.yaml"), kConfig);
-  args.dataset = dir.path();
-  args.obj_ids = {1, 2, 3};
-  args.out = dir.File("test");
-  args.format = "bop";
-  args.seed = 4;
-  REQUIRE(RunDatagen(args).frames == 12);
+  REQUIRE(RunDatagen(SplitArgs(dir)).frames == 12);
   const BopDataset ds(dir.path());
   // Root files as BOP keeps them; nothing inside the split.
   CHECK(ds.TargetsPath("test") == dir.File("test_targets_bop19.json"));
@@ -190,39 +207,35 @@ TEST_CASE("BopSplit.AsBopToolkitComputesIt", "[datagen]") {
 
   // The independent Python check passes, and fails on a box one pixel wider (the old definition).
   CHECK(RunPythonCheck(dir.path(), dir.File("npy")) == 0);
-  const std::string info_path = dir.File("test/000000/scene_gt_info.json");
-  const std::string original = ReadFile(info_path);
   Scene tampered = ds.LoadScene("test", 0);
   tampered.gt_info.begin()->second[0].bbox_obj[2] += 1;
-  WriteSceneGtInfo(tampered, info_path);
+  WriteSceneGtInfo(tampered, dir.File("test/000000/scene_gt_info.json"));
   CHECK(RunPythonCheck(dir.path(), dir.File("npy")) != 0);
-  WriteFileAtomic(info_path, original);
+}
 
-  // Same seed, same bytes (split and root files).
-  testing::TempDir again;
-  testing::WriteConvexModelSet(again.path());
-  args.dataset = again.path();
-  args.out = again.File("test");
-  RunDatagen(args);
-  CHECK(testing::ReadTree(dir.File("test")) == testing::ReadTree(again.File("test")));
-  CHECK(ReadFile(dir.File("camera.json")) == ReadFile(again.File("camera.json")));
-  CHECK(ReadFile(dir.File("test_targets_bop19.json")) == ReadFile(again.File("test_targets_bop19.json")));
+TEST_CASE("BopSplit.SameSeedSameBytes", "[datagen]") {
+  testing::TempDir a, b;
+  for (const testing::TempDir* dir : {&a, &b}) {
+    DatagenArgs args = SplitArgs(*dir);
+    args.frames = 4;
+    RunDatagen(args);
+  }
+  const auto tree = testing::ReadTree(a.File("test"));
+  CHECK(tree.count("000000/depth/000001.png") == 1);
+  CHECK(tree == testing::ReadTree(b.File("test")));
+  CHECK(ReadFile(a.File("camera.json")) == ReadFile(b.File("camera.json")));
+  CHECK(ReadFile(a.File("test_targets_bop19.json")) == ReadFile(b.File("test_targets_bop19.json")));
 }
 
 TEST_CASE("BopSplit.RootCameraConflictNamed", "[datagen]") {
   testing::TempDir dir;
-  testing::WriteConvexModelSet(dir.path());
+  DatagenArgs args = SplitArgs(dir);
   DatasetCamera other;
   other.k = Intrinsics{600, 600, 199.5, 149.5};
   other.width = 400;
   other.height = 300;
   WriteDatasetCamera(other, dir.File("camera.json"));
-  DatagenArgs args;
-  args.config = testing::WriteConfig(dir.File("bop.yaml"), kConfig);
-  args.dataset = dir.path();
-  args.obj_ids = {1};
   args.out = dir.File("synth");
-  args.format = "bop";
   args.frames = 1;
   CHECK_THROWS_WITH(RunDatagen(args), Catch::Contains(dir.File("camera.json")) && Catch::Contains("'fx'"));
   CHECK_FALSE(fs::exists(dir.File("synth/000000")));
