@@ -44,6 +44,7 @@ FrameGenerator::FrameGenerator(const DatagenOptions& options,
     const Mesh mesh = LoadMesh(dataset.ModelPath(obj_id));
     Model m;
     m.mesh_id = renderer_->AddMesh(mesh);
+    meshes_.push_back(mesh);
     m.center_mm = info.min_mm + 0.5 * info.size_mm;
     const Eigen::Vector3f c = m.center_mm.cast<float>();
     m.radius_mm = (mesh.vertices.colwise() - c).colwise().norm().maxCoeff();
@@ -182,13 +183,46 @@ bool FrameGenerator::TryPlace(const std::vector<int>& targets, Rng& rng, Frame* 
   // Full masks from each object rendered alone, visible masks against the frame's depth image.
   const size_t annotated = annotate_occluders_ ? items.size() : targets.size();
   for (size_t i = targets.size(); i < annotated; ++i) solo.push_back(Request({items[i]}, false));
-  return Annotate(*out, renderer_->RenderBatch(solo), targets.size(), frame);
+  return Annotate(*out, renderer_->RenderBatch(solo), items, targets.size(), frame);
+}
+
+RendererOptions WideRendererOptions(const RendererOptions& base, const CameraOptions& camera) {
+  RendererOptions o = base;
+  o.max_width = std::max(base.max_width, 3 * camera.width);
+  o.max_height = std::max(base.max_height, 3 * camera.height);
+  o.atlas_max_pixels = std::max<int>(base.atlas_max_pixels, o.max_width * o.max_height);
+  return o;
+}
+
+RenderRequest WideRequest(const RenderItem& item, const CameraOptions& camera) {
+  RenderRequest r;
+  r.items = {item};
+  r.k = Intrinsics{camera.fx, camera.fy, camera.cx + camera.width, camera.cy + camera.height};
+  r.width = 3 * camera.width;
+  r.height = 3 * camera.height;
+  r.want_rgb = false;
+  r.want_depth = true;
+  return r;
+}
+
+cv::Mat FrameGenerator::RenderTruncated(const RenderItem& item, FullSilhouette* full) {
+  if (!wide_renderer_) {
+    wide_renderer_ = std::make_unique<Renderer>(WideRendererOptions(options_.renderer, options_.camera));
+    for (const Mesh& mesh : meshes_) wide_renderer_->AddMesh(mesh);
+  }
+  const CameraOptions& cam = options_.camera;
+  const cv::Mat large = wide_renderer_->Render(WideRequest(item, cam)).depth;
+  full->mask = large > 0;
+  full->offset_x = cam.width;
+  full->offset_y = cam.height;
+  return large(cv::Rect(cam.width, cam.height, cam.width, cam.height)).clone();
 }
 
 bool FrameGenerator::Annotate(const RenderOutput& scene,
                               const std::vector<RenderOutput>& alone,
+                              const std::vector<RenderItem>& items,
                               size_t num_targets,
-                              Frame* frame) const {
+                              Frame* frame) {
   frame->depth_scale = options_.output.depth_scale;
   frame->depth = DepthToBop(scene.depth, frame->depth_scale, "frame of seed " + std::to_string(frame->seed));
   // The depth as the file stores it, so that the files and the numbers agree.
@@ -196,7 +230,11 @@ bool FrameGenerator::Annotate(const RenderOutput& scene,
   bool ok = true;
   for (size_t i = 0; i < alone.size(); ++i) {
     FrameObject& o = frame->objects[i];
-    GtAnnotation a = AnnotateInstance(alone[i].depth, scene_mm, frame->k);
+    // Objects cut by the image border: as calc_gt_info, the whole silhouette from a 3x canvas.
+    FullSilhouette full;
+    const bool truncated = TouchesBorder(alone[i].depth > 0);
+    const cv::Mat model_mm = truncated ? RenderTruncated(items[i], &full) : alone[i].depth;
+    GtAnnotation a = AnnotateInstance(model_mm, scene_mm, frame->k, truncated ? &full : nullptr);
     o.mask = a.mask;
     o.mask_visib = a.mask_visib;
     o.info = a.info;

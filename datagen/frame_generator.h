@@ -14,6 +14,7 @@
 #include "core/io/backgrounds.h"
 #include "core/io/bop/dataset.h"
 #include "core/io/bop/gt_info.h"
+#include "core/io/mesh.h"
 #include "core/render/renderer.h"
 #include "datagen/datagen_options.h"
 
@@ -40,6 +41,11 @@ struct Frame {
   bool transparent_occluders = false;  // their pixels show the background (no masks then)
   uint64_t seed = 0;
 };
+
+// The renderer options for BOP's 3x canvas of a `camera` frame: `base` with max sizes 3 W x 3 H.
+RendererOptions WideRendererOptions(const RendererOptions& base, const CameraOptions& camera);
+// The request that renders `item` alone on that canvas (K shifted by W, H; depth only).
+RenderRequest WideRequest(const RenderItem& item, const CameraOptions& camera);
 
 class FrameGenerator {
  public:
@@ -72,8 +78,16 @@ class FrameGenerator {
   // One placement attempt (poses, occluders, renders, masks); false if a target stays hidden.
   bool TryPlace(const std::vector<int>& targets, Rng& rng, Frame* frame, RenderOutput* out);
   // The frame's depth image from the scene render and every annotated object's masks and GtInfo
-  // from its render alone; false if a target keeps fewer than min_visible_px visible pixels.
-  bool Annotate(const RenderOutput& scene, const std::vector<RenderOutput>& alone, size_t num_targets, Frame* frame) const;
+  // from its render alone (`items`: the frame's items, `alone`: the first alone.size() rendered
+  // alone); false if a target keeps fewer than min_visible_px visible pixels.
+  bool Annotate(const RenderOutput& scene,
+                const std::vector<RenderOutput>& alone,
+                const std::vector<RenderItem>& items,
+                size_t num_targets,
+                Frame* frame);
+  // An object touching the image border rendered alone on BOP's 3x canvas (calc_gt_info): its
+  // depth inside the image and its whole silhouette.
+  cv::Mat RenderTruncated(const RenderItem& item, FullSilhouette* full);
   bool PlaceOccluders(const std::vector<int>& targets, Frame* frame, std::vector<RenderItem>* items, Rng& rng,
                       RenderOutput* out);
 
@@ -81,6 +95,8 @@ class FrameGenerator {
   BackgroundSource backgrounds_;
   bool annotate_occluders_;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<Renderer> wide_renderer_;  // for RenderTruncated, made on first use
+  std::vector<Mesh> meshes_;                 // by mesh id, for wide_renderer_
   std::map<int, Model> models_;
   std::vector<int> all_ids_;
   std::map<int, std::vector<Eigen::Matrix3d>> split_rotations_;

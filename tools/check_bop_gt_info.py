@@ -7,10 +7,13 @@ and compares it with the file; independent of ppc (numpy and zlib only, PNGs dec
 Checked per GT instance, from the split's own files:
   - bbox_obj == calc_2d_bbox of mask/ (x, y, w = max - min, h = max - min), px_count_all == its pixels;
   - with --model-depth DIR (DIR/SCENE/IM_GT.npy: float32 depth in mm of the model alone in its GT
-    pose, as calc_gt_info renders it): the visible mask by estimate_visib_mask_gt("bop19", delta)
+    pose, as calc_gt_info renders it: image-sized, or on the 3x canvas with the image in its middle
+    for objects cut by the border; then px_count_all and bbox_obj count the whole silhouette and
+    mask/ is the middle): the visible mask by estimate_visib_mask_gt("bop19", delta)
     against depth/ * depth_scale, on distance images; px_count_valid, px_count_visib and bbox_visib
     equal, |visib_fract - file| <= --fract-tol, mask_visib/ equal to the recomputed mask;
-  - without it: bbox_visib == calc_2d_bbox of mask_visib/, px_count_visib == its pixels;
+  - without it: bbox_visib == calc_2d_bbox of mask_visib/, px_count_visib == its pixels; px_count_all
+    and bbox_obj are not checked for masks touching the border (their silhouette may go on outside);
   - ROOT/camera.json matches every scene_camera.json (cx, cy, fx, fy) and the image size.
 Exits 1 naming the file, the record and the field of the first differences (all are listed).
 """
@@ -94,6 +97,7 @@ def visib_mask_bop19(dist_scene, dist_model, delta):
 class Checker:
     def __init__(self, fract_tol):
         self.errors, self.fract_tol, self.max_fract_diff, self.max_box_diff, self.instances = [], fract_tol, 0.0, 0, 0
+        self.unchecked = 0  # truncated instances whose whole silhouette is unknown without --model-depth
 
     def equal(self, where, field, got, want):
         if isinstance(want, list):
@@ -103,13 +107,20 @@ class Checker:
 
     def instance(self, where, info, mask, visib_file, scene_mm, K, model_mm, delta):
         self.instances += 1
-        self.equal(where, "px_count_all", int(mask.sum()), info["px_count_all"])
+        full, offset = mask, (0, 0)
+        if model_mm is not None and model_mm.shape != mask.shape:  # calc_gt_info's 3x canvas
+            h, w = mask.shape
+            full, offset, model_mm = model_mm > 0, (w, h), model_mm[h:2 * h, w:2 * w]
+        unknown = model_mm is None and (mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
+        self.unchecked += unknown
+        if not unknown:
+            self.equal(where, "px_count_all", int(full.sum()), info["px_count_all"])
         if model_mm is not None:
             if (model_mm > 0).sum() != mask.sum() or np.any((model_mm > 0) != mask):
                 self.errors.append(f"{where}: mask/ differs from the model depth's silhouette")
             visib = visib_mask_bop19(dist_image(scene_mm, K), dist_image(model_mm, K), delta)
             self.equal(where, "px_count_valid", int((scene_mm[mask] > 0).sum()), info["px_count_valid"])
-            fract = visib.sum() / mask.sum() if mask.sum() else 0.0
+            fract = visib.sum() / full.sum() if full.sum() else 0.0
             self.max_fract_diff = max(self.max_fract_diff, abs(fract - info["visib_fract"]))
             if abs(fract - info["visib_fract"]) > self.fract_tol:
                 self.errors.append(f"{where}: field 'visib_fract': file has {info['visib_fract']}, BOP's rule gives {fract}")
@@ -119,7 +130,10 @@ class Checker:
             visib = visib_file
         self.equal(where, "px_count_visib", int(visib.sum()), info["px_count_visib"])
         visible = visib.sum() > 0
-        self.equal(where, "bbox_obj", calc_2d_bbox(mask) if visible else [-1] * 4, info["bbox_obj"])
+        box = calc_2d_bbox(full)
+        box = [box[0] - offset[0], box[1] - offset[1], box[2], box[3]] if visible else [-1] * 4
+        if not unknown:
+            self.equal(where, "bbox_obj", box, info["bbox_obj"])
         self.equal(where, "bbox_visib", calc_2d_bbox(visib) if visible else [-1] * 4, info["bbox_visib"])
 
 
@@ -163,7 +177,7 @@ def main():
     for name in sorted(os.listdir(split_dir)):
         if len(name) == 6 and name.isdigit():
             check_scene(checker, os.path.join(split_dir, name), int(name), args, camera)
-    print(f"check_bop_gt_info: {checker.instances} instances, max |visib_fract difference| "
+    print(f"check_bop_gt_info: {checker.instances} instances ({checker.unchecked} at the border, bbox_obj unchecked), max |visib_fract difference| "
           f"{checker.max_fract_diff:.6f}, max box difference {checker.max_box_diff} px, {len(checker.errors)} error(s)")
     for e in checker.errors[:20]:
         print("  " + e, file=sys.stderr)

@@ -11,12 +11,14 @@
 
 #include "core/io/bop/camera.h"
 #include "core/io/bop/dataset.h"
+#include "core/io/bop/gt_info.h"
 #include "core/io/bop/targets.h"
 #include "core/io/image.h"
 #include "core/io/mesh.h"
 #include "core/render/renderer.h"
 #include "core/util/fs.h"
 #include "datagen/datagen_run.h"
+#include "datagen/frame_generator.h"
 #include "tests/datagen/datagen_test_support.h"
 #include "tests/support/temp_dir.h"
 
@@ -27,7 +29,7 @@ namespace fs = std::filesystem;
 
 const char* kConfig =
     "camera: {width: 400, height: 300, fx: 500, fy: 500, cx: 199.5, cy: 149.5}\n"
-    "placement: {depth_min_mm: 350, depth_max_mm: 500}\n"
+    "placement: {depth_min_mm: 350, depth_max_mm: 500, max_outside_fraction: 0.25}\n"
     "occlusion: {share: 0.8, count: 2, min_visible_px: 200}\n"
     "output: {frames: 12, frames_per_shard: 6, rgb_format: .png, depth_scale: 0.1}\n";
 
@@ -76,7 +78,7 @@ void WriteNpy(const cv::Mat& depth, const std::string& path) {
 }
 
 struct SplitFigures {
-  int instances = 0, max_box_diff = 0, changed_by_tolerance = 0;
+  int instances = 0, truncated = 0, max_box_diff = 0, changed_by_tolerance = 0;
   int64_t visib_px = 0, strict_px = 0;  // visible pixels in all: BOP's rule, the strict test
   double max_fract_diff = 0.0, largest_change = 0.0, change_old = 0.0, change_new = 0.0;
 };
@@ -87,6 +89,27 @@ struct ImageRenders {
   RenderOutput whole;
   std::vector<RenderOutput> alone;
 };
+
+// The instance's whole silhouette: the 3x canvas render of calc_gt_info where the object touches the
+// image border (then `model_mm` becomes its crop), else the in-image render.
+struct Silhouette {
+  cv::Mat model_mm, depth_for_npy, full;
+  int offset_x = 0, offset_y = 0;
+};
+
+Silhouette WholeSilhouette(const RenderOutput& alone, const RenderItem& item, const DatasetCamera& cam,
+                           Renderer& wide) {
+  Silhouette s{alone.depth, alone.depth, alone.depth > 0};
+  if (!TouchesBorder(alone.depth > 0)) return s;
+  CameraOptions camera;
+  camera.width = cam.width, camera.height = cam.height;
+  camera.fx = cam.k.fx, camera.fy = cam.k.fy, camera.cx = cam.k.cx, camera.cy = cam.k.cy;
+  s.depth_for_npy = wide.Render(WideRequest(item, camera)).depth;
+  s.model_mm = s.depth_for_npy(cv::Rect(cam.width, cam.height, cam.width, cam.height)).clone();
+  s.full = s.depth_for_npy > 0;
+  s.offset_x = cam.width, s.offset_y = cam.height;
+  return s;
+}
 
 ImageRenders RenderImage(const std::vector<GtInstance>& gts, const Intrinsics& k, const DatasetCamera& cam,
                          Renderer& renderer) {
@@ -108,19 +131,25 @@ ImageRenders RenderImage(const std::vector<GtInstance>& gts, const Intrinsics& k
 }
 
 // One instance: masks, boxes and visib_fract against BOP's rules, and the strict test of schema 1.
-void CheckInstance(const cv::Mat& mask, const cv::Mat& visib_file, const GtInfo& info, const cv::Mat& model_mm,
+void CheckInstance(const cv::Mat& mask, const cv::Mat& visib_file, const GtInfo& info, const Silhouette& model,
                    const cv::Mat& scene_mm, const Intrinsics& k, int strict_px, SplitFigures* fig) {
-  const cv::Mat visib = ReferenceVisib(model_mm, scene_mm, k);
-  CHECK(cv::countNonZero(mask != (model_mm > 0)) == 0);
+  const cv::Mat visib = ReferenceVisib(model.model_mm, scene_mm, k);
+  CHECK(cv::countNonZero(mask != (model.model_mm > 0)) == 0);
   CHECK(cv::countNonZero(visib != visib_file) == 0);
-  // calc_gt_info sets both boxes only for an instance with visible pixels.
-  const std::array<int, 4> none{{-1, -1, -1, -1}};
-  const bool visible = cv::countNonZero(visib_file) > 0;
-  fig->max_box_diff = std::max({fig->max_box_diff, MaxBoxDifference(info.bbox_obj, visible ? ReferenceBox(mask) : none),
+  const int px_all = cv::countNonZero(model.full);
+  CHECK(info.px_count_all == px_all);
+  // calc_gt_info sets both boxes only for an instance with visible pixels; bbox_obj is not clipped.
+  std::array<int, 4> box_obj{{-1, -1, -1, -1}};
+  if (cv::countNonZero(visib_file) > 0) {
+    box_obj = ReferenceBox(model.full);
+    box_obj[0] -= model.offset_x, box_obj[1] -= model.offset_y;
+  }
+  fig->max_box_diff = std::max({fig->max_box_diff, MaxBoxDifference(info.bbox_obj, box_obj),
                                 MaxBoxDifference(info.bbox_visib, ReferenceBox(visib_file))});
-  const double fract = cv::countNonZero(visib) / static_cast<double>(cv::countNonZero(mask));
+  fig->truncated += model.offset_x > 0;
+  const double fract = cv::countNonZero(visib) / static_cast<double>(px_all);
   fig->max_fract_diff = std::max(fig->max_fract_diff, std::abs(fract - info.visib_fract));
-  const double strict = strict_px / static_cast<double>(cv::countNonZero(mask));
+  const double strict = strict_px / static_cast<double>(px_all);
   fig->visib_px += cv::countNonZero(visib);
   fig->strict_px += strict_px;
   CHECK(fract >= strict - 0.002);
@@ -132,11 +161,11 @@ void CheckInstance(const cv::Mat& mask, const cv::Mat& visib_file, const GtInfo&
 }
 
 // Checks one image against fresh renders of its written poses; writes the model depths as .npy.
-void CheckImage(const BopDataset& ds, const Scene& scene, int im_id, Renderer& renderer, const DatasetCamera& cam,
+void CheckImage(const BopDataset& ds, const Scene& scene, int im_id, Renderer* renderers, const DatasetCamera& cam,
                 const std::string& npy_dir, SplitFigures* fig) {
   const auto& gts = scene.gt.at(im_id);
   const CameraInfo& c = scene.camera.at(im_id);
-  const ImageRenders renders = RenderImage(gts, c.k, cam, renderer);
+  const ImageRenders renders = RenderImage(gts, c.k, cam, renderers[0]);
   const cv::Mat png = ReadImageGray(ds.DepthPath("test", scene.scene_id, im_id));
   REQUIRE(png.type() == CV_16UC1);
   cv::Mat scene_mm, err;
@@ -149,10 +178,12 @@ void CheckImage(const BopDataset& ds, const Scene& scene, int im_id, Renderer& r
   for (size_t i = 0; i < gts.size(); ++i) {
     const int g = static_cast<int>(i);
     INFO("scene " << scene.scene_id << " image " << im_id << " instance " << i);
+    const Silhouette model =
+        WholeSilhouette(renders.alone[i], {gts[i].obj_id - 1, gts[i].cam_from_model, g + 1}, cam, renderers[1]);
     CheckInstance(ReadImageGray(ds.MaskPath("test", scene.scene_id, im_id, g)),
                   ReadImageGray(ds.MaskVisibPath("test", scene.scene_id, im_id, g)), scene.gt_info.at(im_id)[i],
-                  renders.alone[i].depth, scene_mm, c.k, cv::countNonZero(renders.whole.instance == g + 1), fig);
-    WriteNpy(renders.alone[i].depth, npy_dir + "/" + SixDigits(scene.scene_id) + "/" + SixDigits(im_id) + "_" +
+                  model, scene_mm, c.k, cv::countNonZero(renders.whole.instance == g + 1), fig);
+    WriteNpy(model.depth_for_npy, npy_dir + "/" + SixDigits(scene.scene_id) + "/" + SixDigits(im_id) + "_" +
                                          SixDigits(g) + ".npy");
   }
 }
@@ -186,21 +217,26 @@ TEST_CASE("BopSplit.AsBopToolkitComputesIt", "[datagen]") {
   const DatasetCamera cam = ReadDatasetCamera(ds.CameraPath());
   CHECK((cam.width == 400 && cam.height == 300 && cam.k.fx == 500 && cam.k.cy == 149.5 && cam.depth_scale == 0.1));
 
-  Renderer renderer;
-  for (int id : {1, 2, 3}) renderer.AddMesh(LoadMesh(ds.ModelPath(id)));
+  CameraOptions camera;
+  camera.width = cam.width, camera.height = cam.height;
+  Renderer renderers[2] = {Renderer(), Renderer(WideRendererOptions(RendererOptions(), camera))};
+  for (int id : {1, 2, 3}) {
+    for (Renderer& r : renderers) r.AddMesh(LoadMesh(ds.ModelPath(id)));
+  }
   SplitFigures fig;
   for (int scene_id : ds.SceneIds("test")) {
     const Scene& scene = ds.LoadScene("test", scene_id);
     for (const auto& [im_id, gts] : scene.gt) {
       CHECK(scene.camera.at(im_id).depth_scale == 0.1);
-      CheckImage(ds, scene, im_id, renderer, cam, dir.File("npy"), &fig);
+      CheckImage(ds, scene, im_id, renderers, cam, dir.File("npy"), &fig);
     }
   }
-  std::printf("BopSplit: %d instances, max box difference to calc_2d_bbox %d px, max |visib_fract - BOP rule| %.6f, "
+  std::printf("BopSplit: %d instances (%d truncated), max box difference to calc_2d_bbox %d px, max |visib_fract - BOP rule| %.6f, "
               "%d instances more visible than by the strict test (largest: %.3f -> %.3f), visible px %lld vs %lld\n",
-              fig.instances, fig.max_box_diff, fig.max_fract_diff, fig.changed_by_tolerance, fig.change_old,
+              fig.instances, fig.truncated, fig.max_box_diff, fig.max_fract_diff, fig.changed_by_tolerance, fig.change_old,
               fig.change_new, static_cast<long long>(fig.visib_px), static_cast<long long>(fig.strict_px));
   CHECK(fig.instances > 20);
+  CHECK(fig.truncated > 0);  // objects cut by the border: whole silhouette from the 3x canvas
   CHECK(fig.max_box_diff == 0);
   CHECK(fig.max_fract_diff <= 0.01);
   CHECK(fig.changed_by_tolerance > 0);  // contacts within 15 mm count as visible now

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/io/bop/dataset.h"
+#include "core/io/bop/gt_info.h"
 #include "core/io/bop/targets.h"
 #include "core/io/image.h"
 #include "core/io/mesh.h"
@@ -84,7 +85,12 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
         const cv::Mat hull = HullMask(meshes[gts[i].obj_id], gts[i].cam_from_model, scene.camera.at(im_id).k, rgb.size());
         INFO("scene " << scene_id << " im " << im_id << " gt " << i);
         if (cv::countNonZero(hull) > 500) CHECK(IoU(mask > 0, hull > 0) >= 0.95);
-        CHECK(info.px_count_all == cv::countNonZero(mask));
+        // Objects cut by the border count their whole silhouette (calc_gt_info's 3x canvas).
+        if (TouchesBorder(mask)) {
+          CHECK(info.px_count_all >= cv::countNonZero(mask));
+        } else {
+          CHECK(info.px_count_all == cv::countNonZero(mask));
+        }
         CHECK(info.px_count_visib == cv::countNonZero(visib));
         CHECK(cv::countNonZero(visib & ~mask) == 0);
         CHECK(info.visib_fract == Approx(info.px_count_all ? double(info.px_count_visib) / info.px_count_all : 0.0));

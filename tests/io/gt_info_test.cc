@@ -64,6 +64,28 @@ TEST_CASE("AnnotateInstance.HiddenHasNoBoxes", "[io]") {
   CHECK(a.info.bbox_visib == std::array<int, 4>{-1, -1, -1, -1});
 }
 
+// An object cut by the left border: counts and bbox_obj from the whole silhouette (calc_gt_info's
+// 3x canvas), bbox_obj not clipped, visib_fract over the whole silhouette.
+TEST_CASE("AnnotateInstance.Truncated", "[io]") {
+  const cv::Size size(40, 30);
+  const cv::Mat model = Plane(size, cv::Rect(0, 10, 10, 10), 600.f);  // the in-image part
+  const cv::Mat scene = model.clone();
+  CHECK(TouchesBorder(model > 0));
+  CHECK_FALSE(TouchesBorder(Plane(size, cv::Rect(1, 1, 38, 28), 1.f) > 0));
+  FullSilhouette full;
+  full.mask = cv::Mat::zeros(90, 120, CV_8UC1);
+  full.mask(cv::Rect(40 - 6, 30 + 10, 16, 10)).setTo(255);  // 6 columns left of the image
+  full.offset_x = 40;
+  full.offset_y = 30;
+  const GtAnnotation a = AnnotateInstance(model, scene, Intrinsics{500, 500, 20, 15}, &full);
+  CHECK(a.info.px_count_all == 160);
+  CHECK(a.info.px_count_visib == 100);
+  CHECK(a.info.visib_fract == Approx(100.0 / 160.0));
+  CHECK(a.info.bbox_obj == std::array<int, 4>{-6, 10, 15, 9});
+  CHECK(a.info.bbox_visib == std::array<int, 4>{0, 10, 9, 9});
+  CHECK(cv::countNonZero(a.mask) == 100);  // mask/ stays the in-image part
+}
+
 TEST_CASE("BopDepth.RoundTrip", "[io]") {
   cv::Mat depth = cv::Mat::zeros(10, 10, CV_32FC1);
   depth.at<float>(2, 3) = 612.3456f;

@@ -34,9 +34,17 @@ double Dist(double z, int u, int v, const Intrinsics& k) {
 
 }  // namespace
 
+bool TouchesBorder(const cv::Mat& mask) {
+  PPC_CHECK_EQ(mask.type(), CV_8UC1);
+  const int w = mask.cols, h = mask.rows;
+  return cv::countNonZero(mask.row(0)) > 0 || cv::countNonZero(mask.row(h - 1)) > 0 ||
+         cv::countNonZero(mask.col(0)) > 0 || cv::countNonZero(mask.col(w - 1)) > 0;
+}
+
 GtAnnotation AnnotateInstance(const cv::Mat& model_depth_mm,
                               const cv::Mat& scene_depth_mm,
                               const Intrinsics& k,
+                              const FullSilhouette* full,
                               double delta_mm) {
   PPC_CHECK_EQ(model_depth_mm.type(), CV_32FC1);
   PPC_CHECK_EQ(scene_depth_mm.type(), CV_32FC1);
@@ -58,11 +66,17 @@ GtAnnotation AnnotateInstance(const cv::Mat& model_depth_mm,
     }
   }
   GtInfo& info = a.info;
-  info.px_count_all = cv::countNonZero(a.mask);
+  const cv::Mat& silhouette = full ? full->mask : a.mask;
+  PPC_CHECK_EQ(silhouette.type(), CV_8UC1);
+  info.px_count_all = cv::countNonZero(silhouette);
   info.px_count_visib = cv::countNonZero(a.mask_visib);
   info.visib_fract = info.px_count_all > 0 ? static_cast<double>(info.px_count_visib) / info.px_count_all : 0.0;
   if (info.px_count_visib > 0) {
-    info.bbox_obj = BopBox(a.mask);
+    info.bbox_obj = BopBox(silhouette);
+    if (full) {
+      info.bbox_obj[0] -= full->offset_x;
+      info.bbox_obj[1] -= full->offset_y;
+    }
     info.bbox_visib = BopBox(a.mask_visib);
   }
   return a;

@@ -9,9 +9,9 @@
 //    dist_model - dist_scene <= delta, dist being the distance from the camera centre,
 //    z * sqrt(1 + ((u - cx) / fx)^2 + ((v - cy) / fy)^2) (misc.depth_im_to_dist_im_fast).
 //  - Depth images: uint16, value = round(depth_mm / depth_scale), 0 where there is no depth.
-// Difference to calc_gt_info: px_count_all and bbox_obj count the in-image silhouette only (BOP
-// renders a 3x canvas to include truncated parts); ppc_datagen keeps objects inside the frame with
-// placement.max_outside_fraction 0.
+//  - Truncated objects: px_count_all, bbox_obj and visib_fract count the whole silhouette, also
+//    outside the image (calc_gt_info renders on a canvas of 3x the image size, the image in its
+//    middle; bbox_obj is not clipped), given as a FullSilhouette.
 #pragma once
 
 #include <array>
@@ -36,15 +36,27 @@ struct GtAnnotation {
   cv::Mat mask_visib;  // CV_8UC1 0/255: its visible pixels by the rule above
 };
 
+// The silhouette of an instance on a larger canvas: image pixel (u, v) is mask pixel
+// (u + offset_x, v + offset_y).
+struct FullSilhouette {
+  cv::Mat mask;  // CV_8UC1, non-zero on the silhouette
+  int offset_x = 0, offset_y = 0;
+};
+
+// True if a non-zero pixel of the CV_8UC1 mask lies on the image border (the object may be truncated).
+bool TouchesBorder(const cv::Mat& mask);
+
 // Annotates one instance. `model_depth_mm`: CV_32FC1 depth of the model alone in its pose (0 where
 // empty); `scene_depth_mm`: CV_32FC1 depth of the whole frame (0 where empty), same size.
 // @param model_depth_mm  the instance rendered alone, camera z in mm
 // @param scene_depth_mm  the scene as the depth image stores it (DepthFromBop of the file), mm
 // @param k               intrinsics of both images
+// @param full            the whole silhouette of a truncated object, or nullptr (model depth > 0 is all)
 // @param delta_mm        visibility tolerance (kBopVisibDeltaMm)
 GtAnnotation AnnotateInstance(const cv::Mat& model_depth_mm,
                               const cv::Mat& scene_depth_mm,
                               const Intrinsics& k,
+                              const FullSilhouette* full = nullptr,
                               double delta_mm = kBopVisibDeltaMm);
 
 // CV_32FC1 depth in mm -> CV_16UC1 BOP depth image (round(depth / depth_scale)). Throws
