@@ -58,7 +58,8 @@ cv::Mat ReferenceVisib(const cv::Mat& model_mm, const cv::Mat& scene_mm, const I
     for (int u = 0; u < model_mm.cols; ++u) {
       const double m = model_mm.at<float>(v, u), s = scene_mm.at<float>(v, u);
       const double f = std::hypot(std::hypot((u - k.cx) / k.fx, (v - k.cy) / k.fy), 1.0);
-      if (m > 0 && (s == 0 || static_cast<float>(f * m) - static_cast<float>(f * s) <= 15.f)) visib.at<uchar>(v, u) = 255;
+      const bool within = static_cast<float>(f * m) - static_cast<float>(f * s) <= 15.f;
+      if (m > 0 && (s == 0 || within)) visib.at<uchar>(v, u) = 255;
     }
   }
   return visib;
@@ -231,10 +232,12 @@ TEST_CASE("BopSplit.AsBopToolkitComputesIt", "[datagen]") {
       CheckImage(ds, scene, im_id, renderers, cam, dir.File("npy"), &fig);
     }
   }
-  std::printf("BopSplit: %d instances (%d truncated), max box difference to calc_2d_bbox %d px, max |visib_fract - BOP rule| %.6f, "
-              "%d instances more visible than by the strict test (largest: %.3f -> %.3f), visible px %lld vs %lld\n",
-              fig.instances, fig.truncated, fig.max_box_diff, fig.max_fract_diff, fig.changed_by_tolerance, fig.change_old,
-              fig.change_new, static_cast<long long>(fig.visib_px), static_cast<long long>(fig.strict_px));
+  std::printf("BopSplit: %d instances (%d truncated), max box difference to calc_2d_bbox %d px, "
+              "max |visib_fract - BOP rule| %.6f, %d instances more visible than by the strict test "
+              "(largest: %.3f -> %.3f), visible px %lld vs %lld\n",
+              fig.instances, fig.truncated, fig.max_box_diff, fig.max_fract_diff, fig.changed_by_tolerance,
+              fig.change_old, fig.change_new, static_cast<long long>(fig.visib_px),
+              static_cast<long long>(fig.strict_px));
   CHECK(fig.instances > 20);
   CHECK(fig.truncated > 0);  // objects cut by the border: whole silhouette from the 3x canvas
   CHECK(fig.max_box_diff == 0);

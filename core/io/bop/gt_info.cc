@@ -96,7 +96,9 @@ cv::Mat DepthToBop(const cv::Mat& depth_mm, double depth_scale, const std::strin
   for (int v = 0; v < depth_mm.rows; ++v) {
     const float* in = depth_mm.ptr<float>(v);
     uint16_t* o = out.ptr<uint16_t>(v);
-    for (int u = 0; u < depth_mm.cols; ++u) o[u] = static_cast<uint16_t>(std::lround(in[u] > 0.f ? in[u] / depth_scale : 0.0));
+    for (int u = 0; u < depth_mm.cols; ++u) {
+      o[u] = static_cast<uint16_t>(std::lround(in[u] > 0.f ? in[u] / depth_scale : 0.0));  // save_depth's round
+    }
   }
   return out;
 }
