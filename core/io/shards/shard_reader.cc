@@ -32,6 +32,17 @@ Rigid3d GetPose(const double* r9, const double* t3) {
   return pose;
 }
 
+// Schema-1 boxes (x, y, w, h per sample) were one pixel wider and taller than BOP's: w - 1, h - 1.
+void ToBopBoxes(std::vector<int32_t>* boxes) {
+  for (size_t i = 0; i + 3 < boxes->size(); i += 4) {
+    int32_t* b = &(*boxes)[i];
+    if (b[2] > 0 && b[3] > 0) {
+      --b[2];
+      --b[3];
+    }
+  }
+}
+
 }  // namespace
 
 struct ShardReader::Impl {
@@ -83,16 +94,9 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
   read("px_count_all", H5T_NATIVE_INT32, n, d.px_all);
   read("px_count_visib", H5T_NATIVE_INT32, n, d.px_visib);
   read("seed", H5T_NATIVE_UINT64, n, d.seed);
-  if (version == 1) {  // boxes one pixel wider and taller than BOP's: convert
-    for (std::vector<int32_t>* boxes : {&d.bbox_obj, &d.bbox_visib}) {
-      for (size_t i = 0; i < n; ++i) {
-        int32_t* b = &(*boxes)[i * 4];
-        if (b[2] > 0 && b[3] > 0) {
-          --b[2];
-          --b[3];
-        }
-      }
-    }
+  if (version == 1) {
+    ToBopBoxes(&d.bbox_obj);
+    ToBopBoxes(&d.bbox_visib);
   }
 }
 
