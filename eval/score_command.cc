@@ -19,9 +19,6 @@ void ScoreOptions::Check() const {
   if (dataset.empty()) throw ConfigError("ppc_eval score: --dataset is required");
   if (split.empty()) throw ConfigError("ppc_eval score: --split is required (e.g. test)");
   if (results.empty()) throw ConfigError("ppc_eval score: at least one --results FILE is required");
-  if (split_targets && !targets.empty()) {
-    throw ConfigError("ppc_eval score: --targets and --split-targets exclude each other");
-  }
   ParseTableFormat(table);
   metrics.Check();
 }
@@ -33,9 +30,6 @@ void SetupScore(CLI::App& app) {
   sub->add_option("--split", opt->split, "split folder (test, train, ...)")->required();
   sub->add_option("--results", opt->results, "BOP results CSV (repeatable: one column each)")->required();
   sub->add_option("--targets", opt->targets, "test_targets_bop19.json-style targets (default: every GT instance)");
-  sub->add_flag("--split-targets", opt->split_targets,
-                "score the split's targets file: ROOT/test_targets_bop19.json (BOP's place; other splits "
-                "ROOT/<split>_targets_bop19.json), else SPLIT/test_targets_bop19.json of older ppc splits");
   sub->add_option("--objects", opt->objects, "scored obj_ids, comma-separated (default: all)")->delimiter(',');
   CLI::Option* sym = sub->add_option("--symmetric", opt->symmetric,
                                      "obj_ids scored with ADD-S (default: those models_info declares symmetric)")
@@ -107,14 +101,13 @@ int RunScore(const ScoreOptions& options) {
   options.Check();
   const TableFormat format = ParseTableFormat(options.table);
   const BopDataset dataset(options.dataset);
-  const std::string targets_path = options.split_targets ? dataset.TargetsPath(options.split) : options.targets;
   std::vector<Target> targets;
-  if (!targets_path.empty()) targets = ReadTargets(targets_path);
+  if (!options.targets.empty()) targets = ReadTargets(options.targets);
   std::vector<std::vector<PoseEstimate>> estimates;
   for (const std::string& path : options.results) estimates.push_back(ReadResultsCsv(path));
 
   const ScoringSet set =
-      BuildScoringSet(dataset, options.split, targets_path.empty() ? nullptr : &targets, options.objects);
+      BuildScoringSet(dataset, options.split, options.targets.empty() ? nullptr : &targets, options.objects);
   std::optional<std::set<int>> symmetric;
   if (options.symmetric_given) symmetric = std::set<int>(options.symmetric.begin(), options.symmetric.end());
   const std::map<int, MetricObject> objects = LoadMetricObjects(dataset, set.obj_ids, symmetric, options.metrics);

@@ -1,5 +1,5 @@
-// `ppc_eval score --dataset DIR --split NAME --results FILE [--results FILE ...] [--targets FILE |
-// --split-targets] [--objects 1,5,...] [--symmetric ids] [--json OUT] [--table md|latex|csv] [--out DIR]`:
+// `ppc_eval score --dataset DIR --split NAME --results FILE [--results FILE ...] [--targets FILE]
+// [--objects 1,5,...] [--symmetric ids] [--json OUT] [--table md|latex|csv] [--out DIR]`:
 // scores BOP results CSVs without refining (paper section 4.2, ARCHITECTURE.md "Metric
 // definitions"): ADD(-S)-0.1d, ADD-0.1d, reproj(-s)-5px, 5cm/5deg(-s) per object, one column per
 // results file. Prints the table (Markdown unless --table says otherwise) and a one-line summary.
@@ -22,7 +22,6 @@ struct ScoreOptions {
   std::string split;                 // split folder, e.g. test
   std::vector<std::string> results;  // BOP results CSVs, one table column each
   std::string targets;               // test_targets_bop19.json-style file; empty: every GT instance
-  bool split_targets = false;        // score the split's own targets file (BopDataset::TargetsPath)
   std::vector<int> objects;          // scored objects; empty: every object in the target frames
   bool symmetric_given = false;      // --symmetric was passed (even empty)
   std::vector<int> symmetric;        // with symmetric_given: exactly these objects use ADD-S
@@ -30,8 +29,7 @@ struct ScoreOptions {
   std::string table = "md";          // printed table: md, latex or csv
   std::string out;                   // output folder for scores.{json,md,tex,csv} (optional)
   MetricOptions metrics;             // thresholds (paper values by default)
-  // ConfigError for a missing --dataset/--split/--results, --targets with --split-targets or an
-  // unknown table format.
+  // ConfigError for a missing --dataset/--split/--results or an unknown table format.
   void Check() const;
 };
 

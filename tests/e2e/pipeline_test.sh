@@ -53,9 +53,9 @@ assert oracle["reproj_5px"] > prop["reproj_5px"], (prop, oracle)
 assert oracle["cm5_deg5"] >= 90.0, oracle
 print("e2e: proposals reproj", prop["reproj_5px"], "-> oracle", oracle["reproj_5px"])
 PY
-# Only the split's targets (ROOT/test_targets_bop19.json): object 1 is the target of 2 of the 4 frames.
-"$build/eval/ppc_eval" score --dataset "$work/ds" --split test --objects 1 --split-targets \
-  --results "$work/proposals.csv" --json "$work/targets.json" > /dev/null
+# Only the targets, from the file at the dataset root (BOP's place): object 1 in 2 of the 4 frames.
+"$build/eval/ppc_eval" score --dataset "$work/ds" --split test --objects 1 \
+  --targets "$work/ds/test_targets_bop19.json" --results "$work/proposals.csv" --json "$work/targets.json" > /dev/null
 python3 - "$work/targets.json" "$work/ds/test_targets_bop19.json" <<'PY'
 import json, sys
 s, t = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))

@@ -1,7 +1,7 @@
 ppc_add_test(NAME io/models_info_test SRCS models_info_test.cc LINK_LIBS ppc_io)
 ppc_add_test(NAME io/scene_test SRCS scene_test.cc LINK_LIBS ppc_io)
 ppc_add_test(NAME io/dataset_test SRCS dataset_test.cc LINK_LIBS ppc_io)
+ppc_add_test(NAME io/gt_info_test SRCS gt_info_test.cc LINK_LIBS ppc_io)
 ppc_add_test(NAME io/results_csv_test SRCS results_csv_test.cc LINK_LIBS ppc_io)
 ppc_add_test(NAME io/mesh_test SRCS mesh_test.cc LINK_LIBS ppc_io)
 set_tests_properties(io/mesh_test PROPERTIES TIMEOUT 60)
-ppc_add_test(NAME io/gt_info_test SRCS gt_info_test.cc LINK_LIBS ppc_io)
