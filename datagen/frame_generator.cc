@@ -13,23 +13,7 @@
 
 namespace ppc {
 
-void MaskStats(const cv::Mat& mask, std::array<int, 4>* bbox, int* px_count) {
-  *px_count = cv::countNonZero(mask);
-  if (*px_count == 0) {
-    *bbox = {-1, -1, -1, -1};
-    return;
-  }
-  const cv::Rect r = cv::boundingRect(mask);
-  *bbox = {r.x, r.y, r.width, r.height};
-}
-
 namespace {
-
-void Annotate(FrameObject* o) {
-  MaskStats(o->mask, &o->bbox_obj, &o->px_count_all);
-  MaskStats(o->mask_visib, &o->bbox_visib, &o->px_count_visib);
-  o->visib_fract = o->px_count_all > 0 ? static_cast<double>(o->px_count_visib) / o->px_count_all : 0.0;
-}
 
 cv::Mat InstanceMask(const cv::Mat& instance, int id) { return instance == id; }
 
@@ -60,6 +44,7 @@ FrameGenerator::FrameGenerator(const DatagenOptions& options,
     const Mesh mesh = LoadMesh(dataset.ModelPath(obj_id));
     Model m;
     m.mesh_id = renderer_->AddMesh(mesh);
+    meshes_.push_back(mesh);
     m.center_mm = info.min_mm + 0.5 * info.size_mm;
     const Eigen::Vector3f c = m.center_mm.cast<float>();
     m.radius_mm = (mesh.vertices.colwise() - c).colwise().norm().maxCoeff();
@@ -140,6 +125,7 @@ RenderRequest FrameGenerator::Request(const std::vector<RenderItem>& items, bool
   r.shading = Shading::kPhong;
   r.phong = phong_;
   r.want_rgb = rgb;
+  r.want_depth = true;
   r.want_instance = true;
   return r;
 }
@@ -194,19 +180,65 @@ bool FrameGenerator::TryPlace(const std::vector<int>& targets, Rng& rng, Frame* 
   } else {
     *out = renderer_->Render(Request(items, true));
   }
-  // Visible masks from the frame, full masks from each object rendered alone.
+  // Full masks from each object rendered alone, visible masks against the frame's depth image.
   const size_t annotated = annotate_occluders_ ? items.size() : targets.size();
-  for (size_t i = 0; i < annotated; ++i) {
-    if (i >= targets.size()) solo.push_back(Request({items[i]}, false));
-    frame->objects[i].mask_visib = InstanceMask(out->instance, items[i].instance_id);
+  for (size_t i = targets.size(); i < annotated; ++i) solo.push_back(Request({items[i]}, false));
+  return Annotate(*out, renderer_->RenderBatch(solo), items, targets.size(), frame);
+}
+
+RendererOptions WideRendererOptions(const RendererOptions& base, const CameraOptions& camera) {
+  RendererOptions o = base;
+  o.max_width = std::max(base.max_width, 3 * camera.width);
+  o.max_height = std::max(base.max_height, 3 * camera.height);
+  o.atlas_max_pixels = std::max<int>(base.atlas_max_pixels, o.max_width * o.max_height);
+  return o;
+}
+
+RenderRequest WideRequest(const RenderItem& item, const CameraOptions& camera) {
+  RenderRequest r;
+  r.items = {item};
+  r.k = Intrinsics{camera.fx, camera.fy, camera.cx + camera.width, camera.cy + camera.height};
+  r.width = 3 * camera.width;
+  r.height = 3 * camera.height;
+  r.want_rgb = false;
+  r.want_depth = true;
+  return r;
+}
+
+cv::Mat FrameGenerator::RenderTruncated(const RenderItem& item, FullSilhouette* full) {
+  if (!wide_renderer_) {
+    wide_renderer_ = std::make_unique<Renderer>(WideRendererOptions(options_.renderer, options_.camera));
+    for (const Mesh& mesh : meshes_) wide_renderer_->AddMesh(mesh);
   }
-  const std::vector<RenderOutput> alone = renderer_->RenderBatch(solo);
+  const CameraOptions& cam = options_.camera;
+  const cv::Mat large = wide_renderer_->Render(WideRequest(item, cam)).depth;
+  full->mask = large > 0;
+  full->offset_x = cam.width;
+  full->offset_y = cam.height;
+  return large(cv::Rect(cam.width, cam.height, cam.width, cam.height)).clone();
+}
+
+bool FrameGenerator::Annotate(const RenderOutput& scene,
+                              const std::vector<RenderOutput>& alone,
+                              const std::vector<RenderItem>& items,
+                              size_t num_targets,
+                              Frame* frame) {
+  frame->depth_scale = options_.output.depth_scale;
+  frame->depth = DepthToBop(scene.depth, frame->depth_scale, "frame of seed " + std::to_string(frame->seed));
+  // The depth as the file stores it, so that the files and the numbers agree.
+  const cv::Mat scene_mm = DepthFromBop(frame->depth, frame->depth_scale);
   bool ok = true;
   for (size_t i = 0; i < alone.size(); ++i) {
     FrameObject& o = frame->objects[i];
-    o.mask = alone[i].instance > 0;
-    Annotate(&o);
-    ok = ok && (i >= targets.size() || o.px_count_visib >= options_.occlusion.min_visible_px);
+    // Objects cut by the image border: as calc_gt_info, the whole silhouette from a 3x canvas.
+    FullSilhouette full;
+    const bool truncated = TouchesBorder(alone[i].depth > 0);
+    const cv::Mat model_mm = truncated ? RenderTruncated(items[i], &full) : alone[i].depth;
+    GtAnnotation a = AnnotateInstance(model_mm, scene_mm, frame->k, truncated ? &full : nullptr);
+    o.mask = a.mask;
+    o.mask_visib = a.mask_visib;
+    o.info = a.info;
+    ok = ok && (i >= num_targets || o.info.px_count_visib >= options_.occlusion.min_visible_px);
   }
   return ok;
 }
@@ -231,9 +263,10 @@ Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
     const cv::Mat layer = frame.transparent_occluders
                               ? (out.instance > 0) & (out.instance <= static_cast<int>(targets.size()))
                               : out.instance > 0;
-    const auto& box = frame.objects[0].bbox_obj;
+    // The extent in pixels: a BOP box spans w + 1 columns and h + 1 rows.
+    const auto& box = frame.objects[0].info.bbox_obj;
     const double object_sigma = Uniform(rng, options_.blur.object_sigma_min, options_.blur.object_sigma_max) *
-                                std::max(box[2], box[3]) / options_.blur.object_reference_px;
+                                (std::max(box[2], box[3]) + 1) / options_.blur.object_reference_px;
     frame.rgb = CompositeOverBackground(out.rgb, layer, background, object_sigma, options_.blur.border_sigma_px);
     ApplyHsvNoise(options_.hsv_noise, rng, &frame.rgb);
     return frame;

@@ -32,6 +32,17 @@ Rigid3d GetPose(const double* r9, const double* t3) {
   return pose;
 }
 
+// Schema-1 boxes (x, y, w, h per sample) were one pixel wider and taller than BOP's: w - 1, h - 1.
+void ToBopBoxes(std::vector<int32_t>* boxes) {
+  for (size_t i = 0; i + 3 < boxes->size(); i += 4) {
+    int32_t* b = &(*boxes)[i];
+    if (b[2] > 0 && b[3] > 0) {
+      --b[2];
+      --b[3];
+    }
+  }
+}
+
 }  // namespace
 
 struct ShardReader::Impl {
@@ -55,9 +66,10 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
                   "interrupted; rerun ppc_datagen with the same arguments to rebuild it");
   }
   const int64_t version = h5::ReadAttrInt(f, "schema_version", path);
-  if (version != kShardSchemaVersion) {
+  if (version < kOldestShardSchemaVersion || version > kShardSchemaVersion) {
     throw IoError("shard " + path + " has schema_version " + std::to_string(version) + ", this build reads " +
-                  std::to_string(kShardSchemaVersion) + "; regenerate it with this ppc_datagen");
+                  std::to_string(kOldestShardSchemaVersion) + " to " + std::to_string(kShardSchemaVersion) +
+                  "; regenerate it with this ppc_datagen");
   }
   d.header.shard_index = static_cast<int>(h5::ReadAttrInt(f, "shard_index", path));
   d.header.base_seed = h5::ReadAttrUint(f, "base_seed", path);
@@ -82,6 +94,10 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
   read("px_count_all", H5T_NATIVE_INT32, n, d.px_all);
   read("px_count_visib", H5T_NATIVE_INT32, n, d.px_visib);
   read("seed", H5T_NATIVE_UINT64, n, d.seed);
+  if (version == 1) {
+    ToBopBoxes(&d.bbox_obj);
+    ToBopBoxes(&d.bbox_visib);
+  }
 }
 
 ShardReader::~ShardReader() {
