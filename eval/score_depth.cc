@@ -23,7 +23,7 @@ cv::Mat RenderedDepthSource::TestDepth(int scene_id, int im_id) {
   if (test_key_ != std::make_tuple(scene_id, im_id)) {
     const Scene& scene = dataset_.LoadScene(split_, scene_id);
     const double scale = scene.camera.at(im_id).depth_scale;
-    test_depth_ = ReadDepthMm(DepthPath(dataset_.SceneDir(split_, scene_id), im_id), scale);
+    test_depth_ = ReadDepthMm(dataset_.DepthPath(split_, scene_id, im_id), scale);
     test_key_ = {scene_id, im_id};
     if (!dump_dir_.empty()) WriteNpy(test_depth_, fmt::format("{}/test_s{}_i{}.npy", dump_dir_, scene_id, im_id));
   }

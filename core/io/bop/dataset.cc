@@ -1,5 +1,7 @@
 #include "core/io/bop/dataset.h"
 
+#include "core/io/bop/depth.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -109,7 +111,7 @@ std::string BopDataset::MaskVisibPath(const std::string& split, int scene_id, in
 }
 
 std::string BopDataset::DepthPath(const std::string& split, int scene_id, int im_id) const {
-  return SceneDir(split, scene_id) + "/depth/" + SixDigits(im_id) + ".png";
+  return ppc::DepthPath(SceneDir(split, scene_id), im_id);
 }
 
 std::string BopDataset::CameraPath() const { return root_ + "/camera.json"; }

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "core/geometry/intrinsics.h"
+#include "core/io/bop/depth.h"  // DepthToBop / DepthFromBop, used with these rules
 #include "core/io/bop/scene.h"
 
 namespace ppc {
@@ -58,11 +59,5 @@ GtAnnotation AnnotateInstance(const cv::Mat& model_depth_mm,
                               const Intrinsics& k,
                               const FullSilhouette* full = nullptr,
                               double delta_mm = kBopVisibDeltaMm);
-
-// CV_32FC1 depth in mm -> CV_16UC1 BOP depth image (round(depth / depth_scale)). Throws
-// std::runtime_error naming `what` and the largest depth if a value does not fit 16 bits.
-cv::Mat DepthToBop(const cv::Mat& depth_mm, double depth_scale, const std::string& what);
-// CV_16UC1 BOP depth image -> CV_32FC1 depth in mm, as load_depth(...) * depth_scale in float32.
-cv::Mat DepthFromBop(const cv::Mat& depth_png, double depth_scale);
 
 }  // namespace ppc
