@@ -21,12 +21,16 @@ PACKAGES=(
   # checkpoint for the converter round trip, numpy recomputes the metrics.
   python3 python3-numpy python3-h5py python3-torch
 )
+# Optional: Blender 3.4 (Cycles) for the photorealistic test split (tools/make_photoreal.sh);
+# installed with --with-blender. The shipped split's tests do not need it.
+BLENDER_PACKAGES=(blender)
 
 want=("${PACKAGES[@]}")
 for arg in "$@"; do
-  case "$arg" in
+  case $arg in
     --with-python) ;;  # accepted for older scripts: the Python packages are in the default list now
-    *) echo "install_deps: unknown option '$arg' (usage: tools/install_deps.sh)" >&2; exit 2 ;;
+    --with-blender) want+=("${BLENDER_PACKAGES[@]}") ;;
+    *) echo "install_deps: unknown option $arg (--with-blender)" >&2; exit 2 ;;
   esac
 done
 
