@@ -12,7 +12,7 @@ eval_bin=$1 dataset=$2 tools=$3
 import glob, json, os, sys
 scores = json.load(open(sys.argv[1]))
 bad = [(o, k, v) for o, row in scores.items() for k, v in row.items()
-       if k not in ("instances", "symmetric") and v != 100.0]
+       if k not in ("instances", "bop_instances", "symmetric") and v != 100.0]
 targets = json.load(open(os.path.join(sys.argv[2], "test_targets_bop19.json")))
 n = sum(t["inst_count"] for t in targets)
 if bad or scores["mean"]["instances"] != n:
