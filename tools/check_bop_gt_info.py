@@ -20,59 +20,12 @@ Exits 1 naming the file, the record and the field of the first differences (all 
 import argparse
 import json
 import os
-import struct
 import sys
-import zlib
 
 import numpy as np
 
-
-def read_png(path):
-    """8- or 16-bit greyscale, non-interlaced PNG -> 2-D numpy array (uint8 or uint16)."""
-    data = open(path, "rb").read()
-    if data[:8] != b"\x89PNG\r\n\x1a\n":
-        raise ValueError(f"{path}: not a PNG file")
-    pos, idat, header = 8, b"", None
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        chunk = data[pos + 8:pos + 8 + length]
-        pos += 12 + length
-        if kind == b"IHDR":
-            header = struct.unpack(">IIBBBBB", chunk)
-        elif kind == b"IDAT":
-            idat += chunk
-    width, height, depth, colour, _, _, interlace = header
-    if colour != 0 or depth not in (8, 16) or interlace != 0:
-        raise ValueError(f"{path}: expected a greyscale 8/16-bit PNG, got colour type {colour}, depth {depth}")
-    bpp = depth // 8
-    stride = width * bpp
-    raw = np.frombuffer(zlib.decompress(idat), np.uint8).reshape(height, stride + 1)
-    out = np.zeros((height, stride), np.int32)
-    prev = [0] * stride
-    for y in range(height):
-        kind, line = raw[y, 0], raw[y, 1:]
-        if kind == 0:
-            cur = line.tolist()
-        elif kind == 2:
-            cur = ((line.astype(np.int32) + prev) & 0xFF).tolist()
-        else:  # sub, average, paeth depend on the left neighbour: byte by byte
-            cur, line = [0] * stride, line.tolist()
-            for x in range(stride):
-                a = cur[x - bpp] if x >= bpp else 0
-                if kind == 1:
-                    pred = a
-                elif kind == 3:
-                    pred = (a + prev[x]) >> 1
-                else:
-                    b, c = prev[x], prev[x - bpp] if x >= bpp else 0
-                    p = a + b - c
-                    pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                    pred = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
-                cur[x] = (line[x] + pred) & 0xFF
-        out[y], prev = cur, cur
-    if depth == 16:
-        return (out[:, 0::2] * 256 + out[:, 1::2]).astype(np.uint16)
-    return out.astype(np.uint8)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pngio import read_png  # noqa: E402  (zlib + numpy PNG reader shared by the tools)
 
 
 def calc_2d_bbox(mask):

@@ -24,58 +24,16 @@ import csv
 import json
 import math
 import os
-import struct
 import sys
-import zlib
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from check_score import read_ply_vertices, read_results  # noqa: E402  (file readers only)
+from pngio import read_png  # noqa: E402
 
 TH01 = [float(x) for x in np.arange(0.05, 0.51, 0.05)]  # eval_bop19_pose.py's thresholds and taus
 MSPD_TH = [float(x) for x in np.arange(5, 51, 5)]
-
-
-def read_png16(path):
-    """A single-channel 16-bit PNG (non-interlaced) as a uint16 array, decoded with zlib + numpy."""
-    data = open(path, "rb").read()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n", path
-    pos, idat, w = 8, b"", None
-    while pos < len(data):
-        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + n]
-        if kind == b"IHDR":
-            w, h, depth, color, _, _, interlace = struct.unpack(">IIBBBBB", body)
-            assert depth == 16 and color == 0 and interlace == 0, (path, depth, color)
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + n
-    raw = np.frombuffer(zlib.decompress(idat), np.uint8).reshape(h, 2 * w + 1)
-    out = np.zeros((h, 2 * w), np.int64)
-    prev = np.zeros(2 * w, np.int64)
-    for y in range(h):
-        f, line = raw[y, 0], raw[y, 1:].astype(np.int64)
-        cur = np.zeros(2 * w, np.int64)
-        for x in range(2 * w):
-            a = cur[x - 2] if x >= 2 else 0
-            b = prev[x]
-            c = prev[x - 2] if x >= 2 else 0
-            if f == 0:
-                pred = 0
-            elif f == 1:
-                pred = a
-            elif f == 2:
-                pred = b
-            elif f == 3:
-                pred = (a + b) // 2
-            else:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                pred = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
-            cur[x] = (line[x] + pred) & 0xFF
-        out[y], prev = cur, cur
-    return (out[:, 0::2] * 256 + out[:, 1::2]).astype(np.uint16)
 
 
 def axis_rotation(axis, angle):
@@ -177,7 +135,7 @@ def group_errors(args, ctx, key, ests, n_eval):
     test = None
     if ctx["renders"] is not None and any(valid):
         png = os.path.join(d, "depth", "%06d.png" % i)
-        test = read_png16(png).astype(np.float64) * float(cams[str(i)].get("depth_scale", 1.0))
+        test = read_png(png).astype(np.float64) * float(cams[str(i)].get("depth_scale", 1.0))
     table = []
     for e in ests[:n_eval]:
         row = []
@@ -325,7 +283,7 @@ def compare_instances(args, ctx, per_instance, diffs):
         if not close(mssd, float(r["mssd"])) or not close(mspd, float(r["mspd"])):
             diffs.append("%s mssd/mspd: check %r/%r, ppc %s/%s" % (key, mssd, mspd, r["mssd"], r["mspd"]))
         if ctx["renders"] is not None and infos[str(key[1])][key[3]]["visib_fract"] >= 0.1:
-            test = read_png16(os.path.join(d, "depth", "%06d.png" % key[1])).astype(np.float64) * float(
+            test = read_png(os.path.join(d, "depth", "%06d.png" % key[1])).astype(np.float64) * float(
                 cams[str(key[1])].get("depth_scale", 1.0))
             errs, n_union = vsd(test, ctx["renders"].get(key[:3], re, te), ctx["renders"].get(key[:3], rg, tg), k,
                                 15.0, TH01, diameter)

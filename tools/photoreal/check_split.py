@@ -27,6 +27,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bop_io  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tools/: pngio
 import pngio  # noqa: E402
 
 SMALL = 8  # triangles whose pixel box is at most SMALL x SMALL are rasterised in one batch

@@ -25,6 +25,7 @@ from mathutils import Matrix, Vector
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bop_io  # noqa: E402
 from cycles_passes import pass_settings, render_beauty, render_passes, save_jpeg  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # tools/: pngio
 import pngio  # noqa: E402
 import postprocess  # noqa: E402
 import scene_builder as sb  # noqa: E402
