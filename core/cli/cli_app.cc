@@ -20,7 +20,20 @@ void SetupCommonOptions(CLI::App& app, const std::string& tool) {
       "print the version of ppc and of libtorch, OpenCV and the GL driver, then exit");
 }
 
+namespace {
+
+// "--obj INT=[] ..." says nothing: an empty list default is shown as no default.
+void HideEmptyListDefaults(CLI::App& app) {
+  for (CLI::Option* option : app.get_options([](CLI::Option*) { return true; })) {
+    if (option->get_default_str() == "[]") option->default_str("");
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) HideEmptyListDefaults(*sub);
+}
+
+}  // namespace
+
 int RunApp(CLI::App& app, const std::string& tool, int argc, char** argv, const std::function<void()>& run) {
+  HideEmptyListDefaults(app);
   try {
     app.parse(argc, argv);
     if (run) run();
