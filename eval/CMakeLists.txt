@@ -1,15 +1,20 @@
 # ppc_eval: refine / sweep / bench / perturb subcommands (each a SetupX/RunX pair in its own file),
 # in a library so tests/eval can call the Run functions; main.cc only dispatches.
+# Sharded refinement's sidecars and `merge` (docs/scaling.md): torch-free, used by refine and score.
+ppc_add_library(ppc_eval_shards
+  SRCS refine_shards.cc merge_command.cc
+  PUBLIC_LINK_LIBS ppc_io ppc_cli CLI11::CLI11
+  PRIVATE_LINK_LIBS fmt::fmt nlohmann_json::nlohmann_json)
 ppc_add_library(ppc_eval_lib
   SRCS eval_config.cc eval_objects.cc montage.cc plot.cc refine_command.cc sweep_command.cc
        perturb_command.cc
-  PUBLIC_LINK_LIBS ppc_refine_critic ppc_refine ppc_model ppc_render ppc_io ppc_cli CLI11::CLI11
+  PUBLIC_LINK_LIBS ppc_eval_shards ppc_refine_critic ppc_refine ppc_model ppc_render ppc_io ppc_cli CLI11::CLI11
                    nlohmann_json::nlohmann_json)
 # `score` (IO engineer) is its own torch-free library so its tests need no libtorch; VSD's depth
 # renders use the EGL renderer.
 ppc_add_library(ppc_eval_score
   SRCS score_command.cc score_depth.cc
-  PUBLIC_LINK_LIBS ppc_metrics ppc_render ppc_io ppc_cli CLI11::CLI11
+  PUBLIC_LINK_LIBS ppc_eval_shards ppc_metrics ppc_render ppc_io ppc_cli CLI11::CLI11
   PRIVATE_LINK_LIBS fmt::fmt)
 # `bench` (BENCH engineer) times every stage, so it also links the train and datagen libraries.
 ppc_add_library(ppc_eval_bench

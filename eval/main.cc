@@ -5,6 +5,7 @@
 #include "core/cli/cli_app.h"
 #include "core/util/logging.h"
 #include "eval/bench_command.h"
+#include "eval/merge_command.h"
 #include "eval/perturb_command.h"
 #include "eval/refine_command.h"
 #include "eval/score_command.h"
@@ -20,5 +21,6 @@ int main(int argc, char** argv) {
   ppc::SetupBench(app);
   ppc::SetupPerturb(app);
   ppc::SetupScore(app);
+  ppc::SetupMerge(app);
   return ppc::RunApp(app, "ppc_eval", argc, argv);
 }

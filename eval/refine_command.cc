@@ -14,11 +14,13 @@
 #include "core/io/image.h"
 #include "core/refine/oracle_error.h"
 #include "core/util/check.h"
+#include "core/util/config.h"
 #include "core/util/fs.h"
 #include "core/util/logging.h"
 #include "core/util/progress.h"
 #include "eval/eval_objects.h"
 #include "eval/montage.h"
+#include "eval/refine_shards.h"
 
 namespace ppc {
 namespace fs = std::filesystem;
@@ -77,7 +79,12 @@ class RefineRun {
   int Run();
 
  private:
-  void RefineFrames(std::vector<FrameData>& frames, uint64_t seed_key);
+  void RefineFrames(std::vector<FrameData>& frames);
+  std::vector<FrameData> GroupFrames() const;
+  ShardManifest ExpectedManifest(const std::string& proposals_bytes) const;
+  bool SkipCompleteShard(const ShardManifest& expected) const;
+  void WarnAboutTimes() const;
+  void WriteOutputs(ShardManifest manifest, double t0) const;
   void MaybeWriteMontage(const FrameData& f, size_t row, const RefineResult& r);
   void WriteSummary(double wall_s) const;
   Renderer* renderer() {
@@ -93,6 +100,7 @@ class RefineRun {
   std::map<int, EvalObject> objects_;
   std::map<int, int> montage_mesh_;
   std::vector<PoseEstimate> proposals_, refined_;
+  std::vector<size_t> rows_;  // the proposals rows this run refines and writes (all, or the shard's)
   RunTotals totals_;
   int montages_written_ = 0;
 };
@@ -116,9 +124,17 @@ void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineRe
   ++montages_written_;
 }
 
-void RefineRun::RefineFrames(std::vector<FrameData>& frames, uint64_t seed_key) {
+// Seeds by frame and row within the frame, never by position in the run or batch, so a shard's rows
+// equal a one-process run's (docs/scaling.md).
+Refiner::SeedKey FrameSeedKey(const FrameKey& key, size_t row_in_frame) {
+  return {(static_cast<uint64_t>(static_cast<uint32_t>(key.first)) << 32) | static_cast<uint32_t>(key.second),
+          row_in_frame};
+}
+
+void RefineRun::RefineFrames(std::vector<FrameData>& frames) {
   std::vector<std::unique_ptr<ErrorFunction>> fns;
   std::vector<RefineProblem> problems;
+  std::vector<Refiner::SeedKey> seed_keys;
   std::vector<std::pair<size_t, size_t>> where;  // (frame, row)
   for (size_t fi = 0; fi < frames.size(); ++fi) {
     FrameData& f = frames[fi];
@@ -126,7 +142,9 @@ void RefineRun::RefineFrames(std::vector<FrameData>& frames, uint64_t seed_key) 
     f.camera = scene.camera.at(f.key.second);
     f.rgb = ReadImageRgb(dataset_.RgbPath(args_.split, f.key.first, f.key.second));
     const auto gt_it = scene.gt.find(f.key.second);
-    for (const size_t row : f.rows) {
+    for (size_t ri = 0; ri < f.rows.size(); ++ri) {
+      const size_t row = f.rows[ri];
+      seed_keys.push_back(FrameSeedKey(f.key, ri));
       const PoseEstimate& p = proposals_[row];
       const EvalObject& o = objects_.at(p.obj_id);
       if (o.critic) {
@@ -146,7 +164,7 @@ void RefineRun::RefineFrames(std::vector<FrameData>& frames, uint64_t seed_key) 
       where.emplace_back(fi, row);
     }
   }
-  const std::vector<RefineResult> results = refiner_.RefineMany(problems, seed_key);
+  const std::vector<RefineResult> results = refiner_.RefineMany(problems, seed_keys);
   const double t = results.empty() ? 0.0 : results.front().stats.time_s;
   const double frame_refine_s = t / std::max<size_t>(1, frames.size());
   totals_.frame_times.push_back(frame_refine_s);
@@ -187,7 +205,11 @@ double Mean(const std::vector<double>& v) {
 
 void RefineRun::WriteSummary(double wall_s) const {
   nlohmann::json j;
-  j["rows"] = refined_.size();
+  j["rows"] = rows_.size();
+  if (args_.num_shards > 0) {
+    j["num_shards"] = args_.num_shards;
+    j["shard_index"] = args_.shard_index;
+  }
   j["frames"] = totals_.frames;
   j["critics"] = args_.critics;
   j["status"] = totals_.status;
@@ -205,21 +227,16 @@ void RefineRun::WriteSummary(double wall_s) const {
   WriteFileAtomic(path, j.dump(2) + "\n");
   std::cout << fmt::format("ppc_eval refine: {} rows, {} frames, {:.3f} s/frame, {:.4f} s/iteration, est. error "
                            "{:.2f} -> {:.2f} px; {} and {}",
-                           refined_.size(), totals_.frames, j["mean_frame_s"].get<double>(),
+                           rows_.size(), totals_.frames, j["mean_frame_s"].get<double>(),
                            j["mean_iteration_s"].get<double>(), Mean(totals_.initial_errors),
                            Mean(totals_.final_errors), args_.out, path)
             << std::endl;
 }
 
-int RefineRun::Run() {
-  const double t0 = NowSeconds();
-  proposals_ = ReadResultsCsv(args_.proposals);
-  refined_ = proposals_;
-  std::set<int> ids;
+std::vector<FrameData> RefineRun::GroupFrames() const {
   std::vector<FrameData> frames;
   std::map<FrameKey, size_t> frame_index;
-  for (size_t i = 0; i < proposals_.size(); ++i) {
-    ids.insert(proposals_[i].obj_id);
+  for (const size_t i : rows_) {
     const FrameKey key{proposals_[i].scene_id, proposals_[i].im_id};
     if (!frame_index.count(key)) {
       frame_index[key] = frames.size();
@@ -227,16 +244,43 @@ int RefineRun::Run() {
     }
     frames[frame_index[key]].rows.push_back(i);
   }
-  Renderer* r = args_.critics == "oracle" ? nullptr : renderer();
-  objects_ = LoadEvalObjects(dataset_, std::vector<int>(ids.begin(), ids.end()), args_.critics, config_, r);
-  if (!args_.montage_dir.empty()) EnsureDirectory(args_.montage_dir);
-  Progress progress("refine frames", static_cast<int64_t>(frames.size()));
-  for (size_t b = 0; b < frames.size(); b += args_.batch_frames) {
-    std::vector<FrameData> batch(frames.begin() + b, frames.begin() + std::min(frames.size(), b + args_.batch_frames));
-    RefineFrames(batch, b);
-    progress.Add(static_cast<int64_t>(batch.size()));
+  return frames;
+}
+
+ShardManifest RefineRun::ExpectedManifest(const std::string& proposals_bytes) const {
+  ShardManifest m;
+  m.num_shards = args_.num_shards;
+  m.shard_index = args_.shard_index;
+  m.proposals = args_.proposals;
+  m.proposals_hash = ContentHash(proposals_bytes);
+  m.proposals_rows = proposals_.size();
+  m.run_hash = ContentHash(fmt::format("{}|critics={}|split={}|batch_frames={}|time={}", OptionsHash(config_),
+                                       args_.critics, args_.split, args_.batch_frames,
+                                       args_.time_mode == RefineTimeMode::kRefine ? "refine" : "total"));
+  m.rows = rows_;
+  return m;
+}
+
+// True (with an info line and the summary) if an earlier run of this shard is complete; otherwise
+// removes a stale sidecar, so that only a finished run leaves one.
+bool RefineRun::SkipCompleteShard(const ShardManifest& expected) const {
+  std::string why;
+  if (ShardComplete(args_.out, expected, &why)) {
+    PPC_LOG_INFO("shard {} of {}: {} and its sidecar are complete for these proposals; skipped", args_.shard_index,
+                 args_.num_shards, args_.out);
+    std::cout << fmt::format("ppc_eval refine: shard {} of {} already complete ({} rows in {}); skipped",
+                             args_.shard_index, args_.num_shards, rows_.size(), args_.out)
+              << std::endl;
+    return true;
   }
-  progress.Finish();
+  if (fs::exists(SidecarPath(args_.out))) {
+    PPC_LOG_INFO("shard {} of {}: refining again: {}", args_.shard_index, args_.num_shards, why);
+    fs::remove(SidecarPath(args_.out));
+  }
+  return false;
+}
+
+void RefineRun::WarnAboutTimes() const {
   if (totals_.frames_without_proposal_time > 0) {
     PPC_LOG_WARN("{} of {} frames have proposals with time -1 (unknown) in {}: their refined time is the "
                  "refinement's alone, not the whole method's",
@@ -247,8 +291,47 @@ int RefineRun::Run() {
                  "added to the refinement time",
                  totals_.frames_with_differing_times, args_.proposals);
   }
-  WriteResultsCsv(refined_, args_.out);
+}
+
+// The CSV (this run's rows, in the proposals' order), then for a shard its sidecar, then the summary.
+void RefineRun::WriteOutputs(ShardManifest manifest, double t0) const {
+  std::vector<PoseEstimate> rows;
+  for (const size_t i : rows_) rows.push_back(refined_[i]);
+  WriteResultsCsv(rows, args_.out);
+  if (args_.num_shards > 0) {
+    manifest.csv_hash = ContentHash(ReadFile(args_.out));
+    WriteShardManifest(manifest, args_.out);
+  }
   WriteSummary(NowSeconds() - t0);
+}
+
+int RefineRun::Run() {
+  const double t0 = NowSeconds();
+  const std::string proposals_bytes = ReadFile(args_.proposals);
+  proposals_ = ReadResultsCsv(args_.proposals);
+  refined_ = proposals_;
+  if (args_.num_shards > 0) {
+    rows_ = ShardRows(proposals_, args_.num_shards, args_.shard_index);
+  } else {
+    for (size_t i = 0; i < proposals_.size(); ++i) rows_.push_back(i);
+  }
+  const ShardManifest manifest = args_.num_shards > 0 ? ExpectedManifest(proposals_bytes) : ShardManifest{};
+  if (args_.num_shards > 0 && SkipCompleteShard(manifest)) return 0;
+  std::vector<FrameData> frames = GroupFrames();
+  std::set<int> ids;
+  for (const size_t i : rows_) ids.insert(proposals_[i].obj_id);
+  Renderer* r = args_.critics == "oracle" ? nullptr : renderer();
+  objects_ = LoadEvalObjects(dataset_, std::vector<int>(ids.begin(), ids.end()), args_.critics, config_, r);
+  if (!args_.montage_dir.empty()) EnsureDirectory(args_.montage_dir);
+  Progress progress("refine frames", static_cast<int64_t>(frames.size()));
+  for (size_t b = 0; b < frames.size(); b += args_.batch_frames) {
+    std::vector<FrameData> batch(frames.begin() + b, frames.begin() + std::min(frames.size(), b + args_.batch_frames));
+    RefineFrames(batch);
+    progress.Add(static_cast<int64_t>(batch.size()));
+  }
+  progress.Finish();
+  WarnAboutTimes();
+  WriteOutputs(manifest, t0);
   return 0;
 }
 
@@ -261,6 +344,11 @@ void RefineCommandOptions::Check() const {
   PPC_CHECK_MSG(!critics.empty(), "--critics is required (a folder or 'oracle')");
   PPC_CHECK_GE(montage_count, 0);
   PPC_CHECK_GE(batch_frames, 1);
+  PPC_CHECK_GE(num_shards, 0);
+  PPC_CHECK_MSG(num_shards > 0 || shard_index == 0, "--shard-index needs --num-shards");
+  PPC_CHECK_MSG(shard_index >= 0 && (num_shards == 0 || shard_index < num_shards),
+                "--shard-index " + std::to_string(shard_index) + " is not in [0, --num-shards " +
+                    std::to_string(num_shards) + ")");
 }
 
 int RunRefine(const RefineCommandOptions& options) {
@@ -283,6 +371,10 @@ void SetupRefine(CLI::App& app) {
   sub->add_option("--montage-dir", opt->montage_dir, "write iterate montages (PNG) here");
   sub->add_option("--montage-count", opt->montage_count, "number of montages");
   sub->add_option("--batch-frames", opt->batch_frames, "frames refined jointly (batched)");
+  sub->add_option("--num-shards", opt->num_shards,
+                  "refine only shard --shard-index of this many (frame k of the sorted (scene, image) list goes to "
+                  "shard k mod N) and write <out>.shard.json; 0: all rows, no sidecar");
+  sub->add_option("--shard-index", opt->shard_index, "this run's shard, 0 .. --num-shards - 1");
   auto time = std::make_shared<std::string>("total");
   sub->add_option("--time", *time, "the output's time column: total (proposal + refinement per image, BOP) or refine")
       ->check(CLI::IsMember({"total", "refine"}));

@@ -7,6 +7,10 @@
 // (per-frame and per-iteration time, status counts, estimated errors) and resolved_config.yaml.
 // `--montage-dir DIR --montage-count K`: PNGs of the observed/rendered patches at the start, at
 // iteration 10 and at the end for the first K refined rows (paper appendix figure).
+// `--num-shards N --shard-index I`: only the rows of shard I (eval/refine_shards.h; a frame is never
+// split), then the sidecar <out>.shard.json for `ppc_eval merge`; a rerun whose CSV and sidecar are
+// complete for the same proposals and configuration is skipped (info line). Seeds are keyed by
+// (scene_id, im_id, row within the frame), so shards merge to a one-process run except `time`.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -32,6 +36,8 @@ struct RefineCommandOptions {
   std::string montage_dir;             // empty: no montages
   int montage_count = 4;
   int batch_frames = 1;                // frames refined jointly
+  int num_shards = 0;                  // > 0: refine shard `shard_index` only (eval/refine_shards.h)
+  int shard_index = 0;                 // 0 .. num_shards - 1
   RefineTimeMode time_mode = RefineTimeMode::kTotal;
   void Check() const;
 };

@@ -15,6 +15,7 @@
 #include "core/util/errors.h"
 #include "core/util/fs.h"
 #include "core/util/logging.h"
+#include "eval/refine_shards.h"
 #include "eval/score_depth.h"
 
 namespace ppc {
@@ -49,7 +50,8 @@ void SetupScore(CLI::App& app) {
                                               "the BOP 19 AR_VSD, AR_MSSD, AR_MSPD, AR");
   sub->add_option("--dataset", opt->dataset, "BOP dataset root")->required();
   sub->add_option("--split", opt->split, "split folder (test, train, ...)")->required();
-  sub->add_option("--results", opt->results, "BOP results CSV (repeatable: one column each)")->required();
+  sub->add_option("--results", opt->results, "BOP results CSV, or a folder of `refine --num-shards` shards scored as one CSV (repeatable: "
+                  "one column each)")->required();
   sub->add_option("--targets", opt->targets, "test_targets_bop19.json-style targets (default: every GT instance)");
   sub->add_option("--obj", opt->objects, "scored obj_ids, comma-separated (default: all)")->delimiter(',');
   CLI::Option* objects = sub->add_option("--objects", opt->objects, "deprecated alias of --obj")->delimiter(',')->group("");
@@ -91,7 +93,11 @@ void Warn(const std::string& message) { PPC_LOG_WARN("{}", message); }
 // Column names: the file stems, or the paths when two stems collide.
 std::vector<std::string> ColumnNames(const std::vector<std::string>& paths) {
   std::vector<std::string> names;
-  for (const std::string& p : paths) names.push_back(std::filesystem::path(p).stem().string());
+  for (const std::string& p : paths) {
+    const std::filesystem::path path = std::filesystem::path(p).lexically_normal();
+    // "runs/shards/" names its column "shards".
+    names.push_back(path.has_filename() ? path.stem().string() : path.parent_path().filename().string());
+  }
   for (size_t i = 0; i < names.size(); ++i) {
     for (size_t j = 0; j < names.size(); ++j) {
       if (i != j && names[i] == names[j]) return paths;
@@ -237,7 +243,11 @@ int RunScore(const ScoreOptions& options) {
   std::vector<Target> targets;
   if (!options.targets.empty()) targets = ReadTargets(options.targets);
   std::vector<std::vector<PoseEstimate>> estimates;
-  for (const std::string& path : options.results) estimates.push_back(ReadResultsCsv(path));
+  for (const std::string& path : options.results) {
+    // A folder: the shards of one sharded refine run in it, checked and merged as one column.
+    estimates.push_back(std::filesystem::is_directory(path) ? ReadShardedResults(CheckShardSet({path}))
+                                                            : ReadResultsCsv(path));
+  }
 
   const ScoringSet set =
       BuildScoringSet(dataset, options.split, options.targets.empty() ? nullptr : &targets, options.objects);

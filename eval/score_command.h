@@ -5,7 +5,8 @@
 // scores BOP results CSVs without refining (paper section 4.2, ARCHITECTURE.md "Metric
 // definitions"): ADD(-S)-0.1d, ADD-0.1d, reproj(-s)-5px, 5cm/5deg(-s) per object, and the BOP 19
 // average recalls AR_VSD, AR_MSSD, AR_MSPD, AR (core/metrics/bop_recall.h), one column per results
-// file. Prints the tables (Markdown unless --table says otherwise) and a one-line summary.
+// file (a folder of `refine --num-shards` shard CSVs + sidecars is checked and merged like `ppc_eval
+// merge` into one column, docs/scaling.md). Prints the tables (Markdown unless --table says otherwise) and a one-line summary.
 // --json writes the recalls (one results file: the flat JSON of RecallJson; several: keyed by
 // column name); --out DIR writes scores.json, scores.md, scores.tex, scores.csv and
 // instances_<column>.csv per results file; --instances the per-instance CSV of one results file.
@@ -29,7 +30,7 @@ namespace ppc {
 struct ScoreOptions {
   std::string dataset;               // BOP dataset root (models/ + split folders)
   std::string split;                 // split folder, e.g. test
-  std::vector<std::string> results;  // BOP results CSVs, one table column each
+  std::vector<std::string> results;  // BOP results CSVs or folders of shards (merged), one column each
   std::string targets;               // test_targets_bop19.json-style file; empty: every GT instance
   std::vector<int> objects;          // --obj: scored objects; empty: every object in the target frames
   bool symmetric_given = false;      // --symmetric was passed (even empty)

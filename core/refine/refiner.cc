@@ -7,6 +7,7 @@
 #include "core/geometry/pose_params.h"
 #include "core/refine/finite_difference.h"
 #include "core/refine/optimizers.h"
+#include "core/util/check.h"
 #include "core/util/logging.h"
 #include "core/util/progress.h"
 
@@ -177,6 +178,14 @@ std::vector<Rigid3d> PrepareStarts(const RefineOptions& o,
 Refiner::Refiner(const RefineOptions& options) : options_(options) { options_.Check(); }
 
 std::vector<RefineResult> Refiner::RefineMany(const std::vector<RefineProblem>& problems, uint64_t seed_key) {
+  std::vector<SeedKey> seed_keys(problems.size());
+  for (size_t i = 0; i < problems.size(); ++i) seed_keys[i] = {seed_key, i};
+  return RefineMany(problems, seed_keys);
+}
+
+std::vector<RefineResult> Refiner::RefineMany(const std::vector<RefineProblem>& problems,
+                                              const std::vector<SeedKey>& seed_keys) {
+  PPC_CHECK_EQ(seed_keys.size(), problems.size());
   const double t_start = NowSeconds();
   const RefineOptions& o = options_;
   std::vector<RefineResult> results(problems.size());
@@ -185,10 +194,10 @@ std::vector<RefineResult> Refiner::RefineMany(const std::vector<RefineProblem>& 
   for (size_t i = 0; i < problems.size(); ++i) {
     if (results[i].stats.status != RefineStatus::kOk) continue;
     const int idx = static_cast<int>(i);
-    runs.emplace_back(o, problems[i], starts[i], idx, false, DeriveSeed(o.seed, seed_key, i, 0));
+    runs.emplace_back(o, problems[i], starts[i], idx, false, DeriveSeed(o.seed, seed_keys[i].first, seed_keys[i].second, 0));
     const std::optional<Rigid3d>& twin = problems[i].object.symmetric_twin;
     if (o.symmetric_twin && twin) {
-      runs.emplace_back(o, problems[i], starts[i] * *twin, idx, true, DeriveSeed(o.seed, seed_key, i, 1));
+      runs.emplace_back(o, problems[i], starts[i] * *twin, idx, true, DeriveSeed(o.seed, seed_keys[i].first, seed_keys[i].second, 1));
     }
   }
   const double error_time = Optimise(o, problems, &runs);

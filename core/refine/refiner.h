@@ -8,6 +8,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/intrinsics.h"
@@ -61,6 +62,17 @@ class Refiner {
   // forward pass per iteration). The random difference signs of problem i are seeded by
   // DeriveSeed(options.seed, seed_key, i, run), so a run is reproducible given (seed_key, i).
   std::vector<RefineResult> RefineMany(const std::vector<RefineProblem>& problems, uint64_t seed_key = 0);
+
+  // (key0, key1) of one problem's random stream.
+  using SeedKey = std::pair<uint64_t, uint64_t>;
+
+  // As above, but problem i's runs are seeded by DeriveSeed(options.seed, seed_keys[i].first,
+  // seed_keys[i].second, run): a problem's result then does not depend on its position in the
+  // batch or on the other problems (sharded refinement keys it by frame and row, docs/scaling.md).
+  // Precondition: seed_keys.size() == problems.size(). RefineMany(problems, k) is this with
+  // seed_keys[i] = (k, i).
+  std::vector<RefineResult> RefineMany(const std::vector<RefineProblem>& problems,
+                                       const std::vector<SeedKey>& seed_keys);
 
   RefineResult Refine(const RefineProblem& problem, uint64_t seed_key = 0);
 
