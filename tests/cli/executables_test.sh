@@ -71,6 +71,25 @@ lines refine.out 1
 has refine.out "ppc_eval refine:"
 grep -E "^\[[0-9:]+\] warning: .*time -1" "$work/refine.err" >/dev/null || fail "no 'warning:' line about time -1"
 has refine.err "refine frames: "
+# Sharded refine (docs/scaling.md): 2 shards, their summaries, merge, the rerun skip, and the errors.
+for i in 0 1; do
+  run "refine.shard$i" 0 "$eval" refine --dataset "$work/ds" --split test --proposals "$work/p.csv" --critics oracle \
+    --out "$work/shards/s$i.csv" --set refine.iterations=3 --num-shards 2 --shard-index "$i"
+  lines "refine.shard$i.out" 1
+done
+run merge 0 "$eval" merge --out "$work/merged.csv" "$work/shards"
+has merge.out "ppc_eval merge: "
+[[ $(cut -d, -f1-6 "$work/merged.csv") == $(cut -d, -f1-6 "$work/r.csv") ]] || fail "merged shards differ from one refine run"
+run refine.rerun 0 "$eval" refine --dataset "$work/ds" --split test --proposals "$work/p.csv" --critics oracle \
+  --out "$work/shards/s1.csv" --set refine.iterations=3 --num-shards 2 --shard-index 1
+has refine.rerun.out "already complete"
+has refine.rerun.err "info: shard 1 of 2:"
+run merge.missing 1 "$eval" merge --out "$work/m2.csv" "$work/shards/s0.csv"
+has merge.missing.err "ppc_eval: error: shard 1 of 2 is missing"
+[[ ! -e $work/m2.csv ]] || fail "a refused merge wrote its output"
+run merge.noout 2 "$eval" merge "$work/shards/s0.csv"
+run refine.shardrange 2 "$eval" refine --dataset d --proposals p.csv --critics oracle --out o.csv --num-shards 2 --shard-index 2
+has refine.shardrange.err "--shard-index 2 is not in [0, --num-shards 2)"
 # On a terminal the progress bar is redrawn in place (carriage returns, a bar); `script` gives a pty.
 if command -v script >/dev/null; then
   script -qec "$datagen --config $src/configs/datagen/demo.yaml --dataset $work/ds --obj 1 --out $work/tty \
