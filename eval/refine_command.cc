@@ -71,6 +71,14 @@ struct RunTotals {
   double error_time = 0.0, refine_time = 0.0;
 };
 
+// The problems of one batch of frames and where each came from.
+struct BatchProblems {
+  std::vector<std::unique_ptr<ErrorFunction>> fns;
+  std::vector<RefineProblem> problems;
+  std::vector<std::pair<size_t, size_t>> where;  // (frame, row) of each problem
+  std::vector<Refiner::SeedKey> seed_keys;
+};
+
 class RefineRun {
  public:
   RefineRun(const RefineCommandOptions& args, const EvalConfig& config)
@@ -80,6 +88,7 @@ class RefineRun {
 
  private:
   void RefineFrames(std::vector<FrameData>& frames);
+  BatchProblems MakeProblems(std::vector<FrameData>& frames);
   std::vector<FrameData> GroupFrames() const;
   ShardManifest ExpectedManifest(const std::string& proposals_bytes) const;
   bool SkipCompleteShard(const ShardManifest& expected) const;
@@ -124,18 +133,15 @@ void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineRe
   ++montages_written_;
 }
 
-// Seeds by frame and row within the frame, never by position in the run or batch, so a shard's rows
-// equal a one-process run's (docs/scaling.md).
+// Seeds by frame and row in the frame, not by position in run or batch: shards == one run (docs/scaling.md).
 Refiner::SeedKey FrameSeedKey(const FrameKey& key, size_t row_in_frame) {
   return {(static_cast<uint64_t>(static_cast<uint32_t>(key.first)) << 32) | static_cast<uint32_t>(key.second),
           row_in_frame};
 }
 
-void RefineRun::RefineFrames(std::vector<FrameData>& frames) {
-  std::vector<std::unique_ptr<ErrorFunction>> fns;
-  std::vector<RefineProblem> problems;
-  std::vector<Refiner::SeedKey> seed_keys;
-  std::vector<std::pair<size_t, size_t>> where;  // (frame, row)
+// Loads the frames' images and cameras and builds one problem per row.
+BatchProblems RefineRun::MakeProblems(std::vector<FrameData>& frames) {
+  BatchProblems b;
   for (size_t fi = 0; fi < frames.size(); ++fi) {
     FrameData& f = frames[fi];
     const Scene& scene = dataset_.LoadScene(args_.split, f.key.first);
@@ -144,15 +150,15 @@ void RefineRun::RefineFrames(std::vector<FrameData>& frames) {
     const auto gt_it = scene.gt.find(f.key.second);
     for (size_t ri = 0; ri < f.rows.size(); ++ri) {
       const size_t row = f.rows[ri];
-      seed_keys.push_back(FrameSeedKey(f.key, ri));
+      b.seed_keys.push_back(FrameSeedKey(f.key, ri));
       const PoseEstimate& p = proposals_[row];
       const EvalObject& o = objects_.at(p.obj_id);
       if (o.critic) {
-        fns.push_back(std::make_unique<CriticErrorFunction>(o.critic.get(), f.rgb, f.camera.k));
+        b.fns.push_back(std::make_unique<CriticErrorFunction>(o.critic.get(), f.rgb, f.camera.k));
       } else {
         const int gi = gt_it == scene.gt.end() ? -1 : NearestGt(gt_it->second, p.obj_id, p.cam_from_model);
         if (gi < 0) PPC_LOG_WARN("oracle: no ground truth of object {} in scene {} image {}", p.obj_id, f.key.first, f.key.second);
-        fns.push_back(gi < 0 ? nullptr
+        b.fns.push_back(gi < 0 ? nullptr
                              : std::make_unique<OracleErrorFunction>(f.camera.k, o.points, o.model.diameter_mm,
                                                                      gt_it->second[gi].cam_from_model,
                                                                      std::vector<Rigid3d>{},
@@ -160,11 +166,17 @@ void RefineRun::RefineFrames(std::vector<FrameData>& frames) {
                                                                                         config_.refine.reference_patch_size,
                                                                                         config_.oracle.max_points}));
       }
-      problems.push_back(RefineProblem{p.cam_from_model, f.camera.k, f.rgb.cols, f.rgb.rows, o.model, fns.back().get()});
-      where.emplace_back(fi, row);
+      b.problems.push_back(RefineProblem{p.cam_from_model, f.camera.k, f.rgb.cols, f.rgb.rows, o.model, b.fns.back().get()});
+      b.where.emplace_back(fi, row);
     }
   }
-  const std::vector<RefineResult> results = refiner_.RefineMany(problems, seed_keys);
+  return b;
+}
+
+void RefineRun::RefineFrames(std::vector<FrameData>& frames) {
+  const BatchProblems b = MakeProblems(frames);
+  const std::vector<std::pair<size_t, size_t>>& where = b.where;
+  const std::vector<RefineResult> results = refiner_.RefineMany(b.problems, b.seed_keys);
   const double t = results.empty() ? 0.0 : results.front().stats.time_s;
   const double frame_refine_s = t / std::max<size_t>(1, frames.size());
   totals_.frame_times.push_back(frame_refine_s);
