@@ -30,9 +30,12 @@ int RunMerge(const MergeCommandOptions& options) {
 
 void SetupMerge(CLI::App& app) {
   auto opt = std::make_shared<MergeCommandOptions>();
-  CLI::App* sub = app.add_subcommand("merge", "join the shard CSVs of `refine --num-shards` into one results CSV");
+  CLI::App* sub = app.add_subcommand(
+      "merge", "join the shard CSVs of `refine --num-shards` into one results CSV");
   sub->add_option("--out", opt->out, "merged BOP results CSV")->required();
-  sub->add_option("shards", opt->shards, "shard CSVs (each with its .shard.json) or folders of them")->required();
+  sub->add_option("shards", opt->shards,
+                  "shard CSVs (each with its .shard.json) or folders of them")
+      ->required();
   sub->callback([opt]() {
     CheckCommandLine(*opt);
     RunMerge(*opt);

@@ -1,9 +1,9 @@
 // `ppc_eval merge --out FILE SHARD.csv|DIR ...` (docs/scaling.md): joins the shard CSVs of one
 // sharded `ppc_eval refine` run back into the proposals' order. The merged file is byte for byte
 // the shards' lines; it equals a one-process run except the `time` column. Refuses (IoError naming
-// the file) a shard without its sidecar, a shard whose CSV no longer matches its sidecar, a shard of
-// other proposals or another configuration, a shard given twice and a missing shard; then nothing
-// is written. A DIR stands for every shard (`*.shard.json`) in it.
+// the file) a shard without its sidecar, a shard whose CSV no longer matches its sidecar, a shard
+// of other proposals or another configuration, a shard given twice and a missing shard; then
+// nothing is written. A DIR stands for every shard (`*.shard.json`) in it.
 #pragma once
 
 #include <CLI/CLI.hpp>

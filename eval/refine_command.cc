@@ -133,12 +133,6 @@ void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineRe
   ++montages_written_;
 }
 
-// Seeds by frame and row in the frame, not by position in run or batch: shards == one run (docs/scaling.md).
-Refiner::SeedKey FrameSeedKey(const FrameKey& key, size_t row_in_frame) {
-  return {(static_cast<uint64_t>(static_cast<uint32_t>(key.first)) << 32) | static_cast<uint32_t>(key.second),
-          row_in_frame};
-}
-
 // Loads the frames' images and cameras and builds one problem per row.
 BatchProblems RefineRun::MakeProblems(std::vector<FrameData>& frames) {
   BatchProblems b;
@@ -150,7 +144,7 @@ BatchProblems RefineRun::MakeProblems(std::vector<FrameData>& frames) {
     const auto gt_it = scene.gt.find(f.key.second);
     for (size_t ri = 0; ri < f.rows.size(); ++ri) {
       const size_t row = f.rows[ri];
-      b.seed_keys.push_back(FrameSeedKey(f.key, ri));
+      b.seed_keys.push_back(FrameSeedKey(f.key.first, f.key.second, ri));
       const PoseEstimate& p = proposals_[row];
       const EvalObject& o = objects_.at(p.obj_id);
       if (o.critic) {
@@ -273,8 +267,7 @@ ShardManifest RefineRun::ExpectedManifest(const std::string& proposals_bytes) co
   return m;
 }
 
-// True (with an info line and the summary) if an earlier run of this shard is complete; otherwise
-// removes a stale sidecar, so that only a finished run leaves one.
+// True (info line + summary) if an earlier run of this shard is complete; else drops a stale sidecar.
 bool RefineRun::SkipCompleteShard(const ShardManifest& expected) const {
   std::string why;
   if (ShardComplete(args_.out, expected, &why)) {
@@ -329,6 +322,10 @@ int RefineRun::Run() {
   }
   const ShardManifest manifest = args_.num_shards > 0 ? ExpectedManifest(proposals_bytes) : ShardManifest{};
   if (args_.num_shards > 0 && SkipCompleteShard(manifest)) return 0;
+  if (args_.num_shards > 0 && rows_.empty()) {
+    PPC_LOG_WARN("shard {} of {} has no frames (fewer frames than shards in {}): a header-only CSV",
+                 args_.shard_index, args_.num_shards, args_.proposals);
+  }
   std::vector<FrameData> frames = GroupFrames();
   std::set<int> ids;
   for (const size_t i : rows_) ids.insert(proposals_[i].obj_id);
@@ -359,8 +356,7 @@ void RefineCommandOptions::Check() const {
   PPC_CHECK_GE(num_shards, 0);
   PPC_CHECK_MSG(num_shards > 0 || shard_index == 0, "--shard-index needs --num-shards");
   PPC_CHECK_MSG(shard_index >= 0 && (num_shards == 0 || shard_index < num_shards),
-                "--shard-index " + std::to_string(shard_index) + " is not in [0, --num-shards " +
-                    std::to_string(num_shards) + ")");
+                fmt::format("--shard-index {} is not in [0, --num-shards {})", shard_index, num_shards));
 }
 
 int RunRefine(const RefineCommandOptions& options) {

@@ -1,5 +1,5 @@
-// Sharded refinement (docs/scaling.md): `ppc_eval refine --num-shards N --shard-index I` refines the
-// frames whose position k in the sorted list of (scene_id, im_id) frames of the proposals has
+// Sharded refinement (docs/scaling.md): `ppc_eval refine --num-shards N --shard-index I` refines
+// the frames whose position k in the sorted list of (scene_id, im_id) frames of the proposals has
 // k mod N == I (round robin, so every shard gets frames of every scene; a frame is never split).
 // A shard writes a pure BOP results CSV with its rows in the proposals' order and, after it, the
 // sidecar `<csv>.shard.json` (ShardManifest) that marks the shard complete and lets `merge` and
@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/io/bop/results_csv.h"
@@ -34,7 +35,13 @@ std::string SidecarPath(const std::string& csv_path);
 
 // The proposals rows (0-based, ascending) of shard `shard_index` of `num_shards`, by the
 // round-robin rule above. Precondition: 0 <= shard_index < num_shards.
-std::vector<size_t> ShardRows(const std::vector<PoseEstimate>& proposals, int num_shards, int shard_index);
+std::vector<size_t> ShardRows(const std::vector<PoseEstimate>& proposals,
+                              int num_shards,
+                              int shard_index);
+
+// The refiner's seed key of a row (Refiner::SeedKey): the frame and the row's place among the
+// frame's rows, never its position in the run or batch, so a row refines the same in any shard.
+std::pair<uint64_t, uint64_t> FrameSeedKey(int scene_id, int im_id, size_t row_in_frame);
 
 // Writes the sidecar of `csv_path` atomically.
 void WriteShardManifest(const ShardManifest& manifest, const std::string& csv_path);
@@ -49,7 +56,7 @@ bool ShardComplete(const std::string& csv_path, const ShardManifest& expected, s
 
 // A checked set of shards: every shard 0..N-1 of one run exactly once.
 struct ShardSet {
-  std::vector<std::string> csvs;          // by shard index
+  std::vector<std::string> csvs;         // by shard index
   std::vector<ShardManifest> manifests;  // by shard index
 };
 
