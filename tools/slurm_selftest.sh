@@ -51,7 +51,7 @@ datagen=$(CONFIG=$src/configs/datagen/demo.yaml OUT=$work/shards SHARDS=2 FRAMES
   sb --array=0-1 "$src/tools/slurm/datagen_array.sbatch")
 train=$(CONFIG=$src/configs/train/demo.yaml SHARDS_DIR=$work/shards CRITICS=$work/critics EXTRA=$train_extra \
   sb --array=0-0 --cpus-per-task=2 --dependency=afterok:"$datagen" "$src/tools/slurm/train_array.sbatch")
-refine=$(CONFIG=$src/configs/eval/demo.yaml PROPOSALS=$work/proposals.csv CRITICS=$work/critics OUT=$work/run \
+refine=$(CONFIG=$src/configs/eval/demo.yaml NUM_SHARDS=2 PROPOSALS=$work/proposals.csv CRITICS=$work/critics OUT=$work/run \
   EXTRA="--set refine.iterations=3" sb --array=0-1 --dependency=afterok:"$train" "$src/tools/slurm/refine_array.sbatch")
 score=$(OUT=$work/run SCORE_EXTRA="--obj 1 --no-vsd" sb --dependency=afterok:"$refine" "$src/tools/slurm/merge_score.sbatch")
 stamp "submitted $datagen $train $refine $score"

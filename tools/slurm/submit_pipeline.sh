@@ -17,7 +17,7 @@ datagen=$(CONFIG=$DATAGEN_CONFIG OUT=$SHARDS_DIR sbatch --parsable "$@" --array=
 train=$(CONFIG=$TRAIN_CONFIG sbatch --parsable "$@" --array=0-$((n_obj - 1)) --dependency=afterok:"$datagen" \
   "$here/train_array.sbatch")
 mkdir -p "$OUT"
-refine=$(CONFIG=${REFINE_CONFIG:-} sbatch --parsable "$@" --array=0-$((REFINE_SHARDS - 1)) \
+refine=$(CONFIG=${REFINE_CONFIG:-} NUM_SHARDS=$REFINE_SHARDS sbatch --parsable "$@" --array=0-$((REFINE_SHARDS - 1)) \
   --dependency=afterok:"$train" "$here/refine_array.sbatch")
 score=$(sbatch --parsable "$@" --dependency=afterok:"$refine" "$here/merge_score.sbatch")
 echo "datagen $datagen train $train refine $refine merge+score $score"
