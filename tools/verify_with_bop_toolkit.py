@@ -310,11 +310,12 @@ def recalls(errs, split, targets, obj_ids, visib_gt_min):
 
 
 def run_ppc(args, csv_path, work, tag, targets):
+    """targets: None (ppc's default), or the path of a targets file."""
     inst, js, dump = [os.path.join(work, "%s.%s" % (tag, x)) for x in ["instances.csv", "json", "dump"]]
     cmd = [args.ppc_eval, "score", "--dataset", args.dataset, "--split", args.split, "--results", csv_path,
            "--instances", inst, "--json", js, "--vsd-dump", dump]
     if targets:
-        cmd += ["--targets", os.path.join(args.dataset, args.targets)]
+        cmd += ["--targets", targets]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     d = json.load(open(js))
     if "mean" not in d:  # keyed by results column
@@ -369,7 +370,7 @@ def main():
     for ri, csv_path in enumerate(args.results):
         print("== results %s" % csv_path)
         results = inout.load_bop_results(csv_path, version="bop19")
-        rows, js, dump = run_ppc(args, csv_path, work, "r%d_all" % ri, False)
+        rows, js, dump = run_ppc(args, csv_path, work, "r%d_all" % ri, None)
         # ppc's default targets: every (frame, object) with its valid instances (visib_fract >= 0.1).
         cnt = {}
         for sid, s in split.items():
@@ -428,12 +429,21 @@ def main():
         # 3. recalls
         print("3. AR x100, bop_toolkit vs ppc (pooled bop19_ar_*; per object ar_*):")
         cases = [("every GT instance (ppc default), visib_gt_min 0.1", all_targets, errs_all, js, 0.1)]
-        rows_t, js_t, _ = run_ppc(args, csv_path, work, "r%d_tgt" % ri, True)
+        rows_t, js_t, _ = run_ppc(args, csv_path, work, "r%d_tgt" % ri, os.path.join(args.dataset, args.targets))
         errs_t, _ = compute_errors(results, top_estimates(results, file_targets, split), split, models, models_info, syms, ren, W)
         cases.append(("%s, visib_gt_min 0.1 (ppc --targets)" % args.targets, file_targets, errs_t, js_t, 0.1))
         cases.append(("%s, visib_gt_min -1 (eval_bop19_pose default) vs ppc --targets" % args.targets, file_targets, errs_t, js_t, -1))
+        # The targets file as enumerate_test_targets.py would write it (visib_fract >= 0.1) for the same frames.
+        enum_targets = [t for t in file_targets if (t["scene_id"], t["im_id"], t["obj_id"]) in cnt]
+        enum_targets = [dict(t, inst_count=cnt[(t["scene_id"], t["im_id"], t["obj_id"])]) for t in enum_targets]
+        enum_path = os.path.join(work, "targets_enumerated.json")
+        json.dump(enum_targets, open(enum_path, "w"))
+        _, js_e, _ = run_ppc(args, csv_path, work, "r%d_enum" % ri, enum_path)
+        errs_e, _ = compute_errors(results, top_estimates(results, enum_targets, split), split, models, models_info, syms, ren, W)
+        cases.append(("targets by enumerate_test_targets.py's rule (%d), visib_gt_min -1 (eval_bop19_pose) vs ppc --targets"
+                      % len(enum_targets), enum_targets, errs_e, js_e, -2))
         for name, tg, errs, pj, vmin in cases:
-            rc = recalls(errs, split, tg, obj_ids, vmin)
+            rc = recalls(errs, split, tg, obj_ids, max(vmin, -1))
             if not rc:
                 continue
             ar = {k: 100 * v[0] for k, v in rc.items()}
@@ -451,7 +461,7 @@ def main():
                     if po.get("ar_" + k) is not None:
                         odmax = max(odmax, abs(100 * rc[k][1][o] - po["ar_" + k]))
             print("  [%s]\n    %s; max |diff| pooled %.3f, per object %.3f" % (name, ", ".join(line), dmax, odmax))
-            if vmin >= 0:
+            if vmin != -1:
                 ok &= dmax <= args.ar_tol and odmax <= args.ar_tol
     print("OK" if ok else "DIFFERENCES above tolerance")
     return 0 if ok else 1
