@@ -460,7 +460,9 @@ def main():
                 for k in rc:
                     if po.get("ar_" + k) is not None:
                         odmax = max(odmax, abs(100 * rc[k][1][o] - po["ar_" + k]))
-            print("  [%s]\n    %s; max |diff| pooled %.3f, per object %.3f" % (name, ", ".join(line), dmax, odmax))
+            npair = sum(len(x["errors"]) for v in errs["mssd"].values() for x in v)
+            print("  [%s] (%d estimates, %d (estimate, GT) pairs)\n    %s; max |diff| pooled %.3f, per object %.3f"
+                  % (name, sum(len(v) for v in errs["mssd"].values()), npair, ", ".join(line), dmax, odmax))
             if vmin != -1:
                 ok &= dmax <= args.ar_tol and odmax <= args.ar_tol
     print("OK" if ok else "DIFFERENCES above tolerance")
