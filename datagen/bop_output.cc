@@ -9,6 +9,7 @@
 
 #include "core/io/bop/camera.h"
 #include "core/io/bop/dataset.h"
+#include "core/io/bop/gt_info.h"
 #include "core/io/bop/scene.h"
 #include "core/io/bop/targets.h"
 #include "core/io/image.h"
@@ -52,7 +53,8 @@ void AddFrame(const Frame& frame, int im_id, const std::string& dir, const Outpu
     WriteImage(o.mask_visib, dir + "/mask_visib/" + name);
     scene->gt[im_id].push_back({o.obj_id, o.cam_from_model});
     scene->gt_info[im_id].push_back(o.info);
-    if (static_cast<int>(i) < frame.num_targets) ++count[o.obj_id];
+    // A target instance that is hardly visible is no test target, as in BOP's targets files.
+    if (static_cast<int>(i) < frame.num_targets && o.info.visib_fract >= kBopTargetMinVisibFract) ++count[o.obj_id];
   }
   for (const auto& [obj_id, n] : count) targets->push_back({scene->scene_id, im_id, obj_id, n});
 }

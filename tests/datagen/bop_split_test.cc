@@ -213,7 +213,21 @@ TEST_CASE("BopSplit.AsBopToolkitComputesIt", "[datagen]") {
   const BopDataset ds(dir.path());
   // Root files as BOP keeps them; nothing inside the split.
   CHECK(ds.TargetsPath("test") == dir.File("test_targets_bop19.json"));
-  CHECK(ReadTargets(ds.TargetsPath("test")).size() == 12);
+  // One target per frame (the first instance), unless it is less than 10 % visible (BOP's rule).
+  std::vector<Target> expected;
+  for (int scene_id : ds.SceneIds("test")) {
+    const Scene& scene = ds.LoadScene("test", scene_id);
+    for (const auto& [im_id, gts] : scene.gt) {
+      if (scene.gt_info.at(im_id)[0].visib_fract >= 0.1) expected.push_back({scene_id, im_id, gts[0].obj_id, 1});
+    }
+  }
+  const std::vector<Target> targets = ReadTargets(ds.TargetsPath("test"));
+  REQUIRE(targets.size() == expected.size());
+  for (size_t i = 0; i < targets.size(); ++i) {
+    CHECK((targets[i].scene_id == expected[i].scene_id && targets[i].im_id == expected[i].im_id &&
+           targets[i].obj_id == expected[i].obj_id && targets[i].inst_count == 1));
+  }
+  std::printf("BopSplit: %zu of 12 frames' targets at least 10 %% visible\n", targets.size());
   CHECK_FALSE(fs::exists(dir.File("test/test_targets_bop19.json")));
   const DatasetCamera cam = ReadDatasetCamera(ds.CameraPath());
   CHECK((cam.width == 400 && cam.height == 300 && cam.k.fx == 500 && cam.k.cy == 149.5 && cam.depth_scale == 0.1));

@@ -70,8 +70,7 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
   std::map<int, Mesh> meshes;
   for (int id : {1, 2, 3}) meshes[id] = LoadMesh(dataset.ModelPath(id));
   const auto targets = ReadTargets(dir.File("test_synth_targets_bop19.json"));  // at the root, per split
-  REQUIRE(targets.size() == 40);
-  int checked = 0, occluded = 0;
+  int checked = 0, occluded = 0, visible_targets = 0;
   for (int scene_id : dataset.SceneIds("test_synth")) {
     const Scene& scene = dataset.LoadScene("test_synth", scene_id);
     for (const auto& [im_id, gts] : scene.gt) {
@@ -99,6 +98,7 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
           CHECK(info.bbox_visib == std::array<int, 4>{r.x, r.y, r.width - 1, r.height - 1});  // BOP: max - min
         }
         if (i == 0) CHECK(info.px_count_visib >= 200);  // the target of the frame
+        if (i == 0) visible_targets += info.visib_fract >= 0.1;
         ++checked;
       }
     }
@@ -106,6 +106,9 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
   CHECK(checked > 40);
   CHECK(occluded > 5);
   CHECK(occluded < 35);
+  // Each frame's target is a test target if at least 10 % of it is visible (BOP's targets rule).
+  CHECK(static_cast<int>(targets.size()) == visible_targets);
+  CHECK(visible_targets > 20);
 
   // Several targets per frame (test sets): each annotated and visible.
   args.out = dir.File("multi");

@@ -26,6 +26,9 @@ namespace ppc {
 
 // Visibility tolerance of calc_gt_info (p["delta"]), mm.
 inline constexpr double kBopVisibDeltaMm = 15.0;
+// A ground-truth instance is a test target only if at least this share of it is visible
+// (bop_toolkit's enumerate_test_targets.py, min_visib_fract; the same 0.1 as BOP 19's scoring).
+inline constexpr double kBopTargetMinVisibFract = 0.1;
 
 // The BOP box of the non-zero pixels of a CV_8UC1 mask; -1s if it has none.
 std::array<int, 4> BopBox(const cv::Mat& mask);
