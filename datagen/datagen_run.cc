@@ -1,5 +1,6 @@
 #include "datagen/datagen_run.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "core/util/fs.h"
 #include "core/util/logging.h"
 #include "core/util/progress.h"
+#include "datagen/bop_twin.h"
 #include "datagen/datagen_options.h"
 #include "datagen/frame_generator.h"
 #include "datagen/shard_plan.h"
@@ -20,8 +22,17 @@ namespace {
 void CheckArgs(const DatagenArgs& a) {
   if (a.dataset.empty()) throw UsageError("--dataset is required (a BOP root with models/models_info.json)");
   if (a.out.empty()) throw UsageError("--out is required");
-  if (a.obj_ids.empty()) throw UsageError("--obj is required (one or more object ids, e.g. --obj 1,2)");
   if (a.format != "hdf5" && a.format != "bop") throw UsageError("--format must be hdf5 or bop, got " + a.format);
+  if (!a.like.empty()) {
+    if (a.format != "bop") throw UsageError("--like writes a BOP split: it needs --format bop, got --format " + a.format);
+    if (!a.obj_ids.empty()) throw UsageError("--like renders the split's own instances: drop --obj");
+    if (a.frames != 0 || a.num_shards != 0 || a.shard_index >= 0) {
+      throw UsageError("--like renders every image of the split, one scene per source scene: drop --frames, "
+                       "--num-shards and --shard-index");
+    }
+    return;
+  }
+  if (a.obj_ids.empty()) throw UsageError("--obj is required (one or more object ids, e.g. --obj 1,2)");
   if (a.num_shards < 0) throw UsageError("--num-shards must be positive");
   if (a.frames < 0) throw UsageError("--frames must be positive");
 }
@@ -33,6 +44,7 @@ YAML::Node ResolvedConfig(const DatagenOptions& options, const DatagenArgs& a, c
   run["format"] = a.format;
   run["seed"] = a.seed;
   run["num_shards"] = plan.num_shards;
+  if (!a.like.empty()) run["like"] = a.like;
   YAML::Node ids(YAML::NodeType::Sequence);
   for (int id : a.obj_ids) ids.push_back(id);
   run["obj_ids"] = ids;
@@ -52,6 +64,54 @@ std::function<void()> AbortHook() {
 
 }  // namespace
 
+DatagenSummary Summarise(const OutputStats& stats, const Progress& progress, const std::string& gl_renderer) {
+  DatagenSummary summary;
+  summary.shards_built = stats.shards_built;
+  summary.shards_skipped = stats.shards_skipped;
+  summary.frames = stats.frames;
+  summary.occluded_frames = stats.occluded_frames;
+  summary.seconds = progress.ElapsedSeconds();
+  summary.frames_per_s = summary.seconds > 0 ? stats.frames / summary.seconds : 0.0;
+  summary.gl_renderer = gl_renderer;
+  return summary;
+}
+
+// The --like run: the source split read and checked first, then its twin (datagen/bop_twin.h).
+DatagenSummary RunLike(const DatagenArgs& args,
+                    DatagenOptions options,
+                    const BopDataset& dataset,
+                    const BackgroundSource& backgrounds) {
+  const TwinSource source = ReadTwinSource(args.like, dataset, options.output.depth_scale);
+  ShardPlan plan;
+  plan.num_shards = static_cast<int>(source.scenes.size());
+  for (const TwinScene& scene : source.scenes) {
+    plan.frames += static_cast<int>(scene.images.size());
+    for (const TwinImage& image : scene.images) {  // the renderer takes the split's largest image
+      options.renderer.max_width = std::max(options.renderer.max_width, image.spec.width);
+      options.renderer.max_height = std::max(options.renderer.max_height, image.spec.height);
+    }
+  }
+  options.renderer.atlas_max_pixels =
+      std::max(options.renderer.atlas_max_pixels, options.renderer.max_width * options.renderer.max_height);
+  EnsureDirectory(args.out);
+  WriteYamlFile(ResolvedConfig(options, args, plan), args.out + "/resolved_config.yaml");
+  FrameGenerator generator(options, dataset, {}, backgrounds, true);
+  PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, the Phong twin of {}: {} images in {} scenes, targets {}",
+               generator.gl_renderer(), backgrounds.Describe(), source.split_dir, plan.frames, plan.num_shards,
+               source.targets_path.empty() ? "= every instance (it has no targets file)" : "from " + source.targets_path);
+  OutputContext context;
+  context.options = &options;
+  context.generator = &generator;
+  context.seed = args.seed;
+  context.out = args.out;
+  Progress progress("datagen frames", plan.frames);
+  context.progress = &progress;
+  context.on_frame = AbortHook();
+  const OutputStats stats = WriteBopTwin(source, context);
+  progress.Finish();
+  return Summarise(stats, progress, generator.gl_renderer());
+}
+
 DatagenSummary RunDatagen(const DatagenArgs& args) {
   CheckArgs(args);
   const YAML::Node node = LoadConfigYaml(args.config, args.overrides);
@@ -60,6 +120,7 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
   if (args.frames > 0) options.output.frames = args.frames;
   const BopDataset dataset(args.dataset);
   const BackgroundSource backgrounds(args.backgrounds, options.output.background_image_set);
+  if (!args.like.empty()) return RunLike(args, options, dataset, backgrounds);
   const ShardPlan plan = MakeShardPlan(options.output.frames, options.output.frames_per_shard, args.num_shards);
   if (args.shard_index >= plan.num_shards) {
     throw UsageError("--shard-index " + std::to_string(args.shard_index) + " is out of range: there are " +
@@ -92,15 +153,7 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
   context.on_frame = AbortHook();
   const OutputStats stats = args.format == "hdf5" ? WriteHdf5Shards(context) : WriteBopSplit(context);
   progress.Finish();
-  DatagenSummary summary;
-  summary.shards_built = stats.shards_built;
-  summary.shards_skipped = stats.shards_skipped;
-  summary.frames = stats.frames;
-  summary.occluded_frames = stats.occluded_frames;
-  summary.seconds = progress.ElapsedSeconds();
-  summary.frames_per_s = summary.seconds > 0 ? stats.frames / summary.seconds : 0.0;
-  summary.gl_renderer = generator.gl_renderer();
-  return summary;
+  return Summarise(stats, progress, generator.gl_renderer());
 }
 
 }  // namespace ppc

@@ -12,7 +12,8 @@ namespace ppc {
 struct DatagenArgs {
   std::string config;        // --config YAML (configs/datagen/*.yaml)
   std::string dataset;       // --dataset BOP root (models/models_info.json)
-  std::vector<int> obj_ids;  // --obj: target objects
+  std::vector<int> obj_ids;  // --obj: target objects (not with --like)
+  std::string like;          // --like ROOT/SPLIT: the Phong twin of that BOP split (datagen/bop_twin.h)
   std::string out;           // --out folder (HDF5: shard folders per object; BOP: the split folder)
   std::string backgrounds;   // --backgrounds photo folder; empty: procedural
   std::string format = "hdf5";  // --format hdf5|bop

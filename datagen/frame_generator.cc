@@ -119,9 +119,9 @@ Rigid3d FrameGenerator::SampleOccluderPose(int obj_id, const Rigid3d& target, in
 RenderRequest FrameGenerator::Request(const std::vector<RenderItem>& items, bool rgb) const {
   RenderRequest r;
   r.items = items;
-  r.k = options_.camera.K();
-  r.width = options_.camera.width;
-  r.height = options_.camera.height;
+  r.k = camera_.K();
+  r.width = camera_.width;
+  r.height = camera_.height;
   r.shading = Shading::kPhong;
   r.phong = phong_;
   r.want_rgb = rgb;
@@ -206,11 +206,12 @@ RenderRequest WideRequest(const RenderItem& item, const CameraOptions& camera) {
 }
 
 cv::Mat FrameGenerator::RenderTruncated(const RenderItem& item, FullSilhouette* full) {
-  if (!wide_renderer_) {
-    wide_renderer_ = std::make_unique<Renderer>(WideRendererOptions(options_.renderer, options_.camera));
+  const CameraOptions& cam = camera_;
+  if (!wide_renderer_ || cam.width > wide_camera_.width || cam.height > wide_camera_.height) {
+    wide_camera_ = cam;
+    wide_renderer_ = std::make_unique<Renderer>(WideRendererOptions(options_.renderer, cam));
     for (const Mesh& mesh : meshes_) wide_renderer_->AddMesh(mesh);
   }
-  const CameraOptions& cam = options_.camera;
   const cv::Mat large = wide_renderer_->Render(WideRequest(item, cam)).depth;
   full->mask = large > 0;
   full->offset_x = cam.width;
@@ -243,9 +244,23 @@ bool FrameGenerator::Annotate(const RenderOutput& scene,
   return ok;
 }
 
+void FrameGenerator::Finish(const cv::Mat& render,
+                            const cv::Mat& layer,
+                            const cv::Mat& background,
+                            const std::array<int, 4>& box,
+                            Rng& rng,
+                            Frame* frame) const {
+  // The extent in pixels: a BOP box spans w + 1 columns and h + 1 rows (none for an empty box).
+  const double object_sigma = Uniform(rng, options_.blur.object_sigma_min, options_.blur.object_sigma_max) *
+                              (std::max(box[2], box[3]) + 1) / options_.blur.object_reference_px;
+  frame->rgb = CompositeOverBackground(render, layer, background, object_sigma, options_.blur.border_sigma_px);
+  ApplyHsvNoise(options_.hsv_noise, rng, &frame->rgb);
+}
+
 Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
   PPC_CHECK(!targets.empty());
   Rng rng(seed);
+  camera_ = options_.camera;
   Frame frame;
   frame.seed = seed;
   frame.k = options_.camera.K();
@@ -263,18 +278,55 @@ Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
     const cv::Mat layer = frame.transparent_occluders
                               ? (out.instance > 0) & (out.instance <= static_cast<int>(targets.size()))
                               : out.instance > 0;
-    // The extent in pixels: a BOP box spans w + 1 columns and h + 1 rows.
-    const auto& box = frame.objects[0].info.bbox_obj;
-    const double object_sigma = Uniform(rng, options_.blur.object_sigma_min, options_.blur.object_sigma_max) *
-                                (std::max(box[2], box[3]) + 1) / options_.blur.object_reference_px;
-    frame.rgb = CompositeOverBackground(out.rgb, layer, background, object_sigma, options_.blur.border_sigma_px);
-    ApplyHsvNoise(options_.hsv_noise, rng, &frame.rgb);
+    Finish(out.rgb, layer, background, frame.objects[0].info.bbox_obj, rng, &frame);
     return frame;
   }
   throw std::runtime_error("no placement of object(s) starting with " + std::to_string(targets[0]) +
                            " keeps every target at >= " + std::to_string(options_.occlusion.min_visible_px) +
                            " visible pixels after " + std::to_string(options_.placement.max_tries) +
                            " tries; widen placement.depth_* or lower occlusion.min_visible_px");
+}
+
+Frame FrameGenerator::GenerateFor(const FrameSpec& spec, uint64_t seed) {
+  PPC_CHECK_GT(spec.width, 0);
+  PPC_CHECK_GT(spec.height, 0);
+  PPC_CHECK_MSG(spec.width <= options_.renderer.max_width && spec.height <= options_.renderer.max_height,
+                "a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                    " frame exceeds renderer.max_width/max_height; raise them in the config");
+  camera_.width = spec.width, camera_.height = spec.height;
+  camera_.fx = spec.k.fx, camera_.fy = spec.k.fy, camera_.cx = spec.k.cx, camera_.cy = spec.k.cy;
+  Rng rng(seed);
+  Frame frame;
+  frame.seed = seed;
+  frame.k = spec.k;
+  frame.num_targets = static_cast<int>(spec.instances.size());
+  const cv::Mat background = backgrounds_.Sample(rng, spec.width, spec.height);
+  phong_ = SamplePhong(options_.shading, rng);
+  std::vector<RenderItem> items;
+  std::vector<RenderRequest> solo;
+  for (const GtInstance& gt : spec.instances) {
+    const auto model = models_.find(gt.obj_id);
+    PPC_CHECK_MSG(model != models_.end(), "object " + std::to_string(gt.obj_id) + " has no model in the dataset");
+    items.push_back({model->second.mesh_id, gt.cam_from_model, static_cast<int>(items.size()) + 1});
+    solo.push_back(Request({items.back()}, false));
+    FrameObject o;
+    o.obj_id = gt.obj_id;
+    o.cam_from_model = gt.cam_from_model;
+    frame.objects.push_back(o);
+  }
+  const RenderOutput out = renderer_->Render(Request(items, true));
+  const std::vector<RenderOutput> alone = solo.empty() ? std::vector<RenderOutput>() : renderer_->RenderBatch(solo);
+  Annotate(out, alone, items, 0, &frame);  // no visibility floor: the split says what is there
+  // The object blur scales with the first instance that has a box, as Generate's with its first target.
+  std::array<int, 4> box{{-1, -1, -1, -1}};
+  for (const FrameObject& o : frame.objects) {
+    if (o.info.bbox_obj[2] >= 0) {
+      box = o.info.bbox_obj;
+      break;
+    }
+  }
+  Finish(out.rgb, out.instance > 0, background, box, rng, &frame);
+  return frame;
 }
 
 }  // namespace ppc

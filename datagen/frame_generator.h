@@ -42,6 +42,14 @@ struct Frame {
   uint64_t seed = 0;
 };
 
+// A frame given in full: its camera, its size and the instances in it (BOP scene_gt order), as a
+// BOP split's image describes them.
+struct FrameSpec {
+  Intrinsics k;                         // cam_K, pixels
+  int width = 0, height = 0;            // image size, pixels
+  std::vector<GtInstance> instances;    // obj_id and cam_from_model (mm) of every object
+};
+
 // The renderer options for BOP's 3x canvas of a `camera` frame: `base` with max sizes 3 W x 3 H.
 RendererOptions WideRendererOptions(const RendererOptions& base, const CameraOptions& camera);
 // The request that renders `item` alone on that canvas (K shifted by W, H; depth only).
@@ -63,6 +71,13 @@ class FrameGenerator {
   // Throws std::runtime_error if no placement keeps every target visible within the tries.
   Frame Generate(const std::vector<int>& targets, uint64_t seed);
 
+  // The frame `spec` describes, rendered with the randomisation drawn from `seed` (background,
+  // light and material, object blur, border blend, HSV noise) and no occluders: the instances are
+  // the scene. Every instance is annotated, in spec order, however little of it is visible (boxes
+  // -1 when nothing is). Deterministic. Throws std::invalid_argument for an obj_id without a model
+  // or a size above renderer.max_width / max_height.
+  Frame GenerateFor(const FrameSpec& spec, uint64_t seed);
+
   const std::string& gl_renderer() const { return gl_renderer_; }
 
  private:
@@ -74,6 +89,7 @@ class FrameGenerator {
   Rigid3d SampleTargetPose(int obj_id, Rng& rng) const;
   Rigid3d SampleOccluderPose(int obj_id, const Rigid3d& target, int target_id, Rng& rng) const;
   Rigid3d PlaceAt(int obj_id, const Eigen::Matrix3d& rotation, double u, double v, double z) const;
+  // A request on camera_ (the frame in progress).
   RenderRequest Request(const std::vector<RenderItem>& items, bool rgb) const;
   // One placement attempt (poses, occluders, renders, masks); false if a target stays hidden.
   bool TryPlace(const std::vector<int>& targets, Rng& rng, Frame* frame, RenderOutput* out);
@@ -88,6 +104,14 @@ class FrameGenerator {
   // An object touching the image border rendered alone on BOP's 3x canvas (calc_gt_info): its
   // depth inside the image and its whole silhouette.
   cv::Mat RenderTruncated(const RenderItem& item, FullSilhouette* full);
+  // The observation: `render` over `background` where `layer` is set, the object blur scaled by the
+  // BOP box `box` (px), the border blend and HSV noise (draws from `rng`); into frame->rgb.
+  void Finish(const cv::Mat& render,
+              const cv::Mat& layer,
+              const cv::Mat& background,
+              const std::array<int, 4>& box,
+              Rng& rng,
+              Frame* frame) const;
   bool PlaceOccluders(const std::vector<int>& targets, Frame* frame, std::vector<RenderItem>* items, Rng& rng,
                       RenderOutput* out);
 
@@ -95,7 +119,9 @@ class FrameGenerator {
   BackgroundSource backgrounds_;
   bool annotate_occluders_;
   std::unique_ptr<Renderer> renderer_;
+  CameraOptions camera_;                     // the camera of the frame in progress
   std::unique_ptr<Renderer> wide_renderer_;  // for RenderTruncated, made on first use
+  CameraOptions wide_camera_;                // the largest camera wide_renderer_ was made for
   std::vector<Mesh> meshes_;                 // by mesh id, for wide_renderer_
   std::map<int, Model> models_;
   std::vector<int> all_ids_;

@@ -2,6 +2,7 @@
 // split. Usage (ARCHITECTURE.md):
 //   ppc_datagen --config FILE --dataset DIR --obj ID[,ID...] --out DIR [--backgrounds DIR]
 //               [--shard-index I --num-shards N] [--format hdf5|bop] [--frames N] [--seed S]
+//   ppc_datagen --config FILE --dataset DIR --format bop --like ROOT/SPLIT --out DIR [--seed S]
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
@@ -16,7 +17,9 @@ int main(int argc, char** argv) {
   ppc::SetupCommonOptions(app, "ppc_datagen");
   app.add_option("--config", args.config, "datagen YAML (configs/datagen/*.yaml)")->required();
   app.add_option("--dataset", args.dataset, "BOP dataset root (models/models_info.json)")->required();
-  app.add_option("--obj", args.obj_ids, "target object id(s), comma separated")->required()->delimiter(',');
+  app.add_option("--obj", args.obj_ids, "target object id(s), comma separated (required without --like)")
+      ->delimiter(',');
+  app.add_option("--like", args.like, "ROOT/SPLIT: render the Phong twin of this BOP split (with --format bop)");
   app.add_option("--out", args.out, "output folder")->required();
   app.add_option("--backgrounds", args.backgrounds, "VOCdevkit/VOC2012 root or photo folder (default: procedural)");
   app.add_option("--shard-index", args.shard_index, "build only this shard (array jobs)");

@@ -42,8 +42,9 @@ std::string BopDataset::ModelPath(int obj_id) const {
   return models_dir_ + "/obj_" + SixDigits(obj_id) + ".ply";
 }
 
-std::vector<int> BopDataset::SceneIds(const std::string& split) const {
-  const std::string dir = root_ + "/" + split;
+std::vector<int> BopDataset::SceneIds(const std::string& split) const { return ListSceneIds(root_ + "/" + split); }
+
+std::vector<int> ListSceneIds(const std::string& dir) {
   if (!fs::is_directory(dir)) {
     throw IoError("no split folder " + dir + "; is --split one of the dataset's folders (test, train, ...)?");
   }
@@ -89,7 +90,10 @@ const Scene& BopDataset::LoadScene(const std::string& split, int scene_id) const
 }
 
 std::string BopDataset::RgbPath(const std::string& split, int scene_id, int im_id) const {
-  const std::string base = SceneDir(split, scene_id);
+  return FindImagePath(SceneDir(split, scene_id), scene_id, im_id);
+}
+
+std::string FindImagePath(const std::string& base, int scene_id, int im_id) {
   std::string tried;
   for (const char* folder : {"rgb", "gray"}) {
     for (const char* ext : {".png", ".jpg"}) {
@@ -117,12 +121,17 @@ std::string BopDataset::DepthPath(const std::string& split, int scene_id, int im
 std::string BopDataset::CameraPath() const { return root_ + "/camera.json"; }
 
 std::string BopDataset::TargetsPath(const std::string& split) const {
-  const std::string at_root = root_ + "/" + TargetsFileName(split);
-  if (fs::exists(at_root)) return at_root;
-  const std::string in_split = root_ + "/" + split + "/test_targets_bop19.json";
-  if (fs::exists(in_split)) return in_split;
-  throw IoError("no targets file for split " + split + ": neither " + at_root + " nor " + in_split +
-                " exists; is --split right, or pass the targets file itself?");
+  const std::string found = FindTargetsPath(root_, split);
+  if (!found.empty()) return found;
+  throw IoError("no targets file for split " + split + ": neither " + root_ + "/" + TargetsFileName(split) + " nor " +
+                root_ + "/" + split + "/test_targets_bop19.json exists; is --split right, or pass the targets file itself?");
+}
+
+std::string FindTargetsPath(const std::string& root, const std::string& split) {
+  for (const std::string& path : {root + "/" + TargetsFileName(split), root + "/" + split + "/test_targets_bop19.json"}) {
+    if (fs::exists(path)) return path;
+  }
+  return "";
 }
 
 std::string TargetsFileName(const std::string& split) { return split + "_targets_bop19.json"; }

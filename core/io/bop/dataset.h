@@ -64,6 +64,14 @@ class BopDataset {
 // test targets beside it).
 std::string TargetsFileName(const std::string& split);
 
+// Sorted ids of the six-digit scene folders in `split_dir`; IoError if it is not a directory.
+std::vector<int> ListSceneIds(const std::string& split_dir);
+// The existing image of `im_id` in `scene_dir` among rgb/, gray/ x .png, .jpg; IoError naming the
+// scene, the image and the tried paths otherwise.
+std::string FindImagePath(const std::string& scene_dir, int scene_id, int im_id);
+// The targets file of <root>/<split> as BopDataset::TargetsPath looks for it; "" if there is none.
+std::string FindTargetsPath(const std::string& root, const std::string& split);
+
 // "000042" for 42 (BOP's six-digit ids).
 std::string SixDigits(int id);
 
