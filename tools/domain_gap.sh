@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# The domain gap of ppc's refiner (issue 12 part 2): the same proposals refined on a BOP split
+# (e.g. the photorealistic tests/photoreal/data test_photoreal) and on its Phong twin (the same
+# frames, cameras and poses rendered by ppc_datagen --like), by the critics and by the oracle.
+#   tools/domain_gap.sh DATASET SPLIT [CRITICS_DIR] OUT
+#   1. the Phong twin DATASET/SPLIT_phong (ppc_datagen --format bop --like; finished scenes are kept)
+#   2. proposals by ppc_eval perturb with one seed on both splits; they must be the same file
+#      (scene_gt is identical), else the script stops
+#   3. ppc_eval refine with CRITICS_DIR (objects without a critic are left out of every row, with a
+#      note) and with the oracle, on both splits
+#   4. ppc_eval score of each split (its own targets file) and one Markdown table of both
+# Without CRITICS_DIR (3 arguments, or "-") only proposals and oracle are compared. Environment:
+# PPC_BUILD_DIR (build), PPC_GAP_DATAGEN_CONFIG (configs/datagen/demo.yaml), PPC_GAP_EVAL_CONFIG
+# (configs/eval/demo.yaml), PPC_GAP_TWIN_SEED (1), PPC_GAP_PROPOSAL_SEED (3).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+usage() { echo "usage: $0 DATASET SPLIT [CRITICS_DIR] OUT" >&2; exit 2; }
+case $# in
+  3) dataset=$1 split=$2 critics=- out=$3 ;;
+  4) dataset=$1 split=$2 critics=$3 out=$4 ;;
+  *) usage ;;
+esac
+[[ -n $critics ]] || critics=-
+build=${PPC_BUILD_DIR:-$root/build}
+datagen_config=${PPC_GAP_DATAGEN_CONFIG:-$root/configs/datagen/demo.yaml}
+eval_config=${PPC_GAP_EVAL_CONFIG:-$root/configs/eval/demo.yaml}
+twin_seed=${PPC_GAP_TWIN_SEED:-1}
+proposal_seed=${PPC_GAP_PROPOSAL_SEED:-3}
+datagen=$build/datagen/ppc_datagen
+eval=$build/eval/ppc_eval
+py=/usr/bin/python3
+for exe in "$datagen" "$eval"; do
+  [[ -x $exe ]] || { echo "error: no $exe; build it: cmake --build $build --target ppc_datagen ppc_eval" >&2; exit 1; }
+done
+[[ -d $dataset/$split ]] || { echo "error: no split folder $dataset/$split; are DATASET and SPLIT right?" >&2; exit 1; }
+[[ $critics == - || -d $critics ]] || { echo "error: CRITICS_DIR $critics is not a folder" >&2; exit 1; }
+twin=${split}_phong
+mkdir -p "$out"
+step() { printf '\n== %s\n' "$*" >&2; }
+
+# The targets file of a split as ppc looks for it (core/io/bop/dataset.h FindTargetsPath), else
+# DATASET/test_targets_bop19.json when there is no split "test" (bop_twin.cc); none: every instance.
+targets_of() {
+  local s=$1
+  for f in "$dataset/${s}_targets_bop19.json" "$dataset/$s/test_targets_bop19.json"; do
+    [[ -f $f ]] && { echo "$f"; return; }
+  done
+  [[ -f $dataset/test_targets_bop19.json && ! -d $dataset/test && $s == "$split" ]] && echo "$dataset/test_targets_bop19.json"
+  return 0
+}
+
+step "Phong twin $dataset/$twin of $dataset/$split (seed $twin_seed, $datagen_config)"
+"$datagen" --config "$datagen_config" --dataset "$dataset" --format bop --like "$dataset/$split" \
+  --out "$dataset/$twin" --seed "$twin_seed"
+
+# Objects: every obj_id of the split's ground truth; with critics only those that have one.
+all_ids=$("$py" - "$dataset/$split" <<'EOF'
+import json, pathlib, sys
+ids = {g["obj_id"] for f in pathlib.Path(sys.argv[1]).glob("*/scene_gt.json")
+       for gts in json.load(open(f)).values() for g in gts}
+print(",".join(str(i) for i in sorted(ids)))
+EOF
+)
+ids=$all_ids
+if [[ $critics != - ]]; then
+  have=() missing=()
+  for id in ${all_ids//,/ }; do
+    d=$critics/$(printf 'obj_%06d' "$id")
+    if compgen -G "$d/*.pt" >/dev/null || compgen -G "$d/checkpoints/*.pt" >/dev/null; then have+=("$id"); else missing+=("$id"); fi
+  done
+  [[ ${#have[@]} -gt 0 ]] || { echo "error: no critic in $critics for any of objects $all_ids (expected $critics/obj_XXXXXX/critic.pt)" >&2; exit 1; }
+  ids=$(IFS=,; echo "${have[*]}")
+  [[ ${#missing[@]} -eq 0 ]] || echo "note: no critic in $critics for object(s) $(IFS=,; echo "${missing[*]}"): left out of every row (proposals, critics, oracle); scored objects: $ids" | tee "$out/note.txt" >&2
+fi
+
+for s in "$split" "$twin"; do
+  mkdir -p "$out/$s"
+  step "$s: proposals (ppc_eval perturb --seed $proposal_seed, objects $ids)"
+  "$eval" perturb --dataset "$dataset" --split "$s" --obj "$ids" --seed "$proposal_seed" --out "$out/$s/proposals.csv"
+done
+cmp -s "$out/$split/proposals.csv" "$out/$twin/proposals.csv" || {
+  echo "error: the proposals of $split and $twin differ ($out/*/proposals.csv); is scene_gt.json of the twin the source's?" >&2; exit 1; }
+echo "the proposals of $split and $twin are the same file ($(($(wc -l < "$out/$split/proposals.csv") - 1)) rows)" >&2
+
+methods=(oracle)
+[[ $critics == - ]] || methods=(critics oracle)
+for s in "$split" "$twin"; do
+  results=(--results "$out/$s/proposals.csv")
+  for m in "${methods[@]}"; do
+    step "$s: refine with $m"
+    source_dir=oracle
+    [[ $m == critics ]] && source_dir=$critics
+    "$eval" refine --config "$eval_config" --dataset "$dataset" --split "$s" --proposals "$out/$s/proposals.csv" \
+      --critics "$source_dir" --out "$out/$s/$m.csv"
+    results+=(--results "$out/$s/$m.csv")
+  done
+  targets=$(targets_of "$s")
+  step "$s: score (targets: ${targets:-every instance})"
+  "$eval" score --dataset "$dataset" --split "$s" --obj "$ids" "${results[@]}" ${targets:+--targets "$targets"} \
+    --json "$out/$s/scores.json" --out "$out/$s/scores" > "$out/$s/score.txt"
+  cat "$out/$s/score.txt" >&2
+done
+
+"$py" - "$out/$split/scores.json" "$out/$twin/scores.json" "$split" "$twin" "${methods[@]}" <<'EOF' | tee "$out/domain_gap.md"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+names, methods = sys.argv[3:5], ["proposals"] + sys.argv[5:]
+metrics = [("add_s_0.1d", "ADD(-S)"), ("reproj_s_5px", "reproj-s-5px"), ("cm5_deg5_s", "5cm/5deg-s"), ("ar", "AR")]
+cell = lambda v: "-" if v is None else f"{v:.1f}"
+head = [f"{title} {n}" for _, title in metrics for n in names]
+print(f"| method | {' | '.join(head)} |")
+print("|---" * (len(head) + 1) + "|")
+for m in methods:
+    row = [cell(s[m]["mean"].get(key)) for key, _ in metrics for s in (a, b)]
+    print(f"| {m} | {' | '.join(row)} |")
+print(f"\nPassing before (proposals), failing after, of {a['proposals']['mean']['instances']} instances:\n")
+head = [f"{title} {n}" for _, title in metrics[:3] for n in names]
+print(f"| method | {' | '.join(head)} |")
+print("|---" * (len(head) + 1) + "|")
+for m in methods[1:]:
+    row = []
+    for key, _ in metrics[:3]:
+        for s in (a, b):
+            r = s[m]["regressions_vs_proposals"][key]
+            row.append(f"{r['failed_after']} of {r['passed_before']}")
+    print(f"| {m} | {' | '.join(row)} |")
+EOF
