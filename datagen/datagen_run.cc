@@ -82,8 +82,14 @@ DatagenSummary RunLike(const DatagenArgs& args,
                     const BopDataset& dataset,
                     const BackgroundSource& backgrounds) {
   const TwinSource source = ReadTwinSource(args.like, dataset, options.output.depth_scale);
+  // The split's camera in resolved_config.yaml (each image is rendered with its own K and size).
+  options.camera.width = source.camera.width, options.camera.height = source.camera.height;
+  options.camera.fx = source.camera.k.fx, options.camera.fy = source.camera.k.fy;
+  options.camera.cx = source.camera.k.cx, options.camera.cy = source.camera.k.cy;
   ShardPlan plan;
   plan.num_shards = static_cast<int>(source.scenes.size());
+  options.renderer.max_width = std::max(options.renderer.max_width, source.camera.width);
+  options.renderer.max_height = std::max(options.renderer.max_height, source.camera.height);
   for (const TwinScene& scene : source.scenes) {
     plan.frames += static_cast<int>(scene.images.size());
     for (const TwinImage& image : scene.images) {  // the renderer takes the split's largest image

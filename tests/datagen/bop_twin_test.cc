@@ -202,13 +202,20 @@ TEST_CASE("BopTwin.SameSeedSameBytesAndResumable", "[datagen][gpu]") {
   first_files.erase("resolved_config.yaml");
   CHECK(second == first_files);
   CHECK(second.count("000001/rgb/000002.png") == 1);
-  // A finished scene is kept; a removed one is rebuilt into the same bytes.
-  fs::remove_all(dir.File("twin/again/000001"));
-  const DatagenSummary resumed = RunDatagen(args);
-  CHECK((resumed.shards_skipped == 1 && resumed.shards_built == 1 && resumed.frames == 3));
-  auto third = testing::ReadTree(args.out);
-  third.erase("resolved_config.yaml");
-  CHECK(third == first_files);
+  // Killed after 4 images (scene 0 finished, scene 1 half-built in a temporary folder), then run
+  // again: scene 0 is not rewritten, scene 1 is rebuilt, the whole equals the uninterrupted run.
+  const std::string killed = dir.File("twin/killed");
+  const std::string exe_args = "--config " + args.config + " --dataset " + dir.path() + " --format bop --like " +
+                               args.like + " --seed 5 --out " + killed;
+  CHECK(testing::RunDatagenExe(exe_args, "PPC_DATAGEN_ABORT_AFTER_FRAMES=4") == 75);
+  REQUIRE(fs::exists(killed + "/000000/scene_gt.json"));
+  CHECK_FALSE(fs::exists(killed + "/000001"));
+  const auto finished_at = fs::last_write_time(killed + "/000000/rgb/000000.png");
+  REQUIRE(testing::RunDatagenExe(exe_args) == 0);
+  CHECK(fs::last_write_time(killed + "/000000/rgb/000000.png") == finished_at);
+  auto resumed = testing::ReadTree(killed);
+  resumed.erase("resolved_config.yaml");
+  CHECK(resumed == first_files);
   // Another seed: the same annotations of the poses, other pixels.
   args.out = dir.File("twin/seed6");
   args.seed = 6;
