@@ -1,7 +1,8 @@
 // BOP-split output of ppc_datagen (see shard_plan.h): a scene is written into a temporary folder
-// and renamed into place when complete, so a scene folder that exists is finished. OUT is the split;
-// its parent is the dataset root, which gets camera.json and the split's targets file as BOP keeps
-// them (test_targets_bop19.json for a split named "test"). The files: datagen/bop_split_files.h.
+// and renamed into place when complete, so a scene folder that exists is finished. OUT is the
+// split; its parent is the dataset root, which gets camera.json and the split's targets file as BOP
+// keeps them (test_targets_bop19.json for a split named "test"). The files:
+// datagen/bop_split_files.h.
 #include <filesystem>
 
 #include "core/io/bop/dataset.h"
@@ -13,7 +14,8 @@ namespace ppc {
 namespace fs = std::filesystem;
 namespace {
 
-// The targets of frame f: targets_per_frame of the ids, starting at f mod n (each id equally often).
+// The targets of frame f: targets_per_frame of the ids, starting at f mod n (each id equally
+// often).
 std::vector<int> TargetsOfFrame(const std::vector<int>& ids, int per_frame, int f) {
   const int n = static_cast<int>(ids.size()), k = std::min(per_frame, n);
   std::vector<int> out;

@@ -69,8 +69,11 @@ DatagenArgs MakeSource(const testing::TempDir& dir) {
 
 // The extremes of the model's vertices projected with `k` under `pose`: x0, y0, x1, y1 (px). For
 // the test's convex models they bound the silhouette; pixel centres are at integer coordinates.
-std::array<double, 4> ProjectedExtremes(const Mesh& mesh, const Rigid3d& pose, const Intrinsics& k) {
-  const Eigen::Matrix3Xd in_cam = (pose.rotation * mesh.vertices.cast<double>()).colwise() + pose.translation;
+std::array<double, 4> ProjectedExtremes(const Mesh& mesh,
+                                        const Rigid3d& pose,
+                                        const Intrinsics& k) {
+  const Eigen::Matrix3Xd in_cam =
+      (pose.rotation * mesh.vertices.cast<double>()).colwise() + pose.translation;
   const Eigen::Matrix2Xd uv = ProjectPoints(k, in_cam);
   const Eigen::Vector2d lo = uv.rowwise().minCoeff(), hi = uv.rowwise().maxCoeff();
   return {lo.x(), lo.y(), hi.x(), hi.y()};
@@ -81,7 +84,8 @@ std::array<double, 4> ProjectedExtremes(const Mesh& mesh, const Rigid3d& pose, c
 int EdgeDistance(const std::array<int, 4>& box, const std::array<double, 4>& extremes) {
   const int edges[4] = {box[0], box[1], box[0] + box[2], box[1] + box[3]};
   int d = 0;
-  for (int i = 0; i < 4; ++i) d = std::max(d, std::abs(edges[i] - static_cast<int>(std::lround(extremes[i]))));
+  for (int i = 0; i < 4; ++i)
+    d = std::max(d, std::abs(edges[i] - static_cast<int>(std::lround(extremes[i]))));
   return d;
 }
 
@@ -94,11 +98,44 @@ int MaxDifference(const std::array<int, 4>& a, const std::array<int, 4>& b) {
 struct TwinFigures {
   int images = 0, instances = 0, truncated = 0;
   int max_projected_box_diff = 0;  // px
-  double mean_rgb_diff = 0.0;  // mean |twin - source| over all rgb values, 0..255
+  double mean_rgb_diff = 0.0;      // mean |twin - source| over all rgb values, 0..255
 };
 
+// One instance of the twin: its mask against the projected model, its gt_info against its masks
+// and the frame's depth image.
+void CheckInstance(const cv::Mat& mask,
+                   const cv::Mat& visib,
+                   const cv::Mat& depth,
+                   const GtInfo& info,
+                   const std::array<double, 4>& projected,
+                   TwinFigures* fig) {
+  // An occluder of the source cut by the border: bbox_obj and px_count_all are its whole
+  // silhouette's (calc_gt_info's 3x canvas), the mask its part in the image.
+  const bool truncated = TouchesBorder(mask);
+  const int d = EdgeDistance(info.bbox_obj, projected);
+  fig->max_projected_box_diff = std::max(fig->max_projected_box_diff, d);
+  fig->truncated += truncated;
+  CHECK(d <= 1);
+  CHECK(info.bbox_visib == BopBox(visib));
+  if (truncated) {
+    CHECK(info.px_count_all >= cv::countNonZero(mask));
+  } else {
+    CHECK(info.bbox_obj == BopBox(mask));
+    CHECK(info.px_count_all == cv::countNonZero(mask));
+  }
+  CHECK(info.px_count_visib == cv::countNonZero(visib));
+  CHECK(info.px_count_valid == cv::countNonZero(mask & (depth > 0)));
+  CHECK(info.visib_fract == Approx(info.px_count_visib / static_cast<double>(info.px_count_all)));
+  CHECK(cv::countNonZero(visib & ~mask) == 0);
+  ++fig->instances;
+}
+
 // One image of the twin against its source image and its own files.
-void CheckImage(const BopDataset& src, const BopDataset& twin, int scene_id, int im_id, const std::string& split,
+void CheckImage(const BopDataset& src,
+                const BopDataset& twin,
+                int scene_id,
+                int im_id,
+                const std::string& split,
                 TwinFigures* fig) {
   const Scene& s = src.LoadScene("test", scene_id);
   const Scene& t = twin.LoadScene(split, scene_id);
@@ -113,33 +150,15 @@ void CheckImage(const BopDataset& src, const BopDataset& twin, int scene_id, int
   fig->mean_rgb_diff += cv::norm(rgb, src_rgb, cv::NORM_L1) / static_cast<double>(rgb.total() * 3);
   const cv::Mat depth = ReadImageGray(twin.DepthPath(split, scene_id, im_id));
   cv::Mat any_mask = cv::Mat::zeros(rgb.size(), CV_8UC1), any_visib = any_mask.clone();
-  for (size_t i = 0; i < gts.size(); ++i) {
+  for (int i = 0; i < static_cast<int>(gts.size()); ++i) {
     INFO("instance " << i);
-    const cv::Mat mask = ReadImageGray(twin.MaskPath(split, scene_id, im_id, static_cast<int>(i)));
-    const cv::Mat visib = ReadImageGray(twin.MaskVisibPath(split, scene_id, im_id, static_cast<int>(i)));
-    const GtInfo& info = t.gt_info.at(im_id)[i];
+    const cv::Mat mask = ReadImageGray(twin.MaskPath(split, scene_id, im_id, i));
+    const cv::Mat visib = ReadImageGray(twin.MaskVisibPath(split, scene_id, im_id, i));
     const Mesh mesh = LoadMesh(twin.ModelPath(gts[i].obj_id));
-    // An occluder of the source cut by the border: bbox_obj and px_count_all are its whole
-    // silhouette's (calc_gt_info's 3x canvas), the mask its part in the image.
-    const bool truncated = TouchesBorder(mask);
-    const int d = EdgeDistance(info.bbox_obj, ProjectedExtremes(mesh, gts[i].cam_from_model, k));
-    fig->max_projected_box_diff = std::max(fig->max_projected_box_diff, d);
-    fig->truncated += truncated;
-    CHECK(d <= 1);
-    CHECK(info.bbox_visib == BopBox(visib));
-    if (truncated) {
-      CHECK(info.px_count_all >= cv::countNonZero(mask));
-    } else {
-      CHECK(info.bbox_obj == BopBox(mask));
-      CHECK(info.px_count_all == cv::countNonZero(mask));
-    }
-    CHECK(info.px_count_visib == cv::countNonZero(visib));
-    CHECK(info.px_count_valid == cv::countNonZero(mask & (depth > 0)));
-    CHECK(info.visib_fract == Approx(info.px_count_visib / static_cast<double>(info.px_count_all)));
-    CHECK(cv::countNonZero(visib & ~mask) == 0);
+    CheckInstance(mask, visib, depth, t.gt_info.at(im_id)[i],
+                  ProjectedExtremes(mesh, gts[i].cam_from_model, k), fig);
     any_mask |= mask;
     any_visib |= visib;
-    ++fig->instances;
   }
   // Nothing but the split's instances: the depth covers exactly their silhouettes, each pixel of
   // them is some instance's visible pixel.
@@ -148,7 +167,7 @@ void CheckImage(const BopDataset& src, const BopDataset& twin, int scene_id, int
   ++fig->images;
 }
 
-TEST_CASE("BopTwin.SameInstancesOtherPixels", "[datagen][gpu]") {
+TEST_CASE("BopTwin.SameInstancesOtherPixels", "[datagen]") {
   testing::TempDir dir;
   const DatagenArgs args = MakeSource(dir);
   const DatagenSummary summary = RunDatagen(args);
@@ -173,9 +192,10 @@ TEST_CASE("BopTwin.SameInstancesOtherPixels", "[datagen][gpu]") {
     }
   }
   fig.mean_rgb_diff /= fig.images;
-  std::printf("BopTwin: %d images, %d instances (%d truncated), max |box edge - projected model| %d px, "
-              "mean |rgb diff| %.1f\n",
-              fig.images, fig.instances, fig.truncated, fig.max_projected_box_diff, fig.mean_rgb_diff);
+  std::printf(
+      "BopTwin: %d images, %d instances (%d truncated), max |box edge - projected model| %d px, "
+      "mean |rgb diff| %.1f\n",
+      fig.images, fig.instances, fig.truncated, fig.max_projected_box_diff, fig.mean_rgb_diff);
   CHECK(fig.instances >= 12);  // 2 targets + 1 occluder in half the source frames
   CHECK(fig.mean_rgb_diff > 10.0);
   // Root files: the source's camera and the source's targets, under the twin split's name.
@@ -184,12 +204,14 @@ TEST_CASE("BopTwin.SameInstancesOtherPixels", "[datagen][gpu]") {
   const auto twin_targets = ReadTargets(dir.File("twin/test_phong_targets_bop19.json"));
   REQUIRE(twin_targets.size() == src_targets.size());
   for (size_t i = 0; i < src_targets.size(); ++i) {
-    CHECK((twin_targets[i].scene_id == src_targets[i].scene_id && twin_targets[i].im_id == src_targets[i].im_id &&
-           twin_targets[i].obj_id == src_targets[i].obj_id && twin_targets[i].inst_count == src_targets[i].inst_count));
+    CHECK((twin_targets[i].scene_id == src_targets[i].scene_id &&
+           twin_targets[i].im_id == src_targets[i].im_id &&
+           twin_targets[i].obj_id == src_targets[i].obj_id &&
+           twin_targets[i].inst_count == src_targets[i].inst_count));
   }
 }
 
-TEST_CASE("BopTwin.SameSeedSameBytesAndResumable", "[datagen][gpu]") {
+TEST_CASE("BopTwin.SameSeedSameBytesAndResumable", "[datagen]") {
   testing::TempDir dir;
   DatagenArgs args = MakeSource(dir);
   RunDatagen(args);
@@ -205,8 +227,8 @@ TEST_CASE("BopTwin.SameSeedSameBytesAndResumable", "[datagen][gpu]") {
   // Killed after 4 images (scene 0 finished, scene 1 half-built in a temporary folder), then run
   // again: scene 0 is not rewritten, scene 1 is rebuilt, the whole equals the uninterrupted run.
   const std::string killed = dir.File("twin/killed");
-  const std::string exe_args = "--config " + args.config + " --dataset " + dir.path() + " --format bop --like " +
-                               args.like + " --seed 5 --out " + killed;
+  const std::string exe_args = "--config " + args.config + " --dataset " + dir.path() +
+                               " --format bop --like " + args.like + " --seed 5 --out " + killed;
   CHECK(testing::RunDatagenExe(exe_args, "PPC_DATAGEN_ABORT_AFTER_FRAMES=4") == 75);
   REQUIRE(fs::exists(killed + "/000000/scene_gt.json"));
   CHECK_FALSE(fs::exists(killed + "/000001"));
@@ -225,7 +247,7 @@ TEST_CASE("BopTwin.SameSeedSameBytesAndResumable", "[datagen][gpu]") {
   CHECK(other.at("000000/rgb/000000.png") != first.at("000000/rgb/000000.png"));
 }
 
-TEST_CASE("BopTwin.UsageAndInputErrors", "[datagen][gpu]") {
+TEST_CASE("BopTwin.UsageAndInputErrors", "[datagen]") {
   testing::TempDir dir;
   DatagenArgs args = MakeSource(dir);
   for (auto edit : std::vector<std::function<void(DatagenArgs*)>>{
@@ -235,20 +257,22 @@ TEST_CASE("BopTwin.UsageAndInputErrors", "[datagen][gpu]") {
     edit(&bad);
     CHECK_THROWS_AS(RunDatagen(bad), UsageError);
   }
-  CHECK(testing::RunDatagenExe("--config " + args.config + " --dataset " + dir.path() + " --format hdf5 --like " +
-                               args.like + " --out " + dir.File("x")) == 2);
+  CHECK(testing::RunDatagenExe("--config " + args.config + " --dataset " + dir.path() +
+                               " --format hdf5 --like " + args.like + " --out " + dir.File("x")) ==
+        2);
   // An object the models do not have: the file and the record are named, nothing is written.
   Scene scene = ReadScene(dir.File("test/000001"), 1);
   scene.gt.at(2)[1].obj_id = 9;
   WriteSceneGt(scene, dir.File("test/000001/scene_gt.json"));
   CHECK_THROWS_WITH(RunDatagen(args), Catch::Contains(dir.File("test/000001/scene_gt.json")) &&
-                                          Catch::Contains("image 2, instance 1") && Catch::Contains("obj_id"));
+                                          Catch::Contains("image 2, instance 1") &&
+                                          Catch::Contains("obj_id"));
   CHECK_FALSE(fs::exists(args.out));
 }
 
 // The shipped photorealistic split (tests/photoreal/data): same annotations, masks of ppc's
 // renderer that give the Blender split's boxes of unoccluded instances within 1 px.
-TEST_CASE("BopTwin.PhotorealSplit", "[datagen][gpu]") {
+TEST_CASE("BopTwin.PhotorealSplit", "[datagen]") {
   testing::TempDir dir;
   const std::string data = testing::SourceDir() + "/tests/photoreal/data";
   DatagenArgs args;
@@ -267,14 +291,16 @@ TEST_CASE("BopTwin.PhotorealSplit", "[datagen][gpu]") {
       for (size_t i = 0; i < gts.size(); ++i) {
         CHECK(t.gt.at(im_id)[i].cam_from_model.rotation == gts[i].cam_from_model.rotation);
         const GtInfo& a = s.gt_info.at(im_id)[i];
-        if (a.visib_fract < 1.0) continue;  // the Blender scene's unannotated occluders are not in the twin
-        max_box_diff = std::max(max_box_diff, MaxDifference(a.bbox_obj, t.gt_info.at(im_id)[i].bbox_obj));
+        if (a.visib_fract < 1.0)
+          continue;  // the Blender scene's unannotated occluders are not in the twin
+        max_box_diff =
+            std::max(max_box_diff, MaxDifference(a.bbox_obj, t.gt_info.at(im_id)[i].bbox_obj));
         ++instances;
       }
     }
   }
-  std::printf("BopTwin.PhotorealSplit: %d unoccluded instances, max bbox_obj difference %d px\n", instances,
-              max_box_diff);
+  std::printf("BopTwin.PhotorealSplit: %d unoccluded instances, max bbox_obj difference %d px\n",
+              instances, max_box_diff);
   CHECK(instances >= 25);
   CHECK(max_box_diff <= 1);
   CHECK(ReadTargets(dir.File("test_photoreal_phong_targets_bop19.json")).size() ==
