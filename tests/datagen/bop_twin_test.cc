@@ -260,6 +260,16 @@ TEST_CASE("BopTwin.UsageAndInputErrors", "[datagen]") {
   CHECK(testing::RunDatagenExe("--config " + args.config + " --dataset " + dir.path() +
                                " --format hdf5 --like " + args.like + " --out " + dir.File("x")) ==
         2);
+  // A target the split does not have (one instance more than the image holds): named likewise.
+  const std::string targets_path = dir.File("test_targets_bop19.json");
+  const std::string targets_bytes = ReadFile(targets_path);
+  std::vector<Target> targets = ReadTargets(targets_path);
+  targets[1].inst_count += 1;
+  WriteTargets(targets, targets_path);
+  CHECK_THROWS_WITH(RunDatagen(args),
+                    Catch::Contains(targets_path) && Catch::Contains("record 1") &&
+                        Catch::Contains("inst_count " + std::to_string(targets[1].inst_count)));
+  WriteFileAtomic(targets_path, targets_bytes);
   // An object the models do not have: the file and the record are named, nothing is written.
   Scene scene = ReadScene(dir.File("test/000001"), 1);
   scene.gt.at(2)[1].obj_id = 9;
