@@ -24,13 +24,17 @@ PACKAGES=(
 # Optional: Blender 3.4 (Cycles) for the photorealistic test split (tools/make_photoreal.sh);
 # installed with --with-blender. The shipped split's tests do not need it.
 BLENDER_PACKAGES=(blender)
+# Optional: what a bop_toolkit checkout needs for tools/verify_with_bop_toolkit.py (not a test of the
+# suite: it needs that external checkout; docs/bop_conformance.md); installed with --with-bop-toolkit.
+BOP_TOOLKIT_PACKAGES=(python3-scipy python3-png python3-imageio python3-opencv python3-vispy python3-opengl)
 
 want=("${PACKAGES[@]}")
 for arg in "$@"; do
   case $arg in
     --with-python) ;;  # accepted for older scripts: the Python packages are in the default list now
     --with-blender) want+=("${BLENDER_PACKAGES[@]}") ;;
-    *) echo "install_deps: unknown option $arg (--with-blender)" >&2; exit 2 ;;
+    --with-bop-toolkit) want+=("${BOP_TOOLKIT_PACKAGES[@]}") ;;
+    *) echo "install_deps: unknown option $arg (--with-blender, --with-bop-toolkit)" >&2; exit 2 ;;
   esac
 done
 
