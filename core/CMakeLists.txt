@@ -6,6 +6,7 @@ add_subdirectory(render)
 add_subdirectory(model)
 add_subdirectory(metrics)
 add_subdirectory(refine)
+add_subdirectory(objects)
 add_subdirectory(cli)
 
 add_library(ppc_core INTERFACE)
