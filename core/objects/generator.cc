@@ -89,6 +89,7 @@ GeneratedObject GenerateObject(const ObjectSetOptions& options, int obj_id) {
                 {"closed", shape.closed},
                 {"symmetries_discrete", info.symmetries_discrete.size()},
                 {"symmetry_continuous", !info.symmetries_continuous.empty()}};
+  if (!info.symmetries_continuous.empty()) out.record["segments_around"] = shape.revolution_segments;
   return out;
 }
 
