@@ -14,10 +14,10 @@ namespace {
 const char* kPrimitives[4] = {"box", "cylinder", "sphere", "cone"};
 
 // A primitive of half extents `half` (x, y, z) in the part frame; `around` steps for round ones.
-void AddPrimitive(MeshBuilder* b, int type, const Eigen::Vector3d& half, int around) {
+void AddPrimitive(MeshBuilder* b, int type, const Eigen::Vector3d& half, int around, double box_cells_per_unit = 12.0) {
   const double h = half.z(), r = half.x();
   if (type == 0) {
-    AddBox(b, half, 6.0 / half.maxCoeff());
+    AddBox(b, half, box_cells_per_unit);  // the shapes span ~1-2 units
   } else if (type == 1) {
     AddLathe(b, {{{0, h}, {r / 2, h}, {r, h}}, {{r, h}, {r, h / 3}, {r, -h / 3}, {r, -h}}, {{r, -h}, {r / 2, -h}, {0, -h}}},
              around);
@@ -45,8 +45,9 @@ Shape BuildAssembly(Rng& rng) {
     const int hub = UniformInt(rng, 0, 2), arm = UniformInt(rng, 0, 1), tip = UniformInt(rng, -1, 2);
     const double hub_r = Uniform(rng, 0.2, 0.45), arm_r = Uniform(rng, 0.04, 0.6) * hub_r, length = Uniform(rng, 0.5, 1.0);
     const double hub_h = Uniform(rng, 0.1, 0.6);
+    const double cells = 12.0 * std::min(1.0, 3.0 / n);  // box resolution within the vertex budget
     s.builder.SetPart(0);
-    AddPrimitive(&s.builder, hub, Eigen::Vector3d(hub_r, hub_r, hub == 2 ? hub_r : hub_h), around);
+    AddPrimitive(&s.builder, hub, Eigen::Vector3d(hub_r, hub_r, hub == 2 ? hub_r : hub_h), around, cells);
     const double tip_r = Uniform(rng, 1.2, 2.5) * arm_r;
     for (int k = 0; k < n; ++k) {
       const Eigen::Matrix3d rz = Eigen::AngleAxisd(2 * M_PI * k / n, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -54,11 +55,11 @@ Shape BuildAssembly(Rng& rng) {
       const Eigen::Matrix3d ry = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
       s.builder.SetPart(1);
       s.builder.SetTransform({rz * ry, rz * Eigen::Vector3d(hub_r * 0.8 + length / 2, 0, 0)});
-      AddPrimitive(&s.builder, arm, Eigen::Vector3d(arm_r, arm_r, length / 2 + hub_r * 0.2), 16);
+      AddPrimitive(&s.builder, arm, Eigen::Vector3d(arm_r, arm_r, length / 2 + hub_r * 0.2), 16, cells);
       if (tip >= 0) {
         s.builder.SetPart(2);
         s.builder.SetTransform({rz * ry, rz * Eigen::Vector3d(hub_r * 0.8 + length, 0, 0)});
-        AddPrimitive(&s.builder, tip, Eigen::Vector3d::Constant(tip_r), 16);
+        AddPrimitive(&s.builder, tip, Eigen::Vector3d::Constant(tip_r), 16, cells);
       }
     }
     s.params = {{"layout", "radial"}, {"arms", n}, {"hub", kPrimitives[hub]}, {"arm", kPrimitives[arm]},
@@ -174,7 +175,7 @@ Shape BuildPlate(Rng& rng) {
       const bool has_hole = Bernoulli(rng, p_hole);
       holes += has_hole;
       s.builder.SetTransform({Eigen::Matrix3d::Identity(), Eigen::Vector3d((i - (cols - 1) / 2.0) * cell, (j - (rows - 1) / 2.0) * cell, 0)});
-      AddAnnulus(&s.builder, square, has_hole ? hole : centre, half_t, 2, has_hole ? 2 : 0);
+      AddAnnulus(&s.builder, square, has_hole ? hole : centre, half_t, cols * rows <= 6 ? 4 : 2, has_hole ? 2 : 0);
     }
   s.builder.SetTransform(Rigid3d());
   Outline rim;  // the plate's outline, counter-clockwise from +z, corners every cell-edge sample

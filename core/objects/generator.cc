@@ -69,7 +69,11 @@ GeneratedObject GenerateObject(const ObjectSetOptions& options, int obj_id) {
                        Eigen::Vector3d::Zero());
     if (CheckSymmetry(mesh, step, tol).unmatched == 0) info.symmetries_continuous.push_back({});
   }
-  for (const Rigid3d& s : KeepSymmetries(mesh, shape.candidates, tol)) {
+  for (Rigid3d s : KeepSymmetries(mesh, shape.candidates, tol)) {
+    // Entries within 1e-12 of 0 or +-1 written as such (AngleAxis leaves 1e-16 residues).
+    for (double& x : s.rotation.reshaped()) {
+      for (const double exact : {-1.0, 0.0, 1.0}) x = std::abs(x - exact) < 1e-12 ? exact : x;
+    }
     if (info.symmetries_continuous.empty() || !IsRotationAboutZ(s)) info.symmetries_discrete.push_back(s);
   }
   if (!info.IsSymmetric()) {  // no symmetry centre to keep: centre the bounding box

@@ -58,6 +58,25 @@ run datagen.bop 0 "$datagen" --config "$src/configs/datagen/demo.yaml" --dataset
 lines datagen.bop.out 1
 has datagen.bop.out "ppc_datagen: 2 frames"
 has datagen.bop.err "datagen frames: 2 in"
+# ppc_datagen objects: a models/ folder, one summary line, same seed same bytes, refusals.
+run objects 0 "$datagen" objects --out "$work/objs" --count 4 --seed 3
+lines objects.out 1
+has objects.out "ppc_datagen objects: 4 objects"
+has objects.err "objects: 4 in"
+run objects.again 0 "$datagen" objects --out "$work/objs2" --count 4 --seed 3
+for f in models_info.json objects.json obj_000004.ply; do
+  cmp -s "$work/objs/models/$f" "$work/objs2/models/$f" || fail "objects: same seed, different $f"
+done
+run objects.exists 1 "$datagen" objects --out "$work/objs" --count 4
+has objects.exists.err "--overwrite"
+run objects.family 2 "$datagen" objects --out "$work/objs3" --families teapot
+has objects.family.err "unknown family 'teapot'"
+[[ ! -e $work/objs3 ]] || fail "objects: a refused run left $work/objs3"
+run objects.montage 0 "$datagen" objects-montage --models "$work/objs/models" --obj 1-3 --out "$work/objs.png" --cell 64
+lines objects.montage.out 1
+[[ -s $work/objs.png ]] || fail "objects-montage wrote no PNG"
+run objects.pool 1 "$datagen" objects-montage --models "$work/objs/models" --obj 2-9 --out "$work/bad.png"
+has objects.pool.err "obj_id 5 (from '2-9')"
 # perturb: --obj, and the old --objects spelling still works.
 run perturb 0 "$eval" perturb --dataset "$work/ds" --split test --obj 1 --out "$work/p.csv" --seed 3
 lines perturb.out 1
