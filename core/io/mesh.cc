@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <assimp/Importer.hpp>
 #include <cstring>
 #include <filesystem>
@@ -161,7 +162,21 @@ void WritePly(const Mesh& mesh, const std::string& path) {
      << "element face " << mesh.NumFaces() << "\nproperty list uchar int vertex_indices\nend_header\n";
   std::string bytes = os.str();
   auto put = [&bytes](const void* p, size_t n) { bytes.append(static_cast<const char*>(p), n); };
-  for (int i = 0; i < mesh.NumVertices(); ++i) {
+  // assimp's PLY reader (5.2) skips line ends after "end_header\n" even in binary files, so a first
+  // vertex whose x starts with byte 0x0a or 0x0d shifts every record and the file fails to load
+  // (about 1 in 400 generated meshes). Such a vertex swaps places with the first one that does not;
+  // the faces follow. (Other bytes, spaces and tabs included, load as they are: tests/io/mesh_test.)
+  const auto space_first = [&mesh](int i) {
+    const auto b = static_cast<unsigned char>(*reinterpret_cast<const char*>(mesh.vertices.col(i).data()));
+    return b == 0x0a || b == 0x0d;
+  };
+  int first = 0;
+  while (first < mesh.NumVertices() && space_first(first)) ++first;
+  if (first == mesh.NumVertices() && first > 0)
+    throw IoError(path + ": every vertex's x begins with byte 0x0a or 0x0d; no vertex order that PLY readers parse");
+  const auto order = [first](int i) { return i == 0 ? first : i == first ? 0 : i; };  // a swap: its own inverse
+  for (int k = 0; k < mesh.NumVertices(); ++k) {
+    const int i = order(k);
     put(mesh.vertices.col(i).data(), 12);
     put(mesh.normals.col(i).data(), 12);
     for (int c = 0; c < 3; ++c) {
@@ -172,7 +187,10 @@ void WritePly(const Mesh& mesh, const std::string& path) {
   for (int f = 0; f < mesh.NumFaces(); ++f) {
     const unsigned char three = 3;
     put(&three, 1);
-    put(mesh.faces.col(f).data(), 12);
+    for (int c = 0; c < 3; ++c) {
+      const int32_t v = order(mesh.faces(c, f));
+      put(&v, 4);
+    }
   }
   WriteFileAtomic(path, bytes);
 }

@@ -1,6 +1,8 @@
 #include "core/io/mesh.h"
 
 #include <catch2/catch.hpp>
+#include <cstdint>
+#include <cstring>
 
 #include "core/util/errors.h"
 #include "core/util/fs.h"
@@ -44,6 +46,35 @@ TEST_CASE("Mesh.WritePlyLoadBinary", "[io]") {
   CHECK(back.ComputeDiameter() == Approx(std::sqrt(100.0 * 100 + 50 * 50)).epsilon(1e-6));
   const Mesh scaled = LoadMesh(dir.File("obj_000001.ply"), 10.0f);
   CHECK(scaled.vertices(0, 1) == Approx(1000.0f));
+}
+
+// assimp skips whitespace bytes after end_header even in binary PLY: a first vertex whose x begins
+// with 0x0a used to shift every record ("mIndices[0] is out of range"); WritePly reorders it.
+TEST_CASE("Mesh.WritePlyFirstByteWhitespace", "[io]") {
+  testing::TempDir dir;
+  Mesh m = Tetrahedron();
+  for (const uint32_t low : {0x09U, 0x0aU, 0x0bU, 0x0cU, 0x0dU, 0x20U}) {  // ~10 + ulps: first byte \t \n \v \f \r ' '
+    const uint32_t bits = 0x41200000U | low;
+    float x = 0;
+    std::memcpy(&x, &bits, 4);
+    m.vertices(0, 0) = x;
+    m.ComputeNormals();
+    WritePly(m, dir.File("ws.ply"));
+    const std::string bytes = ReadFile(dir.File("ws.ply"));
+    const size_t data = bytes.find("end_header\n") + 11;
+    const auto first = static_cast<unsigned char>(bytes.at(data));
+    CHECK(first != 0x0a);
+    CHECK(first != 0x0d);
+    const Mesh back = LoadMesh(dir.File("ws.ply"));
+    REQUIRE(back.NumVertices() == 4);
+    REQUIRE(back.NumFaces() == 4);
+    // Same triangles in space and same colours, whatever the vertex order.
+    for (int f = 0; f < 4; ++f)
+      for (int c = 0; c < 3; ++c) {
+        CHECK(back.vertices.col(back.faces(c, f)) == m.vertices.col(m.faces(c, f)));
+        CHECK((back.colors.col(back.faces(c, f)) - m.colors.col(m.faces(c, f))).cwiseAbs().maxCoeff() < 1.0f / 255);
+      }
+  }
 }
 
 TEST_CASE("Mesh.AsciiPlyWithColoursAndNormals", "[io]") {
