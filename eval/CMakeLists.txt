@@ -7,7 +7,7 @@ ppc_add_library(ppc_eval_shards
   PRIVATE_LINK_LIBS fmt::fmt nlohmann_json::nlohmann_json)
 ppc_add_library(ppc_eval_lib
   SRCS eval_config.cc eval_objects.cc montage.cc plot.cc refine_command.cc sweep_command.cc
-       perturb_command.cc
+       perturb_command.cc upgrade_command.cc
   PUBLIC_LINK_LIBS ppc_eval_shards ppc_refine_critic ppc_refine ppc_model ppc_render ppc_io ppc_cli CLI11::CLI11
                    nlohmann_json::nlohmann_json)
 # `score` (IO engineer) is its own torch-free library so its tests need no libtorch; VSD's depth

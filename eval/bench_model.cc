@@ -1,22 +1,17 @@
 // The critic and train sections of `ppc_eval bench` (eval/bench_sections.h).
 #include <torch/torch.h>
 
-#include <cstring>
-
 #include "core/model/critic.h"
+#include "core/model/device.h"
 #include "core/util/check.h"
 #include "core/util/progress.h"
 #include "eval/bench_sections.h"
 #include "train/batch_loader.h"
+#include "train/train_loop.h"
 #include "train/training_data.h"
 
 namespace ppc {
 namespace {
-
-// CUDA when the eval config allows it and one is present, else the CPU.
-torch::Device BenchDevice(const BenchContext& ctx) {
-  return ctx.eval.critic.device != "cpu" && torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
-}
 
 // Median wall ms per sample of a no-grad forward pass of a random critic on random patches; the
 // copy of the output to the CPU inside the timing makes it include a GPU's queued work.
@@ -38,54 +33,10 @@ double ForwardMsPerSample(const CriticOptions& co, int batch, int repeats, const
   return Median(ms) / batch;
 }
 
-// A training batch as tensors on `device`, converted as ppc_train does (RGB uint8 -> [0, 1]).
-struct TensorBatch {
-  torch::Tensor obs, rend, seg, target;
-};
-
-torch::Tensor Images(const std::vector<TrainingSample>& samples, bool rendered) {
-  const int s = samples[0].obs.rows;
-  torch::Tensor t = torch::empty({static_cast<long>(samples.size()), s, s, 3}, torch::kUInt8);
-  for (size_t i = 0; i < samples.size(); ++i) {
-    const cv::Mat m = (rendered ? samples[i].rend : samples[i].obs).clone();  // continuous
-    std::memcpy(t[static_cast<long>(i)].data_ptr(), m.data, static_cast<size_t>(s) * s * 3);
-  }
-  return t.permute({0, 3, 1, 2}).to(torch::kFloat32).div_(255.0);
-}
-
-TensorBatch ToTensors(const std::vector<TrainingSample>& samples, const torch::Device& device) {
-  const long n = static_cast<long>(samples.size());
-  const int g = samples[0].seg.rows;
-  TensorBatch b;
-  b.seg = torch::empty({n, 1, g, g}, torch::kFloat32);
-  b.target = torch::empty({n}, torch::kFloat32);
-  for (long i = 0; i < n; ++i) {
-    const cv::Mat seg = samples[static_cast<size_t>(i)].seg.clone();
-    std::memcpy(b.seg[i].data_ptr(), seg.data, static_cast<size_t>(g) * g * sizeof(float));
-    b.target[i] = samples[static_cast<size_t>(i)].target_px;
-  }
-  b.obs = Images(samples, false).to(device);
-  b.rend = Images(samples, true).to(device);
-  b.seg = b.seg.to(device);
-  b.target = b.target.to(device);
-  return b;
-}
-
-// One optimiser step of the paper's loss (0.01 L1 + 0.3 BCE by default); returns the loss.
-double Step(Critic& critic, torch::optim::Adam& adam, const TensorBatch& b, const ScheduleOptions& sch) {
-  const CriticOutput out = critic->forward(b.obs, b.rend);
-  const torch::Tensor loss = sch.reproj_weight * torch::l1_loss(out.error_px, b.target) +
-                             sch.seg_weight * torch::binary_cross_entropy_with_logits(out.seg_logits, b.seg);
-  adam.zero_grad();
-  loss.backward();
-  adam.step();
-  return loss.item<double>();
-}
-
 }  // namespace
 
 nlohmann::json BenchCritic(BenchContext& ctx) {
-  const torch::Device device = BenchDevice(ctx);
+  const torch::Device device = PickDevice(ctx.eval.critic.device, "critic.device");
   CriticOptions paper;
   paper.backbone = "flownets";
   paper.input_size = 512;
@@ -114,13 +65,9 @@ nlohmann::json BenchTrain(BenchContext& ctx) {
   paths.shards = EnsureBenchShards(ctx);
   paths.out = ctx.scratch + "/train";
   if (sch.intra_op_threads > 0) torch::set_num_threads(sch.intra_op_threads);
-  const torch::Device device = BenchDevice(ctx);
+  const torch::Device device = PickDevice(sch.device, "train.device");
   const TrainingData data(to, paths);
-  torch::manual_seed(sch.seed);
-  Critic critic(to.model);
-  critic->to(device);
-  critic->train();
-  torch::optim::Adam adam(critic->parameters(), torch::optim::AdamOptions(sch.lr).weight_decay(sch.weight_decay));
+  TrainModel model(to, device);  // what ppc_train trains, stepped by its TrainStep
   const int n = ctx.options.train_batches;
   double loop_s = 0, wait_s = 0, fill_s = 0, alone_s = 0;
   {  // the ppc_train loop: workers build batches ahead while the trainer steps. Each loop step is
@@ -128,14 +75,14 @@ nlohmann::json BenchTrain(BenchContext& ctx) {
      // that load from other processes hits both alike.
     BatchLoader loader(n + 1, to.data.workers, to.data.prefetch_batches, [&data] { return data.MakeWorker(); },
                        [&data](SampleWorker& w, int64_t seq) { return data.TrainBatch(w, 0, seq); });
-    const TensorBatch fixed = ToTensors(loader.Next(), device);
+    const Batch fixed = ToBatch(loader.Next(), device);
     fill_s = loader.wait_seconds();
-    Step(critic, adam, fixed, sch);  // warm-up step, untimed
+    TrainStep(model, fixed, sch, 0, 0);  // warm-up step, untimed
     for (int b = 0; b < n; ++b) {
       const double t0 = NowSeconds();
-      Step(critic, adam, ToTensors(loader.Next(), device), sch);
+      TrainStep(model, ToBatch(loader.Next(), device), sch, 0, b + 1);
       const double t1 = NowSeconds();
-      Step(critic, adam, fixed, sch);
+      TrainStep(model, fixed, sch, 0, b + 1);
       loop_s += t1 - t0;
       alone_s += NowSeconds() - t1;
     }

@@ -24,7 +24,9 @@ std::string CriticCheckpoint(const BenchContext& ctx) {
   if (!ctx.options.critic.empty()) return ctx.options.critic;
   Critic critic(ctx.train.model);
   const std::string path = ctx.scratch + "/bench_critic.pt";
-  SaveCheckpoint(path, critic, nullptr, CheckpointState{});
+  CheckpointState state;
+  state.patch = ctx.train.Patches();
+  SaveCheckpoint(path, critic, nullptr, state);
   return path;
 }
 

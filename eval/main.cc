@@ -10,6 +10,7 @@
 #include "eval/refine_command.h"
 #include "eval/score_command.h"
 #include "eval/sweep_command.h"
+#include "eval/upgrade_command.h"
 
 int main(int argc, char** argv) {
   ppc::InitLogging();
@@ -22,5 +23,6 @@ int main(int argc, char** argv) {
   ppc::SetupPerturb(app);
   ppc::SetupScore(app);
   ppc::SetupMerge(app);
+  ppc::SetupUpgradeCritic(app);
   return ppc::RunApp(app, "ppc_eval", argc, argv);
 }

@@ -37,7 +37,7 @@ void WriteRefineMontage(Renderer& renderer,
                         const cv::Mat& rgb,
                         const Intrinsics& k,
                         const RefineStats& stats,
-                        const PatchOptions& patch_options,
+                        const PatchGeometry& patch,
                         const std::string& path) {
   const std::vector<int> which = MontageIterates(stats);
   std::vector<Rigid3d> poses;
@@ -47,7 +47,7 @@ void WriteRefineMontage(Renderer& renderer,
     const double e = i < static_cast<int>(stats.errors.size()) ? stats.errors[i] : stats.final_error;
     labels.push_back(fmt::format("{} {}: {:.1f} px", i == 0 ? "start" : (i == which.back() ? "end" : "it"), i, e));
   }
-  WriteImage(ComposeMontage(MakePatches(renderer, mesh_id, diameter_mm, rgb, k, poses, patch_options), labels), path);
+  WriteImage(ComposeMontage(MakePatches(renderer, mesh_id, diameter_mm, rgb, k, poses, patch), labels), path);
 }
 
 }  // namespace ppc

@@ -26,7 +26,7 @@ void WriteRefineMontage(Renderer& renderer,
                         const cv::Mat& rgb,
                         const Intrinsics& k,
                         const RefineStats& stats,
-                        const PatchOptions& patch_options,
+                        const PatchGeometry& patch,
                         const std::string& path);
 
 }  // namespace ppc

@@ -120,12 +120,16 @@ void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineRe
   const PoseEstimate& p = proposals_[row];
   const EvalObject& o = objects_.at(p.obj_id);
   if (!montage_mesh_.count(p.obj_id)) montage_mesh_[p.obj_id] = renderer()->AddMesh(o.mesh);
-  PatchOptions po;
-  if (o.critic) po = o.critic->patch_options();
-  po.zoom_scale = config_.refine.zoom_scale;
-  if (!o.critic) {
-    po.patch_size = config_.montage_patch_size;
-    po.render_size = std::max(1, po.patch_size / 2);
+  // The patches the critic saw (its contract); the oracle sees none: the refiner's zoom at
+  // montage_patch_size.
+  PatchGeometry po;
+  if (o.critic) {
+    po = o.critic->patch();
+  } else {
+    po.zoom_scale = config_.refine.zoom_scale;
+    po.reference_size = config_.refine.reference_patch_size;
+    po.input_size = config_.montage_patch_size;
+    po.render_size = std::max(1, po.input_size / 2);
   }
   const std::string path = fmt::format("{}/montage_{:06d}_{:06d}_{:06d}_{}.png", args_.montage_dir, p.scene_id,
                                        p.im_id, p.obj_id, row);

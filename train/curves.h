@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "train/val_metrics.h"
+
 namespace ppc {
 
 struct EpochRecord {
@@ -18,15 +20,6 @@ struct EpochRecord {
 
 // Writes the plot to `path` (PNG, atomically). Precondition: at least one record.
 void WriteTrainingCurves(const std::vector<EpochRecord>& records, const std::string& path);
-
-// One validation sample as scored at the end of an epoch (val_predictions.csv, val_scatter.png).
-struct ValPrediction {
-  std::string kind;         // proposal kind (ProposalKindName)
-  double magnitude = 0;     // the proposal's magnitude (Proposal::magnitude)
-  double true_px = 0;       // unsaturated eq. (1) error
-  double target_px = 0;     // saturated training target
-  double predicted_px = 0;  // the critic's estimate
-};
 
 // The scatter of predicted against true error (both axes 0 to the saturation and beyond, clipped at
 // 60 px), coloured by proposal kind, with the 10 px near range marked; PNG, atomically.

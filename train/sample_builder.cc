@@ -18,15 +18,6 @@ Eigen::Matrix3Xd SubsampleVertices(const Eigen::Matrix3Xf& vertices, int max_poi
   return out;
 }
 
-PatchOptions SamplePatchOptions(const CriticOptions& model, const SampleOptions& sample) {
-  PatchOptions p;
-  p.zoom_scale = sample.zoom_scale;
-  p.patch_size = model.input_size;
-  p.render_size = model.RenderSize();
-  p.render_supersample = model.render_supersample;
-  return p;
-}
-
 cv::Mat SilhouetteMismatch(Renderer& renderer,
                            const SampleObject& object,
                            const Intrinsics& k,
@@ -60,14 +51,13 @@ TrainingSample BuildSample(const Observation& observation,
                            const Proposal& proposal,
                            const SampleObject& object,
                            const SampleOptions& options,
-                           const PatchOptions& patch,
+                           const PatchGeometry& patch,
                            Renderer& renderer,
                            bool with_mismatch) {
-  const int input_size = patch.patch_size;
+  const int input_size = patch.input_size;
   PPC_CHECK_MSG(input_size % 16 == 0, "input size " << input_size);
-  PPC_CHECK_EQ(patch.zoom_scale, options.zoom_scale);
   const Rigid3d& est = proposal.cam_from_model;
-  const ZoomWindow window = ComputeZoomWindow(observation.k, est, object.diameter_mm, options.zoom_scale);
+  const ZoomWindow window = ComputeZoomWindow(observation.k, est, object.diameter_mm, patch.zoom_scale);
   TrainingSample s;
   s.proposal = proposal;
   PatchPair pair = std::move(
@@ -85,7 +75,7 @@ TrainingSample BuildSample(const Observation& observation,
   for (const Rigid3d& sym : object.symmetries) {
     const Rigid3d gt = observation.cam_from_model * sym;
     const double e_sym = PatchReprojectionErrorPx(observation.k, object.points_in_model, object.diameter_mm,
-                                                  options.zoom_scale, options.reference_patch, est, gt);
+                                                  patch.zoom_scale, patch.reference_size, est, gt);
     if (e_sym < e) {
       e = e_sym;
       closest_gt = gt;

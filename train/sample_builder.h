@@ -43,17 +43,14 @@ struct SampleObject {
 // Evenly subsampled mesh vertices (at most `max_points`), as a 3 x M matrix in mm.
 Eigen::Matrix3Xd SubsampleVertices(const Eigen::Matrix3Xf& vertices, int max_points);
 
-// The critic's patch geometry for these options: S = model.input_size, its render size and
-// supersampling, the sample's zoom scale.
-PatchOptions SamplePatchOptions(const CriticOptions& model, const SampleOptions& sample);
-
-// Builds the sample for `observation` under `proposal` with patches of `patch` (patch_size S a
-// multiple of 16); with `with_mismatch` also TrainingSample::mismatch (model.mismatch_head).
+// Builds the sample for `observation` under `proposal` with the patches and target of the critic's
+// contract `patch` (TrainOptions::Patches(); input size S a multiple of 16) and the saturation of
+// `options`; with `with_mismatch` also TrainingSample::mismatch (model.mismatch_head).
 TrainingSample BuildSample(const Observation& observation,
                            const Proposal& proposal,
                            const SampleObject& object,
                            const SampleOptions& options,
-                           const PatchOptions& patch,
+                           const PatchGeometry& patch,
                            Renderer& renderer,
                            bool with_mismatch = false);
 

@@ -161,6 +161,9 @@ struct TrainOptions {
   DataOptions data;
   ScheduleOptions train;
   void Check() const;
+  // The critic's contract for these options (core/geometry/patch_geometry.h): the model's input and
+  // render sizes and supersampling, the sample's zoom scale and reference patch. Made here only.
+  PatchGeometry Patches() const { return model.Patches(sample.zoom_scale, sample.reference_patch); }
   template <class V>
   void VisitFields(V& v) {
     v("model", model);

@@ -90,7 +90,7 @@ TrainingSample TrainingData::Make(Renderer& renderer, const ObservationSource& s
 
 TrainingSample TrainingData::MakeFrom(Renderer& renderer, const Observation& obs, Rng& rng) const {
   const Proposal p = SampleProposal(obs.cam_from_model, object_.diameter_mm, options_.proposals, rng);
-  return BuildSample(obs, p, object_, options_.sample, SamplePatchOptions(options_.model, options_.sample), renderer,
+  return BuildSample(obs, p, object_, options_.sample, options_.Patches(), renderer,
                      options_.model.mismatch_head);
 }
 

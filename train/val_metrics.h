@@ -3,6 +3,7 @@
 // below a threshold (10 px: the range refinement works in).
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace ppc {
@@ -10,6 +11,15 @@ namespace ppc {
 // Spearman's rho: the Pearson correlation of the ranks (ties get their mean rank). 0 when either
 // side is constant. Precondition: equal sizes >= 2.
 double SpearmanRho(const std::vector<double>& a, const std::vector<double>& b);
+
+// One validation sample as scored at the end of an epoch (val_predictions.csv, val_scatter.png).
+struct ValPrediction {
+  std::string kind;         // proposal kind (ProposalKindName)
+  double magnitude = 0;     // the proposal's magnitude (Proposal::magnitude)
+  double true_px = 0;       // unsaturated eq. (1) error
+  double target_px = 0;     // saturated training target
+  double predicted_px = 0;  // the critic's estimate
+};
 
 struct ValMetrics {
   double mae_px = 0;         // mean |predicted - target| (targets saturated as in training)

@@ -28,9 +28,8 @@ refine:
   symmetric_twin: true            # eggbox / glue: refine the twin too, keep the lower estimate
   correct_negative_depth: true
   seed: 0
-critic:
-  zoom_scale: 1.2
-  render_size: 0                  # 0: S/2 (256 for the 512 px critic), then bilinear to S
+critic:                           # zoom, input and render sizes: the checkpoint's contract
+  render_size: 0                  # 0: the checkpoint's (S/2 = 256 for the 512 px critic)
   max_batch: 64
   device: auto
 renderer:

@@ -1,6 +1,7 @@
 #include "core/model/checkpoint.h"
 
 #include <ATen/CPUGeneratorImpl.h>
+#include <fmt/format.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/fs.h"
+#include "core/util/logging.h"
 
 namespace ppc {
 namespace {
@@ -27,55 +29,91 @@ int64_t ReadInt(torch::serialize::InputArchive& archive, const std::string& key,
   return value.toInt();
 }
 
-}  // namespace
-
-void SaveCheckpoint(const std::string& path,
-                    Critic& critic,
-                    torch::optim::Optimizer* optimizer,
-                    const CheckpointState& state,
-                    Critic* averaged) {
-  torch::serialize::OutputArchive root, model_archive;
-  critic->save(model_archive);
-  root.write("model", model_archive);
-  if (averaged) {
-    torch::serialize::OutputArchive averaged_archive;
-    (*averaged)->save(averaged_archive);
-    root.write("model_average", averaged_archive);
-  }
-  if (optimizer) {
-    torch::serialize::OutputArchive optimizer_archive;
-    optimizer->save(optimizer_archive);
-    root.write("optimizer", optimizer_archive);
-  }
-  root.write("epoch", c10::IValue(state.epoch));
-  root.write("step", c10::IValue(state.step));
-  root.write("rng_state", c10::IValue(state.rng_state));
-  root.write("config_yaml", c10::IValue(state.config_yaml));
-  root.write("critic_options_yaml", c10::IValue(YAML::Dump(OptionsToYaml(critic->options()))));
-  root.write("torch_cpu_rng", at::detail::getDefaultCPUGenerator().get_state());
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) EnsureDirectory(parent.string());
-  const std::string tmp = TempPathFor(path);
-  try {
-    root.save_to(tmp);
-  } catch (const c10::Error& e) {
-    std::remove(tmp.c_str());
-    throw IoError(path + ": cannot write checkpoint: " + e.what_without_backtrace());
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw IoError(path + ": cannot rename the temporary checkpoint into place");
-  }
-}
-
-CheckpointState LoadCheckpoint(const std::string& path,
-                               Critic& critic,
-                               torch::optim::Optimizer* optimizer,
-                               Critic* averaged) {
+torch::serialize::InputArchive OpenArchive(const std::string& path) {
   if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
   torch::serialize::InputArchive root;
   try {
     root.load_from(path);
+  } catch (const c10::Error& e) {
+    throw IoError(path + ": not a libtorch archive (" + e.what_without_backtrace() + ")");
+  }
+  return root;
+}
+
+CriticOptions ReadModelOptions(torch::serialize::InputArchive& root, const std::string& path) {
+  CriticOptions options;
+  ReadOptions(YAML::Load(ReadString(root, "critic_options_yaml", path)), path + ": critic_options_yaml:", &options);
+  return options;
+}
+
+void CheckFits(const PatchGeometry& patch, const CriticOptions& model, const std::string& where) {
+  if (patch.input_size != model.input_size || patch.render_size != model.RenderSize() ||
+      patch.render_supersample != model.render_supersample) {
+    throw IoError(fmt::format("{}: patch geometry (input {} px, render {} px x{}) does not fit the model options "
+                              "(input {} px, render {} px x{})",
+                              where, patch.input_size, patch.render_size, patch.render_supersample, model.input_size,
+                              model.RenderSize(), model.render_supersample));
+  }
+}
+
+// The checkpoint's patch geometry: its record, or for a checkpoint written before the record the
+// geometry its config_yaml trained with (a warning); `zoom_scale` / `reference_size` replace both.
+PatchGeometry ReadPatch(torch::serialize::InputArchive& root,
+                        const std::string& path,
+                        const CriticOptions& model,
+                        std::optional<double> zoom_scale = std::nullopt,
+                        std::optional<int> reference_size = std::nullopt) {
+  c10::IValue record;
+  PatchGeometry patch = model.Patches(1.2, 512);
+  if (root.try_read("patch_geometry_yaml", record) && record.isString()) {
+    ReadOptions(YAML::Load(record.toStringRef()), path + ": patch_geometry_yaml:", &patch);
+    CheckFits(patch, model, path);
+  } else {
+    c10::IValue config;
+    YAML::Node sample;
+    if (root.try_read("config_yaml", config) && config.isString()) {
+      try {
+        sample = YAML::Load(config.toStringRef())["sample"];
+      } catch (const YAML::Exception&) {
+        sample = YAML::Node();
+      }
+    }
+    const bool from_config = sample && sample.IsMap() && sample["zoom_scale"] && sample["reference_patch"];
+    if (!from_config && !(zoom_scale && reference_size)) {
+      throw IoError(path + ": checkpoint has no patch geometry record (written before it existed) and its config_yaml "
+                           "has no sample.zoom_scale and sample.reference_patch, so the patches it was trained on are "
+                           "unknown; convert it with `ppc_eval upgrade-critic --in " + path +
+                    " --out NEW.pt --zoom-scale Z --reference-size N` (the values it was trained with)");
+    }
+    if (from_config) {
+      patch.zoom_scale = sample["zoom_scale"].as<double>();
+      patch.reference_size = sample["reference_patch"].as<int>();
+    }
+    if (!zoom_scale && !reference_size) {
+      PPC_LOG_WARN("{}: a checkpoint without the patch geometry record (written before it existed): its geometry is "
+                   "taken from its config_yaml (zoom scale {}, reference patch {} px, input {} px, render {} px x{}); "
+                   "`ppc_eval upgrade-critic --in {} --out NEW.pt` writes the record",
+                   path, patch.zoom_scale, patch.reference_size, patch.input_size, patch.render_size,
+                   patch.render_supersample, path);
+    }
+  }
+  if (zoom_scale) patch.zoom_scale = *zoom_scale;
+  if (reference_size) patch.reference_size = *reference_size;
+  try {
+    patch.Check();
+  } catch (const std::invalid_argument& e) {
+    throw IoError(path + ": patch geometry: " + e.what());
+  }
+  return patch;
+}
+
+// Loads weights (and optionally the average and the optimiser) from the opened archive.
+CheckpointState LoadState(torch::serialize::InputArchive& root,
+                          const std::string& path,
+                          Critic& critic,
+                          torch::optim::Optimizer* optimizer,
+                          Critic* averaged) {
+  try {
     torch::serialize::InputArchive model_archive;
     root.read("model", model_archive);
     // Module::load adopts the stored shapes silently; compare them to the critic's own.
@@ -116,23 +154,98 @@ CheckpointState LoadCheckpoint(const std::string& path,
   return state;
 }
 
-Critic LoadCriticForInference(const std::string& path, CriticOptions* options_out) {
-  if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
-  CriticOptions options;
-  {
-    torch::serialize::InputArchive root;
-    try {
-      root.load_from(path);
-    } catch (const c10::Error& e) {
-      throw IoError(path + ": not a libtorch archive (" + e.what_without_backtrace() + ")");
-    }
-    ReadOptions(YAML::Load(ReadString(root, "critic_options_yaml", path)), path + ": critic_options_yaml:", &options);
+}  // namespace
+
+void SaveCheckpoint(const std::string& path,
+                    Critic& critic,
+                    torch::optim::Optimizer* optimizer,
+                    const CheckpointState& state,
+                    Critic* averaged) {
+  state.patch.Check();
+  CheckFits(state.patch, critic->options(), path + ": SaveCheckpoint");
+  torch::serialize::OutputArchive root, model_archive;
+  critic->save(model_archive);
+  root.write("model", model_archive);
+  if (averaged) {
+    torch::serialize::OutputArchive averaged_archive;
+    (*averaged)->save(averaged_archive);
+    root.write("model_average", averaged_archive);
   }
-  Critic critic(options);
-  LoadCheckpoint(path, critic, nullptr);
+  if (optimizer) {
+    torch::serialize::OutputArchive optimizer_archive;
+    optimizer->save(optimizer_archive);
+    root.write("optimizer", optimizer_archive);
+  }
+  root.write("epoch", c10::IValue(state.epoch));
+  root.write("step", c10::IValue(state.step));
+  root.write("rng_state", c10::IValue(state.rng_state));
+  root.write("config_yaml", c10::IValue(state.config_yaml));
+  root.write("critic_options_yaml", c10::IValue(YAML::Dump(OptionsToYaml(critic->options()))));
+  root.write("patch_geometry_yaml", c10::IValue(YAML::Dump(OptionsToYaml(state.patch))));
+  root.write("torch_cpu_rng", at::detail::getDefaultCPUGenerator().get_state());
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) EnsureDirectory(parent.string());
+  const std::string tmp = TempPathFor(path);
+  try {
+    root.save_to(tmp);
+  } catch (const c10::Error& e) {
+    std::remove(tmp.c_str());
+    throw IoError(path + ": cannot write checkpoint: " + e.what_without_backtrace());
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw IoError(path + ": cannot rename the temporary checkpoint into place");
+  }
+}
+
+CheckpointState LoadCheckpoint(const std::string& path,
+                               Critic& critic,
+                               torch::optim::Optimizer* optimizer,
+                               Critic* averaged) {
+  torch::serialize::InputArchive root = OpenArchive(path);
+  CheckpointState state = LoadState(root, path, critic, optimizer, averaged);
+  state.patch = ReadPatch(root, path, critic->options());
+  return state;
+}
+
+CriticContract ReadCriticContract(const std::string& path) {
+  torch::serialize::InputArchive root = OpenArchive(path);
+  CriticContract contract;
+  contract.model = ReadModelOptions(root, path);
+  contract.patch = ReadPatch(root, path, contract.model);
+  return contract;
+}
+
+Critic LoadCriticForInference(const std::string& path, CriticContract* contract_out) {
+  torch::serialize::InputArchive root = OpenArchive(path);
+  CriticContract contract;
+  contract.model = ReadModelOptions(root, path);
+  contract.patch = ReadPatch(root, path, contract.model);
+  Critic critic(contract.model);
+  LoadState(root, path, critic, nullptr, nullptr);
   critic->eval();
-  if (options_out) *options_out = options;
+  if (contract_out) *contract_out = contract;
   return critic;
+}
+
+CriticContract UpgradeCheckpoint(const std::string& in,
+                                 const std::string& out,
+                                 std::optional<double> zoom_scale,
+                                 std::optional<int> reference_size) {
+  torch::serialize::InputArchive root = OpenArchive(in);
+  torch::serialize::InputArchive probe;
+  if (root.try_read("optimizer", probe)) {
+    throw IoError(in + ": holds an optimiser state (a last.pt); upgrade the run's critic.pt, or resume the run with "
+                       "the current ppc_train, which rewrites last.pt with the patch geometry record");
+  }
+  CriticContract contract;
+  contract.model = ReadModelOptions(root, in);
+  contract.patch = ReadPatch(root, in, contract.model, zoom_scale, reference_size);
+  Critic critic(contract.model);
+  CheckpointState state = LoadState(root, in, critic, nullptr, nullptr);
+  state.patch = contract.patch;
+  SaveCheckpoint(out, critic, nullptr, state);
+  return contract;
 }
 
 }  // namespace ppc

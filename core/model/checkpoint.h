@@ -1,26 +1,40 @@
 // Critic checkpoints (ARCHITECTURE.md "Formats"): the weights, the optimiser state, epoch and step,
-// the RNG states (the trainer's Rng and torch's CPU generator), the critic's options and the
-// resolved run configuration, in one libtorch archive written to a temporary name and renamed.
+// the RNG states (the trainer's Rng and torch's CPU generator), the critic's contract (its model
+// options and its patch geometry, core/geometry/patch_geometry.h) and the resolved run
+// configuration, in one libtorch archive written to a temporary name and renamed.
+// Checkpoints written before the patch geometry record (issue 16) still load: their geometry is
+// taken from their config_yaml (sample.zoom_scale, sample.reference_patch) with a `warning:` line;
+// `ppc_eval upgrade-critic` rewrites such a critic.pt with the record.
 #pragma once
 
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
+#include "core/geometry/patch_geometry.h"
 #include "core/model/critic.h"
 
 namespace ppc {
+
+// What a critic needs to be used on any object: its network options and the patches it reads.
+struct CriticContract {
+  CriticOptions model;
+  PatchGeometry patch;
+};
 
 struct CheckpointState {
   int64_t epoch = 0;        // epochs completed
   int64_t step = 0;         // optimiser steps completed
   std::string rng_state;    // the trainer's Rng (mt19937_64 text state), "" if none
   std::string config_yaml;  // the resolved configuration of the run
+  PatchGeometry patch;      // the critic's patch geometry (must fit its model options)
 };
 
 // Writes model + optimiser + state to `path` atomically. `optimizer` may be null (weights only);
 // `averaged` (optional) is the trainer's exponential moving average of the weights, kept with them.
+// Precondition: state.patch fits critic->options() (input size, render size, supersampling).
 void SaveCheckpoint(const std::string& path,
                     Critic& critic,
                     torch::optim::Optimizer* optimizer,
@@ -36,8 +50,21 @@ CheckpointState LoadCheckpoint(const std::string& path,
                                torch::optim::Optimizer* optimizer,
                                Critic* averaged = nullptr);
 
+// The contract stored in the checkpoint at `path` (no weights are loaded). IoError naming the path
+// if it is no ppc checkpoint, or if it is an old one whose config does not give the geometry.
+CriticContract ReadCriticContract(const std::string& path);
+
 // Builds the critic a checkpoint was trained with (its stored CriticOptions), loads the weights,
-// and returns it in eval() mode on the CPU; `options_out` (optional) receives the options.
-Critic LoadCriticForInference(const std::string& path, CriticOptions* options_out = nullptr);
+// and returns it in eval() mode on the CPU; `contract_out` (optional) receives its contract.
+Critic LoadCriticForInference(const std::string& path, CriticContract* contract_out = nullptr);
+
+// Rewrites the weights-only checkpoint `in` (a critic.pt) to `out` with the patch geometry record:
+// the stored one, or for an old checkpoint the one of its config_yaml, where `zoom_scale` and
+// `reference_size` (when given) replace or supply the config's. IoError if `in` holds an optimiser
+// state (a last.pt: resuming with the current ppc_train rewrites it). Returns the contract written.
+CriticContract UpgradeCheckpoint(const std::string& in,
+                                 const std::string& out,
+                                 std::optional<double> zoom_scale = std::nullopt,
+                                 std::optional<int> reference_size = std::nullopt);
 
 }  // namespace ppc

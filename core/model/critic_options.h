@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/geometry/patch_geometry.h"
 #include "core/util/check.h"
 
 namespace ppc {
@@ -33,6 +34,17 @@ struct CriticOptions {
                                       // core/refine/patches.h). Stored with the checkpoint too.
 
   int RenderSize() const { return render_size > 0 ? render_size : input_size / 2; }
+  // The patch geometry of this network trained at `zoom_scale` with errors in a `reference_size`
+  // patch: its input size, render size and supersampling.
+  PatchGeometry Patches(double zoom_scale, int reference_size) const {
+    PatchGeometry p;
+    p.zoom_scale = zoom_scale;
+    p.reference_size = reference_size;
+    p.input_size = input_size;
+    p.render_size = RenderSize();
+    p.render_supersample = render_supersample;
+    return p;
+  }
 
   void Check() const {
     PPC_CHECK_MSG(backbone == "flownets" || backbone == "resnet18",

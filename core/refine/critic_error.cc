@@ -3,11 +3,12 @@
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 #include <future>
 
 #include "core/model/checkpoint.h"
+#include "core/model/device.h"
+#include "core/model/tensors.h"
 #include "core/util/check.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
@@ -17,13 +18,11 @@ namespace ppc {
 namespace fs = std::filesystem;
 
 void CriticErrorOptions::Check() const {
-  PPC_CHECK_GT(zoom_scale, 0.0);
   PPC_CHECK_GE(render_size, 0);
   PPC_CHECK_GT(max_batch, 0);
   PPC_CHECK_GT(pipeline_min_chunk, 0);
   PPC_CHECK_GE(intra_op_threads, 0);
-  PPC_CHECK_MSG(device == "cpu" || device == "cuda" || device == "auto",
-                "critic device must be cpu, cuda or auto, got '" << device << "'");
+  CheckDeviceName(device, "critic.device");
 }
 
 std::string FindCriticCheckpoint(const std::string& dir) {
@@ -44,7 +43,6 @@ std::string FindCriticCheckpoint(const std::string& dir) {
 
 struct CriticBackend::Impl {
   Critic critic{nullptr};
-  CriticOptions critic_options;
   torch::Device device{torch::kCPU};
 };
 
@@ -57,50 +55,47 @@ CriticBackend::CriticBackend(const std::string& checkpoint,
   options.Check();
   PPC_CHECK(renderer != nullptr);
   PPC_CHECK_GT(diameter_mm, 0.0);
-  impl_->critic = LoadCriticForInference(checkpoint, &impl_->critic_options);
-  const bool cuda = options.device == "cuda" || (options.device == "auto" && torch::cuda::is_available());
-  if (cuda) impl_->device = torch::Device(torch::kCUDA);
+  CriticContract contract;
+  impl_->critic = LoadCriticForInference(checkpoint, &contract);
+  impl_->device = PickDevice(options.device, "critic.device");
   impl_->critic->to(impl_->device);
   impl_->critic->eval();
   mesh_id_ = renderer->AddMesh(mesh);
-  patch_options_.zoom_scale = options.zoom_scale;
-  patch_options_.patch_size = impl_->critic_options.input_size;
-  patch_options_.render_size = options.render_size > 0 ? options.render_size : impl_->critic_options.RenderSize();
-  patch_options_.render_supersample = impl_->critic_options.render_supersample;
-  patch_options_.Check();
+  patch_ = contract.patch;
+  if (options.render_size > 0 && options.render_size != patch_.render_size) {
+    PPC_LOG_WARN("critic {}: critic.render_size {} replaces the render size {} px it was trained with", checkpoint,
+                 options.render_size, patch_.render_size);
+    patch_.render_size = options.render_size;
+  }
+  patch_.Check();
   max_batch_ = options.max_batch;
   pipeline_ = options.pipeline;
   pipeline_min_chunk_ = options.pipeline_min_chunk;
-  if (!cuda && options.intra_op_threads > 0) torch::set_num_threads(options.intra_op_threads);
-  PPC_LOG_INFO("critic {}: input {} px, rendered at {} px (x{} supersampled), device {}", checkpoint,
-               patch_options_.patch_size, patch_options_.render_size, patch_options_.render_supersample, device());
+  if (impl_->device.is_cpu() && options.intra_op_threads > 0) torch::set_num_threads(options.intra_op_threads);
+  PPC_LOG_INFO("critic {}: input {} px, rendered at {} px (x{} supersampled), zoom {}, device {}", checkpoint,
+               patch_.input_size, patch_.render_size, patch_.render_supersample, patch_.zoom_scale, device());
 }
 
 CriticBackend::~CriticBackend() = default;
 
-int CriticBackend::input_size() const { return patch_options_.patch_size; }
+int CriticBackend::input_size() const { return patch_.input_size; }
 
 std::string CriticBackend::device() const { return impl_->device.str(); }
 
 std::vector<PatchPair> CriticBackend::Patches(const cv::Mat& rgb, const Intrinsics& k, const std::vector<Rigid3d>& poses) {
   const double t0 = NowSeconds();
-  std::vector<PatchPair> pairs = MakePatches(*renderer_, mesh_id_, diameter_mm_, rgb, k, poses, patch_options_);
+  std::vector<PatchPair> pairs = MakePatches(*renderer_, mesh_id_, diameter_mm_, rgb, k, poses, patch_);
   timing_.patch_s += NowSeconds() - t0;
   return pairs;
 }
 
 namespace {
 
-// N x 3 x S x S float in [0, 1] from S x S CV_8UC3 RGB patches.
-torch::Tensor ToTensor(const std::vector<PatchPair>& pairs, size_t begin, size_t end, bool observed) {
-  const int s = pairs[begin].observed.rows;
-  torch::Tensor t = torch::empty({static_cast<int64_t>(end - begin), s, s, 3}, torch::kUInt8);
-  for (size_t i = begin; i < end; ++i) {
-    const cv::Mat m = (observed ? pairs[i].observed : pairs[i].rendered);
-    const cv::Mat c = m.isContinuous() ? m : m.clone();
-    std::memcpy(t[static_cast<int64_t>(i - begin)].data_ptr(), c.data, static_cast<size_t>(s) * s * 3);
-  }
-  return t.permute({0, 3, 1, 2}).to(torch::kFloat32).div_(255.0f);
+// Images [begin, end) of the observed or the rendered patches.
+std::vector<cv::Mat> Images(const std::vector<PatchPair>& pairs, size_t begin, size_t end, bool observed) {
+  std::vector<cv::Mat> images;
+  for (size_t i = begin; i < end; ++i) images.push_back(observed ? pairs[i].observed : pairs[i].rendered);
+  return images;
 }
 
 }  // namespace
@@ -113,8 +108,8 @@ std::vector<double> CriticBackend::Forward(const std::vector<PatchPair>& pairs) 
   errors.reserve(pairs.size());
   for (size_t begin = 0; begin < pairs.size(); begin += max_batch_) {
     const size_t end = std::min(pairs.size(), begin + static_cast<size_t>(max_batch_));
-    const torch::Tensor obs = ToTensor(pairs, begin, end, true).to(impl_->device);
-    const torch::Tensor rend = ToTensor(pairs, begin, end, false).to(impl_->device);
+    const torch::Tensor obs = RgbToTensor(Images(pairs, begin, end, true)).to(impl_->device);
+    const torch::Tensor rend = RgbToTensor(Images(pairs, begin, end, false)).to(impl_->device);
     const torch::Tensor e = impl_->critic->EstimateError(obs, rend).to(torch::kCPU).to(torch::kFloat64).contiguous();
     const double* p = e.data_ptr<double>();
     errors.insert(errors.end(), p, p + e.numel());

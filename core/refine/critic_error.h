@@ -18,9 +18,12 @@
 
 namespace ppc {
 
+// How a trained critic is run. What it is fed (zoom, sizes, supersampling) is its checkpoint's
+// contract (core/geometry/patch_geometry.h), not an option here.
 struct CriticErrorOptions {
-  double zoom_scale = 1.2;  // window side / projected diameter
-  int render_size = 0;      // rendering side before the upsampling; 0: S/2 (paper)
+  // > 0: render at this side instead of the checkpoint's render size (an experiment that breaks the
+  // critic's contract; a `warning:` line says so). 0: the checkpoint's.
+  int render_size = 0;
   int max_batch = 64;       // candidates per forward pass (larger batches are split)
   std::string device = "auto";  // "cpu", "cuda" or "auto" (CUDA when available)
   // Overlap patch making (warps + rendering) with the critic: the candidates of one EvaluateMany
@@ -33,7 +36,6 @@ struct CriticErrorOptions {
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
-    v("zoom_scale", zoom_scale);
     v("render_size", render_size);
     v("max_batch", max_batch);
     v("device", device);
@@ -80,9 +82,9 @@ class CriticBackend : public ErrorBackend {
   std::vector<double> Forward(const std::vector<PatchPair>& pairs);
 
   int input_size() const;
-  // The patch geometry of the candidates: the checkpoint's input size, render size (critic.render_size
-  // overrides it) and supersampling.
-  const PatchOptions& patch_options() const { return patch_options_; }
+  // The patch geometry of the candidates: the checkpoint's (critic.render_size may override its
+  // render size).
+  const PatchGeometry& patch() const { return patch_; }
   double diameter_mm() const { return diameter_mm_; }
   const CriticTiming& timing() const { return timing_; }
   std::string device() const;
@@ -97,7 +99,7 @@ class CriticBackend : public ErrorBackend {
   Renderer* renderer_;
   int mesh_id_;
   double diameter_mm_;
-  PatchOptions patch_options_;
+  PatchGeometry patch_;
   int max_batch_ = 64;
   bool pipeline_ = true;
   int pipeline_min_chunk_ = 8;

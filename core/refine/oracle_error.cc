@@ -38,7 +38,7 @@ std::vector<double> OracleErrorFunction::Evaluate(const std::vector<Rigid3d>& ca
     double best = std::numeric_limits<double>::infinity();
     for (const Rigid3d& gt : gts_) {
       best = std::min(best, PatchReprojectionErrorPx(k_, points_, diameter_mm_, options_.zoom_scale,
-                                                     options_.patch_size, pose, gt));
+                                                     options_.reference_size, pose, gt));
     }
     errors.push_back(best);
   }

@@ -13,7 +13,7 @@ namespace ppc {
 
 struct OracleErrorOptions {
   double zoom_scale = 1.2;   // window side / projected diameter
-  int patch_size = 512;      // reference patch N
+  int reference_size = 512;  // reference patch N
   int max_points = 1000;     // model points used (evenly strided subset of the given points)
 };
 

@@ -7,32 +7,23 @@
 
 namespace ppc {
 
-void PatchOptions::Check() const {
-  PPC_CHECK_GT(zoom_scale, 0.0);
-  PPC_CHECK_GT(patch_size, 0);
-  PPC_CHECK_GT(render_size, 0);
-  PPC_CHECK_LE(render_size, patch_size);
-  PPC_CHECK_GE(render_supersample, 1);
-  PPC_CHECK_LE(render_supersample, 8);
-}
-
 std::vector<PatchPair> MakePatches(Renderer& renderer,
                                    int mesh_id,
                                    double diameter_mm,
                                    const cv::Mat& rgb,
                                    const Intrinsics& k,
                                    const std::vector<Rigid3d>& poses,
-                                   const PatchOptions& options) {
-  options.Check();
+                                   const PatchGeometry& patch) {
+  patch.Check();
   PPC_CHECK_EQ(rgb.type(), CV_8UC3);
   std::vector<PatchPair> pairs(poses.size());
   std::vector<RenderRequest> requests(poses.size());
   for (size_t i = 0; i < poses.size(); ++i) {
-    const ZoomWindow window = ComputeZoomWindow(k, poses[i], diameter_mm, options.zoom_scale);
-    pairs[i].observed = WarpToPatch(rgb, window, options.patch_size);
+    const ZoomWindow window = ComputeZoomWindow(k, poses[i], diameter_mm, patch.zoom_scale);
+    pairs[i].observed = WarpToPatch(rgb, window, patch.input_size);
     RenderRequest& r = requests[i];
     r.items = {RenderItem{mesh_id, poses[i], 1}};
-    const int side = options.render_size * options.render_supersample;
+    const int side = patch.render_size * patch.render_supersample;
     r.k = PatchIntrinsics(k, window, side);
     r.width = r.height = side;
     // The object spans ~1/1.2 of the window: clip planes around its centre depth.
@@ -43,14 +34,14 @@ std::vector<PatchPair> MakePatches(Renderer& renderer,
   std::vector<RenderOutput> outputs = renderer.RenderBatch(requests);
   for (size_t i = 0; i < poses.size(); ++i) {
     cv::Mat rendered = outputs[i].rgb;
-    if (options.render_supersample > 1) {
+    if (patch.render_supersample > 1) {
       // Box filter over k x k blocks: pixel centres stay aligned (u_hi + 0.5 = k (u + 0.5)).
-      cv::resize(rendered, rendered, cv::Size(options.render_size, options.render_size), 0, 0, cv::INTER_AREA);
+      cv::resize(rendered, rendered, cv::Size(patch.render_size, patch.render_size), 0, 0, cv::INTER_AREA);
     }
-    if (options.render_size == options.patch_size) {
+    if (patch.render_size == patch.input_size) {
       pairs[i].rendered = rendered;
     } else {
-      cv::resize(rendered, pairs[i].rendered, cv::Size(options.patch_size, options.patch_size), 0, 0, cv::INTER_LINEAR);
+      cv::resize(rendered, pairs[i].rendered, cv::Size(patch.input_size, patch.input_size), 0, 0, cv::INTER_LINEAR);
     }
   }
   return pairs;

@@ -1,5 +1,6 @@
-// The two inputs of the critic for candidate poses (paper sec. 3, Part I): for each pose its own
-// zoom window (ComputeZoomWindow, scale 1.2), the observed patch Z_theta I_obs = WarpToPatch(image,
+// The two inputs of the critic for candidate poses (paper sec. 3, Part I), by the critic's
+// contract (core/geometry/patch_geometry.h): for each pose its own zoom window (ComputeZoomWindow,
+// scale 1.2), the observed patch Z_theta I_obs = WarpToPatch(image,
 // window, S) (bilinear), and the Lambertian rendering (light at the camera, black background) in
 // PatchIntrinsics at the render size (S/2 in the paper) bilinearly resized to S. All renderings of
 // one call go through ONE Renderer::RenderBatch. Training samples (train/sample_builder.h) are made
@@ -14,25 +15,11 @@
 #include <vector>
 
 #include "core/geometry/intrinsics.h"
+#include "core/geometry/patch_geometry.h"
 #include "core/geometry/rigid3.h"
 #include "core/render/renderer.h"
 
 namespace ppc {
-
-struct PatchOptions {
-  double zoom_scale = 1.2;   // window side / projected diameter
-  int patch_size = 512;      // S: side of both patches, px
-  int render_size = 256;     // side of the rendering before the resize to S, px (paper: S/2)
-  int render_supersample = 1;  // rendered at this multiple of render_size, area-averaged down (1: paper)
-  void Check() const;
-  template <class V>
-  void VisitFields(V& v) {
-    v("zoom_scale", zoom_scale);
-    v("patch_size", patch_size);
-    v("render_size", render_size);
-    v("render_supersample", render_supersample);
-  }
-};
 
 struct PatchPair {
   cv::Mat observed;  // S x S CV_8UC3 RGB, zero outside the frame
@@ -46,12 +33,13 @@ struct PatchPair {
 // @param rgb          observed image, CV_8UC3 RGB
 // @param k            its intrinsics
 // @param poses        cam_from_model candidates (z > 0)
+// @param patch        the critic's patch geometry
 std::vector<PatchPair> MakePatches(Renderer& renderer,
                                    int mesh_id,
                                    double diameter_mm,
                                    const cv::Mat& rgb,
                                    const Intrinsics& k,
                                    const std::vector<Rigid3d>& poses,
-                                   const PatchOptions& options);
+                                   const PatchGeometry& patch);
 
 }  // namespace ppc

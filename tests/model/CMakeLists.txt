@@ -1,2 +1,3 @@
 ppc_add_test(NAME model/critic_test SRCS critic_test.cc LINK_LIBS ppc_model)
 ppc_add_test(NAME model/weights_test SRCS weights_test.cc LINK_LIBS ppc_model)
+ppc_add_test(NAME model/checkpoint_compat_test SRCS checkpoint_compat_test.cc LINK_LIBS ppc_model)

@@ -92,7 +92,7 @@ TEST_CASE("Checkpoint.RoundTripWithOptimizer", "[model]") {
   const CriticOutput out = a->forward(torch::rand({2, 3, 64, 64}), torch::rand({2, 3, 64, 64}));
   out.error_px.sum().backward();
   adam_a.step();
-  CheckpointState state{3, 42, "rng text", "train: {epochs: 3}\n"};
+  CheckpointState state{3, 42, "rng text", "train: {epochs: 3}\n", o.Patches(1.1, 256)};
   SaveCheckpoint(dir.File("ck/last.pt"), a, &adam_a, state);
   CHECK(std::distance(std::filesystem::directory_iterator(dir.File("ck")), {}) == 1);  // no temp left
   const torch::Tensor after_save = torch::rand({4});
@@ -118,9 +118,15 @@ TEST_CASE("Checkpoint.RoundTripWithOptimizer", "[model]") {
   adam_b.step();
   for (const auto& item : a->named_parameters()) CHECK(torch::allclose(item.value(), b->named_parameters()[item.key()]));
 
-  CriticOptions got;
+  CHECK(s.patch == state.patch);
+  CriticContract got;
   Critic c = LoadCriticForInference(dir.File("ck/last.pt"), &got);
-  CHECK(got.width == 0.25);
+  CHECK(got.model.width == 0.25);
+  CHECK(got.patch.zoom_scale == 1.1);
+  CHECK(got.patch.reference_size == 256);
+  CHECK(got.patch.input_size == 64);
+  CHECK(got.patch.render_size == 32);
+  CHECK(ReadCriticContract(dir.File("ck/last.pt")).patch == state.patch);
   CHECK_FALSE(c->is_training());
   REQUIRE_THROWS_WITH(LoadCheckpoint(dir.File("nope.pt"), b, nullptr), Catch::Contains("no such checkpoint"));
   CriticOptions other = o;

@@ -18,7 +18,8 @@
 namespace ppc {
 namespace {
 
-std::string WriteTinyCritic(const testing::TempDir& dir) {
+// A tiny untrained critic saved with the patch geometry of zoom `zoom_scale`.
+std::string WriteTinyCritic(const testing::TempDir& dir, double zoom_scale = 1.2) {
   torch::manual_seed(3);
   CriticOptions o;
   o.input_size = 64;
@@ -26,7 +27,9 @@ std::string WriteTinyCritic(const testing::TempDir& dir) {
   o.fc_hidden = 16;
   Critic critic(o);
   const std::string path = dir.File("critic.pt");
-  SaveCheckpoint(path, critic, nullptr, CheckpointState{});
+  CheckpointState state;
+  state.patch = o.Patches(zoom_scale, 512);
+  SaveCheckpoint(path, critic, nullptr, state);
   return path;
 }
 
@@ -72,6 +75,36 @@ TEST_CASE("CriticErrorFunction.PipelineMatchesPlainPath", "[refine]") {
   // The estimates depend on the pose (a constant function would pass the equalities above).
   CHECK(*std::max_element(ea.begin(), ea.end()) > *std::min_element(ea.begin(), ea.end()));
   CHECK(piped.timing().poses == 20);
+}
+
+TEST_CASE("CriticBackend.PatchesFollowTheCheckpointsContract", "[refine]") {
+  // A critic trained at zoom 1.5 gets zoom 1.5 patches; no eval option can change the zoom, and
+  // critic.render_size replaces only the render size (with a warning).
+  testing::TempDir dir;
+  const std::string checkpoint = WriteTinyCritic(dir, 1.5);
+  Renderer renderer;
+  const Mesh mesh = MakeGeodesicSphere(8, 50.0f, Eigen::Vector3f(0.8f, 0.3f, 0.2f));
+  CriticErrorOptions options;
+  options.device = "cpu";
+  CriticBackend backend(checkpoint, &renderer, mesh, 100.0, options);
+  CHECK(backend.patch().zoom_scale == 1.5);
+  CHECK(backend.patch().input_size == 64);
+  CHECK(backend.patch().render_size == 32);
+  const Intrinsics k{572.4, 573.6, 325.3, 242.0};
+  cv::Mat image(480, 640, CV_8UC3);
+  cv::randu(image, 0, 255);
+  const std::vector<Rigid3d> poses = {Rigid3d(ExpSO3(Eigen::Vector3d(0.1, 0.2, 0.0)), Eigen::Vector3d(5, -3, 600))};
+  const std::vector<PatchPair> got = backend.Patches(image, k, poses);
+  PatchGeometry at_12 = backend.patch();
+  at_12.zoom_scale = 1.2;
+  const int mesh_id = renderer.AddMesh(mesh);
+  const std::vector<PatchPair> other = MakePatches(renderer, mesh_id, 100.0, image, k, poses, at_12);
+  const std::vector<PatchPair> same = MakePatches(renderer, mesh_id, 100.0, image, k, poses, backend.patch());
+  CHECK(cv::norm(got[0].observed, same[0].observed, cv::NORM_INF) == 0.0);
+  CHECK(cv::norm(got[0].rendered, same[0].rendered, cv::NORM_INF) == 0.0);
+  CHECK(cv::norm(got[0].observed, other[0].observed, cv::NORM_INF) > 0.0);
+  options.render_size = 48;
+  CHECK(CriticBackend(checkpoint, &renderer, mesh, 100.0, options).patch().render_size == 48);
 }
 
 }  // namespace

@@ -30,12 +30,12 @@ TEST_CASE("MakePatches.SupersamplingApproachesTheAreaAverage", "[refine]") {
   // A sphere off the optical axis and a slightly turned one: silhouettes cut pixels anywhere.
   const std::vector<Rigid3d> poses = {Rigid3d(ExpSO3(Eigen::Vector3d(0.1, 0.2, 0.3)), Eigen::Vector3d(13, -7, 640)),
                                       Rigid3d(ExpSO3(Eigen::Vector3d(-0.3, 0.1, 0.0)), Eigen::Vector3d(-21, 9, 590))};
-  PatchOptions reference;
-  reference.patch_size = reference.render_size = 512;
+  PatchGeometry reference;
+  reference.input_size = reference.render_size = 512;
   const std::vector<PatchPair> fine = MakePatches(renderer, mesh, 100.0, rgb, k, poses, reference);
-  PatchOptions plain;
-  plain.patch_size = plain.render_size = 32;
-  PatchOptions super = plain;
+  PatchGeometry plain;
+  plain.input_size = plain.render_size = 32;
+  PatchGeometry super = plain;
   super.render_supersample = 4;
   const std::vector<PatchPair> a = MakePatches(renderer, mesh, 100.0, rgb, k, poses, plain);
   const std::vector<PatchPair> b = MakePatches(renderer, mesh, 100.0, rgb, k, poses, super);

@@ -249,8 +249,8 @@ TEST_CASE("TrainPipeline.SymmetryAwareTargetOfTheTwinPose", "[train]") {
   Proposal twin;
   twin.cam_from_model = obs.cam_from_model * sym[1];
   SampleOptions so;
-  PatchOptions patch;
-  patch.patch_size = 64;
+  PatchGeometry patch;
+  patch.input_size = 64;
   patch.render_size = 32;
   patch.zoom_scale = so.zoom_scale;
   const TrainingSample plain = BuildSample(obs, twin, object, so, patch, renderer);

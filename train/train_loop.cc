@@ -1,0 +1,150 @@
+#include "train/train_loop.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/model/tensors.h"
+#include "core/model/weights.h"
+#include "core/util/logging.h"
+#include "core/util/rng.h"
+
+namespace ppc {
+namespace {
+
+// averaged = decay * averaged + (1 - decay) * critic, over parameters and floating-point buffers
+// (BatchNorm running statistics); other buffers (batch counters) are copied.
+void UpdateAverage(Critic& averaged, Critic& critic, double decay) {
+  torch::NoGradGuard no_grad;
+  auto a = averaged->parameters(), p = critic->parameters();
+  for (size_t i = 0; i < a.size(); ++i) a[i].mul_(decay).add_(p[i], 1.0 - decay);
+  auto ab = averaged->buffers(), pb = critic->buffers();
+  for (size_t i = 0; i < ab.size(); ++i) {
+    if (ab[i].is_floating_point()) {
+      ab[i].mul_(decay).add_(pb[i], 1.0 - decay);
+    } else {
+      ab[i].copy_(pb[i]);
+    }
+  }
+}
+
+}  // namespace
+
+Batch ToBatch(const std::vector<TrainingSample>& samples, const torch::Device& device) {
+  Batch b;
+  std::vector<cv::Mat> obs, rend, seg, mismatch;
+  b.target = torch::empty({static_cast<long>(samples.size())}, torch::kFloat32);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const TrainingSample& s = samples[i];
+    b.target[static_cast<long>(i)] = s.target_px;
+    b.target_px.push_back(s.target_px);
+    b.true_px.push_back(s.true_px);
+    b.proposals.push_back(s.proposal);
+    obs.push_back(s.obs);
+    rend.push_back(s.rend);
+    seg.push_back(s.seg);
+    mismatch.push_back(s.mismatch);
+  }
+  b.obs = RgbToTensor(obs).to(device);
+  b.rend = RgbToTensor(rend).to(device);
+  b.seg = MapsToTensor(seg).to(device);
+  if (!samples[0].mismatch.empty()) b.mismatch = MapsToTensor(mismatch).to(device);
+  b.target = b.target.to(device);
+  return b;
+}
+
+CriticLoss ComputeLoss(const CriticOutput& out, const Batch& batch, const ScheduleOptions& sch) {
+  CriticLoss loss;
+  const double offset = sch.reproj_log_offset_px;
+  loss.l1 = offset <= 0 ? torch::l1_loss(out.error_px, batch.target)
+                        : torch::l1_loss(torch::log(out.error_px + offset), torch::log(batch.target + offset));
+  loss.bce = torch::binary_cross_entropy_with_logits(out.seg_logits, batch.seg);
+  loss.total = sch.reproj_weight * loss.l1 + sch.seg_weight * loss.bce;
+  if (sch.mismatch_weight > 0) {
+    loss.total =
+        loss.total + sch.mismatch_weight * torch::binary_cross_entropy_with_logits(out.mismatch_logits, batch.mismatch);
+  }
+  return loss;
+}
+
+TrainModel::TrainModel(const TrainOptions& options, const torch::Device& device_in)
+    : critic(nullptr), device(device_in) {
+  const ScheduleOptions& sch = options.train;
+  torch::manual_seed(DeriveSeed(sch.seed, 1));
+  critic = Critic(options.model);
+  if (!sch.pretrained.empty()) {
+    const WeightImportStats st = ImportFlowNet2SWeights(sch.pretrained, critic);
+    PPC_LOG_INFO("loaded {} FlowNet2-S tensors from {} ({} unused)", st.loaded, sch.pretrained, st.ignored.size());
+  }
+  critic->to(device);
+  if (sch.weight_average > 0) {  // the moving average starts at the initial weights
+    averaged = Critic(options.model);
+    averaged->to(device);
+    UpdateAverage(averaged, critic, 0.0);  // = a copy
+  }
+  adam = std::make_unique<torch::optim::Adam>(critic->parameters(),
+                                              torch::optim::AdamOptions(sch.lr).weight_decay(sch.weight_decay));
+}
+
+StepLosses TrainStep(TrainModel& m, const Batch& batch, const ScheduleOptions& sch, int epoch, int batch_index) {
+  torch::manual_seed(DeriveSeed(sch.seed, 2, static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch_index)));
+  const CriticOutput out = m.critic->forward(batch.obs, batch.rend);
+  const CriticLoss loss = ComputeLoss(out, batch, sch);
+  StepLosses r;
+  r.loss = loss.total.item<double>();
+  if (!std::isfinite(r.loss))
+    throw std::runtime_error(fmt::format("non-finite loss at epoch {} batch {}; lower train.lr", epoch + 1, batch_index));
+  m.adam->zero_grad();
+  loss.total.backward();
+  m.adam->step();
+  ++m.step;
+  if (m.averaged) UpdateAverage(m.averaged, m.critic, std::min(sch.weight_average, (1.0 + m.step) / (10.0 + m.step)));
+  r.l1 = loss.l1.item<double>();
+  r.bce = loss.bce.item<double>();
+  return r;
+}
+
+double EpochLr(const ScheduleOptions& sch, int epoch) {
+  return sch.lr * std::pow(sch.lr_gamma, epoch / sch.lr_step_epochs);
+}
+
+double TrainEpoch(TrainModel& m,
+                  BatchLoader& loader,
+                  const ScheduleOptions& sch,
+                  int epoch,
+                  const std::function<void(int, double, const StepLosses&)>& on_step) {
+  const double lr = EpochLr(sch, epoch);
+  for (auto& group : m.adam->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+  double loss_sum = 0;
+  for (int b = 0; b < sch.batches_per_epoch; ++b) {
+    const StepLosses losses = TrainStep(m, ToBatch(loader.Next(), m.device), sch, epoch, b);
+    loss_sum += losses.loss;
+    if (on_step) on_step(b, lr, losses);
+  }
+  return loss_sum / sch.batches_per_epoch;
+}
+
+ValMetrics Evaluate(Critic& critic, const std::vector<Batch>& val, std::vector<ValPrediction>* predictions) {
+  torch::NoGradGuard no_grad;
+  critic->eval();
+  predictions->clear();
+  for (const Batch& b : val) {
+    const torch::Tensor e = critic->EstimateError(b.obs, b.rend).to(torch::kCPU).to(torch::kDouble).contiguous();
+    for (size_t i = 0; i < b.proposals.size(); ++i) {
+      const Proposal& p = b.proposals[i];
+      predictions->push_back({ProposalKindName(p.kind), p.magnitude, b.true_px[i], b.target_px[i],
+                              e[static_cast<long>(i)].item<double>()});
+    }
+  }
+  critic->train();
+  std::vector<double> pred, target, truth;
+  for (const ValPrediction& p : *predictions) {
+    pred.push_back(p.predicted_px);
+    target.push_back(p.target_px);
+    truth.push_back(p.true_px);
+  }
+  return ComputeValMetrics(pred, target, truth);
+}
+
+}  // namespace ppc
