@@ -9,7 +9,8 @@
 #include "core/io/bop/gt_info.h"
 #include "core/util/fs.h"
 #include "datagen/bop_split_files.h"
-#include "datagen/shard_plan.h"
+#include "core/synth/shard_plan.h"
+#include "datagen/bop_output.h"
 
 namespace ppc {
 namespace fs = std::filesystem;

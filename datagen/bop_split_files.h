@@ -9,8 +9,8 @@
 #include "core/io/bop/camera.h"
 #include "core/io/bop/scene.h"
 #include "core/io/bop/targets.h"
-#include "datagen/datagen_options.h"
-#include "datagen/frame_generator.h"
+#include "core/synth/datagen_options.h"
+#include "core/synth/frame_generator.h"
 
 namespace ppc {
 

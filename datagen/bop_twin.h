@@ -10,8 +10,8 @@
 #include "core/io/bop/camera.h"
 #include "core/io/bop/dataset.h"
 #include "core/io/bop/targets.h"
-#include "datagen/frame_generator.h"
-#include "datagen/shard_plan.h"
+#include "core/synth/frame_generator.h"
+#include "core/synth/shard_plan.h"
 
 namespace ppc {
 

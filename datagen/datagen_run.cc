@@ -12,9 +12,11 @@
 #include "core/util/logging.h"
 #include "core/util/progress.h"
 #include "datagen/bop_twin.h"
-#include "datagen/datagen_options.h"
-#include "datagen/frame_generator.h"
-#include "datagen/shard_plan.h"
+#include "core/synth/datagen_options.h"
+#include "core/synth/frame_generator.h"
+#include "core/synth/shard_plan.h"
+#include "core/synth/synth_run.h"
+#include "datagen/bop_output.h"
 
 namespace ppc {
 namespace {
@@ -37,19 +39,14 @@ void CheckArgs(const DatagenArgs& a) {
   if (a.frames < 0) throw UsageError("--frames must be positive");
 }
 
-// The whole configuration as written to resolved_config.yaml; its hash identifies the shards.
-YAML::Node ResolvedConfig(const DatagenOptions& options, const DatagenArgs& a, const ShardPlan& plan) {
-  YAML::Node root = OptionsToYaml(options);
-  YAML::Node run(YAML::NodeType::Map);
-  run["format"] = a.format;
-  run["seed"] = a.seed;
-  run["num_shards"] = plan.num_shards;
-  if (!a.like.empty()) run["like"] = a.like;
-  YAML::Node ids(YAML::NodeType::Sequence);
-  for (int id : a.obj_ids) ids.push_back(id);
-  run["obj_ids"] = ids;
-  root["run"] = run;
-  return root;
+SynthRunRecord Record(const DatagenArgs& a, const ShardPlan& plan) {
+  SynthRunRecord r;
+  r.format = a.format;
+  r.seed = a.seed;
+  r.num_shards = plan.num_shards;
+  r.like = a.like;
+  r.obj_ids = a.obj_ids;
+  return r;
 }
 
 std::function<void()> AbortHook() {
@@ -99,8 +96,7 @@ DatagenSummary RunLike(const DatagenArgs& args,
   }
   options.renderer.atlas_max_pixels =
       std::max(options.renderer.atlas_max_pixels, options.renderer.max_width * options.renderer.max_height);
-  EnsureDirectory(args.out);
-  WriteYamlFile(ResolvedConfig(options, args, plan), args.out + "/resolved_config.yaml");
+  WriteSynthRunFiles(options, Record(args, plan), args.out);
   FrameGenerator generator(options, dataset, {}, backgrounds, true);
   PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, the Phong twin of {}: {} images in {} scenes, targets {}",
                generator.gl_renderer(), backgrounds.Describe(), source.split_dir, plan.frames, plan.num_shards,
@@ -120,9 +116,7 @@ DatagenSummary RunLike(const DatagenArgs& args,
 
 DatagenSummary RunDatagen(const DatagenArgs& args) {
   CheckArgs(args);
-  const YAML::Node node = LoadConfigYaml(args.config, args.overrides);
-  DatagenOptions options;
-  ReadOptions(node, args.config.empty() ? "config:" : args.config + ":", &options);
+  DatagenOptions options = LoadOptions<DatagenOptions>(args.config, args.overrides);
   if (args.frames > 0) options.output.frames = args.frames;
   const BopDataset dataset(args.dataset);
   const BackgroundSource backgrounds(args.backgrounds, options.output.background_image_set);
@@ -132,9 +126,7 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
     throw UsageError("--shard-index " + std::to_string(args.shard_index) + " is out of range: there are " +
                      std::to_string(plan.num_shards) + " shards");
   }
-  const YAML::Node resolved = ResolvedConfig(options, args, plan);
-  EnsureDirectory(args.out);
-  WriteYamlFile(resolved, args.out + "/resolved_config.yaml");
+  const std::string config_hash = WriteSynthRunFiles(options, Record(args, plan), args.out);
 
   FrameGenerator generator(options, dataset, args.obj_ids, backgrounds, args.format == "bop");
   PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, {} frames in {} shards{}", generator.gl_renderer(),
@@ -150,7 +142,7 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
   }
   context.seed = args.seed;
   context.out = args.out;
-  context.config_hash = YamlHash(resolved);
+  context.config_hash = config_hash;
   int64_t total = 0;
   for (int s : context.shards) total += plan.End(s) - plan.Begin(s);
   if (args.format == "hdf5") total *= static_cast<int64_t>(args.obj_ids.size());

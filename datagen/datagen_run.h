@@ -1,5 +1,6 @@
 // The ppc_datagen run: configuration, dataset, backgrounds and renderer set up, the shards of this
-// run built (HDF5 shards or a BOP split), resolved_config.yaml written, a summary returned.
+// run built (HDF5 shards or a BOP split), resolved_config.yaml and run.yaml written (core/synth/synth_run.h),
+// a summary returned.
 #pragma once
 
 #include <cstdint>

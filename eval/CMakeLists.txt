@@ -16,9 +16,10 @@ ppc_add_library(ppc_eval_score
   SRCS score_command.cc score_depth.cc
   PUBLIC_LINK_LIBS ppc_eval_shards ppc_metrics ppc_render ppc_io ppc_cli CLI11::CLI11
   PRIVATE_LINK_LIBS fmt::fmt)
-# `bench` (BENCH engineer) times every stage, so it also links the train and datagen libraries.
+# `bench` (BENCH engineer) times every stage with the core libraries the executables use
+# (core/synth for datagen, core/training for the training loop); it links no other executable's.
 ppc_add_library(ppc_eval_bench
   SRCS bench_command.cc bench_pipeline.cc bench_model.cc bench_refine.cc bench_score.cc
-  PUBLIC_LINK_LIBS ppc_eval_lib ppc_train_lib ppc_datagen_lib ppc_metrics CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC_LINK_LIBS ppc_eval_lib ppc_training ppc_synth ppc_metrics CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE_LINK_LIBS fmt::fmt)
 ppc_add_executable(ppc_eval SRCS main.cc LINK_LIBS ppc_eval_bench ppc_eval_lib ppc_eval_score ppc_cli)

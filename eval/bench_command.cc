@@ -90,9 +90,8 @@ int RunBench(BenchCommandOptions options) {
   options.Check();
   BenchContext ctx;
   ctx.options = options;
-  ctx.eval = LoadEvalConfig(options.config, options.overrides);
-  if (!options.train_config.empty())
-    ReadOptions(LoadConfigYaml(options.train_config), options.train_config + ":", &ctx.train);
+  ctx.eval = LoadOptions<EvalConfig>(options.config, options.overrides);
+  if (!options.train_config.empty()) ctx.train = LoadOptions<TrainOptions>(options.train_config);
   ctx.scratch = options.json + ".scratch";
   ScratchGuard guard{ctx.scratch};
   std::filesystem::remove_all(ctx.scratch);

@@ -6,9 +6,9 @@
 #include "core/util/check.h"
 #include "core/util/progress.h"
 #include "eval/bench_sections.h"
-#include "train/batch_loader.h"
-#include "train/train_loop.h"
-#include "train/training_data.h"
+#include "core/training/batch_loader.h"
+#include "core/training/train_loop.h"
+#include "core/training/training_data.h"
 
 namespace ppc {
 namespace {

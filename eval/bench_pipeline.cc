@@ -2,10 +2,16 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/io/backgrounds.h"
+#include "core/io/bop/dataset.h"
 #include "core/render/render_bench.h"
+#include "core/synth/frame_generator.h"
+#include "core/synth/shard_plan.h"
+#include "core/synth/synth_run.h"
 #include "core/util/check.h"
+#include "core/util/config.h"
 #include "core/util/logging.h"
-#include "datagen/datagen_run.h"
+#include "core/util/progress.h"
 #include "eval/bench_sections.h"
 
 namespace ppc {
@@ -42,23 +48,38 @@ nlohmann::json BenchRender(BenchContext& ctx) {
 }
 
 nlohmann::json BenchDatagen(BenchContext& ctx) {
-  DatagenArgs args;
-  args.config = ctx.options.datagen_config;
-  args.dataset = ctx.options.dataset;
-  args.obj_ids = {ctx.options.obj_id};
-  args.out = ctx.scratch + "/datagen";
-  args.format = "hdf5";
-  args.frames = ctx.options.datagen_frames;
-  args.seed = 1;
-  std::filesystem::remove_all(args.out);  // a rerun must generate, not skip finished shards
-  const DatagenSummary s = RunDatagen(args);
-  PPC_CHECK_EQ(s.frames, ctx.options.datagen_frames);
-  ctx.shards = args.out;
+  // ppc_datagen's HDF5 path with its own parts (core/synth): the generator and the shard writer.
+  DatagenOptions options = LoadOptions<DatagenOptions>(ctx.options.datagen_config);
+  options.output.frames = ctx.options.datagen_frames;
+  const std::string out = ctx.scratch + "/datagen";
+  std::filesystem::remove_all(out);  // a rerun must generate, not skip finished shards
+  const BopDataset dataset(ctx.options.dataset);
+  const BackgroundSource backgrounds("", options.output.background_image_set);
+  SynthRunRecord record;
+  record.obj_ids = {ctx.options.obj_id};
+  OutputContext context;
+  context.options = &options;
+  context.obj_ids = record.obj_ids;
+  context.plan = MakeShardPlan(options.output.frames, options.output.frames_per_shard, 0);
+  for (int s = 0; s < context.plan.num_shards; ++s) context.shards.push_back(s);
+  record.num_shards = context.plan.num_shards;
+  context.seed = record.seed;
+  context.out = out;
+  context.config_hash = WriteSynthRunFiles(options, record, out);
+  FrameGenerator generator(options, dataset, record.obj_ids, backgrounds, false);
+  context.generator = &generator;
+  Progress progress("datagen frames", options.output.frames);
+  context.progress = &progress;
+  const OutputStats stats = WriteHdf5Shards(context);
+  progress.Finish();
+  PPC_CHECK_EQ(stats.frames, ctx.options.datagen_frames);
+  ctx.shards = out;
+  const double seconds = progress.ElapsedSeconds();
   nlohmann::json j;
-  j["datagen_frames"] = s.frames;
-  j["datagen_seconds"] = s.seconds;
-  j["datagen_frames_per_s"] = s.frames_per_s;
-  j["datagen_ms_per_frame"] = 1000.0 * s.seconds / static_cast<double>(s.frames);
+  j["datagen_frames"] = stats.frames;
+  j["datagen_seconds"] = seconds;
+  j["datagen_frames_per_s"] = seconds > 0 ? stats.frames / seconds : 0.0;
+  j["datagen_ms_per_frame"] = 1000.0 * seconds / static_cast<double>(stats.frames);
   return j;
 }
 

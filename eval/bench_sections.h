@@ -9,7 +9,7 @@
 
 #include "eval/bench_command.h"
 #include "eval/eval_config.h"
-#include "train/train_options.h"
+#include "core/training/train_options.h"
 
 namespace ppc {
 

@@ -15,12 +15,6 @@ void EvalConfig::Check() const {
   PPC_CHECK_GT(montage_patch_size, 0);
 }
 
-EvalConfig LoadEvalConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  EvalConfig config;
-  ReadOptions(LoadConfigYaml(path, overrides), path.empty() ? "config:" : path + ":", &config);
-  return config;
-}
-
 void WriteResolvedConfig(const EvalConfig& config, const std::string& path) {
   WriteYamlFile(OptionsToYaml(config), path);
 }

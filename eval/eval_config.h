@@ -37,9 +37,6 @@ struct EvalConfig {
   }
 };
 
-// Reads `path` (may be empty: defaults) with `key.path=value` overrides; ConfigError on bad keys.
-EvalConfig LoadEvalConfig(const std::string& path, const std::vector<std::string>& overrides);
-
 // Writes the resolved configuration to `path` (atomic).
 void WriteResolvedConfig(const EvalConfig& config, const std::string& path);
 

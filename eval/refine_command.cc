@@ -365,7 +365,7 @@ void RefineCommandOptions::Check() const {
 
 int RunRefine(const RefineCommandOptions& options) {
   options.Check();
-  const EvalConfig config = LoadEvalConfig(options.config, options.overrides);
+  const EvalConfig config = LoadOptions<EvalConfig>(options.config, options.overrides);
   WriteResolvedConfig(config, (fs::path(options.out).parent_path() / "resolved_config.yaml").string());
   return RefineRun(options, config).Run();
 }

@@ -13,6 +13,7 @@
 #include "core/io/image.h"
 #include "core/refine/oracle_error.h"
 #include "core/util/check.h"
+#include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/fs.h"
 #include "core/util/logging.h"
@@ -120,7 +121,7 @@ void SweepCommandOptions::Check() const {
 
 int RunSweep(const SweepCommandOptions& options) {
   options.Check();
-  const EvalConfig config = LoadEvalConfig(options.config, options.overrides);
+  const EvalConfig config = LoadOptions<EvalConfig>(options.config, options.overrides);
   EnsureDirectory(options.out);
   WriteResolvedConfig(config, options.out + "/resolved_config.yaml");
   const BopDataset dataset(options.dataset);

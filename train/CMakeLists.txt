@@ -1,8 +1,7 @@
-# ppc_train: sample sources, proposal sampler, sample builder, threaded batch loader, trainer loop,
-# run files (logs, summary, curves) and the thin executable.
+# ppc_train: a training run (core/training) with its files: logs, summary, curves, checkpoints,
+# and the thin executable.
 ppc_add_library(ppc_train_lib
-  SRCS train_options.cc proposal_sampler.cc sample_sources.cc sample_builder.cc batch_loader.cc train_loop.cc
-       val_metrics.cc curves.cc run_files.cc training_data.cc trainer.cc
-  PUBLIC_LINK_LIBS ppc_datagen_lib ppc_refine_critic ppc_model ppc_render ppc_shards ppc_io ppc_geometry ppc_util
+  SRCS curves.cc run_files.cc trainer.cc
+  PUBLIC_LINK_LIBS ppc_training ppc_model ppc_util
   PRIVATE_LINK_LIBS nlohmann_json::nlohmann_json fmt::fmt)
 ppc_add_executable(ppc_train SRCS main.cc LINK_LIBS ppc_train_lib ppc_cli)

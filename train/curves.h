@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "train/val_metrics.h"
+#include "core/training/val_metrics.h"
 
 namespace ppc {
 

@@ -31,8 +31,7 @@ int main(int argc, char** argv) {
                  "score this critic.pt on the config's validation samples (writes OUT/validation.json) instead of training");
   app.add_option("--set", overrides, "config override key.path=value (repeatable)");
   return ppc::RunApp(app, "ppc_train", argc, argv, [&] {
-    ppc::TrainOptions options;
-    ppc::ReadOptions(ppc::LoadConfigYaml(config, overrides), config + ":", &options);
+    const ppc::TrainOptions options = ppc::LoadOptions<ppc::TrainOptions>(config, overrides);
     if (!validate.empty()) {
       const ppc::ValMetrics m = ppc::ValidateCritic(options, paths, validate);
       std::cout << fmt::format("ppc_train --validate {}: val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f} "

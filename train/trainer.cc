@@ -17,12 +17,12 @@
 #include "core/util/fs.h"
 #include "core/util/logging.h"
 #include "core/util/progress.h"
-#include "train/batch_loader.h"
+#include "core/training/batch_loader.h"
 #include "train/curves.h"
 #include "train/run_files.h"
-#include "train/train_loop.h"
-#include "train/training_data.h"
-#include "train/val_metrics.h"
+#include "core/training/train_loop.h"
+#include "core/training/training_data.h"
+#include "core/training/val_metrics.h"
 
 namespace ppc {
 namespace {

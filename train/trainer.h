@@ -8,8 +8,8 @@
 
 #include <string>
 
-#include "train/train_options.h"
-#include "train/val_metrics.h"
+#include "core/training/train_options.h"
+#include "core/training/val_metrics.h"
 
 namespace ppc {
 

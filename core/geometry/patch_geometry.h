@@ -1,6 +1,6 @@
 // The critic's contract (paper sec. 3 Parts I-II): everything that turns a pose and an image into
 // the critic's two patches and gives its output a unit. One description, made once by training
-// (TrainOptions::Patches(), train/train_options.h), saved in every checkpoint beside the
+// (TrainOptions::Patches(), core/training/train_options.h), saved in every checkpoint beside the
 // model options (core/model/checkpoint.h) and read from there by refinement, sweeps, montages and
 // bench, so a critic is always fed the patches it was trained on.
 //   observed patch: ComputeZoomWindow(k, pose, diameter, zoom_scale) warped to input_size;

@@ -3,7 +3,7 @@
 // scale 1.2), the observed patch Z_theta I_obs = WarpToPatch(image,
 // window, S) (bilinear), and the Lambertian rendering (light at the camera, black background) in
 // PatchIntrinsics at the render size (S/2 in the paper) bilinearly resized to S. All renderings of
-// one call go through ONE Renderer::RenderBatch. Training samples (train/sample_builder.h) are made
+// one call go through ONE Renderer::RenderBatch. Training samples (core/training/sample_builder.h) are made
 // by the same function, so the critic sees at refinement exactly what it was trained on.
 // Not in the paper: render_supersample k > 1 renders at k x the render size and area-averages k x k
 // blocks down to it (supersampling anti-aliasing): the silhouette then moves continuously with the

@@ -160,6 +160,15 @@ void ReadOptions(const YAML::Node& node, const std::string& where, T* options) {
   }
 }
 
+// The one way a configuration file becomes options: LoadConfigYaml(path, overrides), then
+// ReadOptions with errors prefixed "path:" ("config:" for an empty path, i.e. the defaults).
+template <typename T>
+T LoadOptions(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  T options;
+  ReadOptions(LoadConfigYaml(path, overrides), path.empty() ? "config:" : path + ":", &options);
+  return options;
+}
+
 // The options as a YAML map, e.g. for resolved_config.yaml.
 template <typename T>
 YAML::Node OptionsToYaml(T options) {

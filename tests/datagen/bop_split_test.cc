@@ -18,7 +18,7 @@
 #include "core/render/renderer.h"
 #include "core/util/fs.h"
 #include "datagen/datagen_run.h"
-#include "datagen/frame_generator.h"
+#include "core/synth/frame_generator.h"
 #include "tests/datagen/datagen_test_support.h"
 #include "tests/support/temp_dir.h"
 

@@ -9,6 +9,8 @@
 #include "core/io/mesh.h"
 #include "core/io/shards/manifest.h"
 #include "core/io/shards/shard_reader.h"
+#include "core/synth/datagen_options.h"
+#include "core/util/config.h"
 #include "datagen/datagen_run.h"
 #include "tests/datagen/datagen_test_support.h"
 #include "tests/support/temp_dir.h"
@@ -190,6 +192,16 @@ TEST_CASE("Datagen.DeterministicShardsAnyOrderAndAfterKill", "[datagen]") {
   CHECK(a.count("obj_000001/shard_00002.h5") == 1);
   CHECK(a.count("obj_000003/manifest.json") == 1);
   CHECK(a == testing::ReadTree(dir.File("b")));
+  // The run record is kept apart from the configuration it resolved: resolved_config.yaml reads
+  // back as a datagen config, run.yaml holds the command line's record.
+  const YAML::Node resolved = YAML::Load(a.at("resolved_config.yaml"));
+  CHECK_FALSE(resolved["run"]);
+  const DatagenOptions back = LoadOptions<DatagenOptions>(dir.File("a/resolved_config.yaml"));
+  CHECK(back.output.frames == LoadOptions<DatagenOptions>(config).output.frames);
+  const YAML::Node run = YAML::Load(a.at("run.yaml"));
+  CHECK(run["seed"].as<int>() == 9);
+  CHECK(run["format"].as<std::string>() == "hdf5");
+  CHECK(run["obj_ids"].size() == 2);
   // Array-job style: shards one at a time, in reverse order.
   for (int s : {2, 0, 1}) {
     REQUIRE(testing::RunDatagenExe(common + dir.File("c") + " --shard-index " + std::to_string(s)) == 0);

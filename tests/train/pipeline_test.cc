@@ -16,8 +16,8 @@
 #include "core/util/fs.h"
 #include "tests/support/temp_dir.h"
 #include "train/trainer.h"
-#include "train/training_data.h"
-#include "train/val_metrics.h"
+#include "core/training/training_data.h"
+#include "core/training/val_metrics.h"
 
 // glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
 #undef CHECK
@@ -187,6 +187,24 @@ TEST_CASE("TrainPipeline.OnlineFramesAreSeededAndTrainedOn", "[train]") {
     CHECK(cv::mean(a[i].seg)[0] > 0.05);
     CHECK(a[i].rend.rows == 64);
   }
+}
+
+TEST_CASE("TrainPipeline.OnlineFramesFromAnOldResolvedConfigWithARunRecord", "[train]") {
+  // Shard folders of ppc before run.yaml kept the run record in resolved_config.yaml; the online
+  // frames still read it (the record ignored), and an unknown key elsewhere is still an error.
+  testing::TempDir dir;
+  TrainPaths paths = TinyRun(dir, 8, 1);
+  TrainOptions o = OnlineOptions();
+  o.data.online_share = 1.0;
+  std::string yaml = ReadFile(o.data.online_datagen_config);
+  WriteFileAtomic(dir.File("old.yaml"), yaml + "\nrun: {format: hdf5, seed: 1, num_shards: 3, obj_ids: [1]}\n");
+  o.data.online_datagen_config = dir.File("old.yaml");
+  TrainingData old(o, paths);
+  const auto w = old.MakeWorker();
+  CHECK(old.TrainBatch(*w, 0, 0).size() == 3);
+  WriteFileAtomic(dir.File("bad.yaml"), yaml + "\nruns: {seed: 1}\n");
+  o.data.online_datagen_config = dir.File("bad.yaml");
+  REQUIRE_THROWS_WITH(TrainingData(o, paths), Catch::Contains("bad.yaml") && Catch::Contains("runs"));
 }
 
 TEST_CASE("TrainPipeline.OnlineFramesWeightAverageResume", "[train]") {

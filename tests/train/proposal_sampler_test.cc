@@ -1,4 +1,4 @@
-#include "train/proposal_sampler.h"
+#include "core/training/proposal_sampler.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "core/geometry/so3.h"
 #include "core/geometry/zoom_in.h"
 #include "tests/support/temp_dir.h"
-#include "train/val_metrics.h"
+#include "core/training/val_metrics.h"
 
 namespace ppc {
 namespace {

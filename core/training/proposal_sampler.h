@@ -7,7 +7,7 @@
 
 #include "core/geometry/rigid3.h"
 #include "core/util/rng.h"
-#include "train/train_options.h"
+#include "core/training/train_options.h"
 
 namespace ppc {
 

@@ -1,12 +1,12 @@
-#include "train/training_data.h"
+#include "core/training/training_data.h"
 
 #include <filesystem>
 
 #include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
-#include "datagen/frame_generator.h"
-#include "train/batch_loader.h"
+#include "core/synth/frame_generator.h"
+#include "core/training/batch_loader.h"
 
 namespace ppc {
 namespace {
@@ -50,7 +50,11 @@ TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths)
   if (options.data.online_share > 0) {
     const std::string path = OnlineConfigPath(options.data, paths.shards);
     YAML::Node node = LoadConfigYaml(path);
-    node.remove("run");  // the resolved config's record of the datagen command line
+    if (node["run"]) {  // a shard folder of ppc before run.yaml: the run record sat in the config
+      PPC_LOG_WARN("{}: a `run` record inside the resolved config (ppc_datagen before run.yaml); ignored for the "
+                   "online frames' randomisation", path);
+      node.remove("run");
+    }
     online_options_ = std::make_unique<DatagenOptions>();
     ReadOptions(node, path + ":", online_options_.get());
     online_backgrounds_ = std::make_unique<BackgroundSource>(options.data.online_backgrounds);

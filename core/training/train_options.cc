@@ -1,4 +1,4 @@
-#include "train/train_options.h"
+#include "core/training/train_options.h"
 
 namespace ppc {
 

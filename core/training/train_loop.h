@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "core/model/critic.h"
-#include "train/batch_loader.h"
-#include "train/sample_builder.h"
-#include "train/train_options.h"
-#include "train/val_metrics.h"
+#include "core/training/batch_loader.h"
+#include "core/training/sample_builder.h"
+#include "core/training/train_options.h"
+#include "core/training/val_metrics.h"
 
 namespace ppc {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "core/render/renderer.h"
-#include "train/sample_builder.h"
+#include "core/training/sample_builder.h"
 
 namespace ppc {
 

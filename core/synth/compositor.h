@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/util/rng.h"
-#include "datagen/datagen_options.h"
+#include "core/synth/datagen_options.h"
 
 namespace ppc {
 

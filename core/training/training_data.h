@@ -11,11 +11,11 @@
 #include "core/io/mesh.h"
 #include "core/render/renderer.h"
 #include "core/io/backgrounds.h"
-#include "datagen/datagen_options.h"
-#include "train/batch_loader.h"
-#include "train/sample_builder.h"
-#include "train/sample_sources.h"
-#include "train/train_options.h"
+#include "core/synth/datagen_options.h"
+#include "core/training/batch_loader.h"
+#include "core/training/sample_builder.h"
+#include "core/training/sample_sources.h"
+#include "core/training/train_options.h"
 
 namespace ppc {
 

@@ -1,4 +1,4 @@
-#include "datagen/frame_generator.h"
+#include "core/synth/frame_generator.h"
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
@@ -9,7 +9,7 @@
 #include "core/util/check.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
-#include "datagen/compositor.h"
+#include "core/synth/compositor.h"
 
 namespace ppc {
 

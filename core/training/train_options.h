@@ -78,7 +78,7 @@ struct DataOptions {
   bool cache_frames = true;    // decode every shard frame once and keep it in memory
   int render_threads = 1;      // LP_NUM_THREADS for llvmpipe (software GL) unless set; 0 = leave it
   // Not in the paper: a share of the training samples observe frames generated during training, with
-  // ppc_datagen's randomisation (datagen/frame_generator.h), so that a CPU run of many epochs sees
+  // ppc_datagen's randomisation (core/synth/frame_generator.h), so that a CPU run of many epochs sees
   // thousands of frames instead of overfitting the few hundred of its shards. Each batch generates
   // up to online_frames_per_batch new frames (seeded by seed, epoch, batch) and draws its online
   // samples among them; validation stays on the shards' held-out tail.

@@ -16,7 +16,7 @@
 #include "core/io/bop/gt_info.h"
 #include "core/io/mesh.h"
 #include "core/render/renderer.h"
-#include "datagen/datagen_options.h"
+#include "core/synth/datagen_options.h"
 
 namespace ppc {
 

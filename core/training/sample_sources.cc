@@ -1,4 +1,4 @@
-#include "train/sample_sources.h"
+#include "core/training/sample_sources.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "train/val_metrics.h"
+#include "core/training/val_metrics.h"
 
 #include <algorithm>
 #include <cmath>

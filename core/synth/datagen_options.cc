@@ -1,4 +1,4 @@
-#include "datagen/datagen_options.h"
+#include "core/synth/datagen_options.h"
 
 #include "core/util/check.h"
 

@@ -1,4 +1,4 @@
-#include "datagen/compositor.h"
+#include "core/synth/compositor.h"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>

@@ -1,4 +1,4 @@
-#include "train/sample_builder.h"
+#include "core/training/sample_builder.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "train/proposal_sampler.h"
+#include "core/training/proposal_sampler.h"
 
 #include <cmath>
 

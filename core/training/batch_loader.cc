@@ -1,7 +1,7 @@
-#include "train/batch_loader.h"
+#include "core/training/batch_loader.h"
 
 #include "core/util/check.h"
-#include "datagen/frame_generator.h"
+#include "core/synth/frame_generator.h"
 #include "core/util/progress.h"
 
 namespace ppc {

@@ -6,7 +6,7 @@
 #include "core/io/shards/shard_writer.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
-#include "datagen/shard_plan.h"
+#include "core/synth/shard_plan.h"
 
 namespace ppc {
 namespace {

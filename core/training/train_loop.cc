@@ -1,4 +1,4 @@
-#include "train/train_loop.h"
+#include "core/training/train_loop.h"
 
 #include <fmt/format.h>
 

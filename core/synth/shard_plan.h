@@ -1,4 +1,4 @@
-// How ppc_datagen cuts its frames into shards, and the seed of every frame. A frame's content
+// How ppc_datagen (and `ppc_eval bench`) cut its frames into shards, and the seed of every frame. A frame's content
 // depends only on (base seed, stream key, global frame index), so shards built in any order, by
 // any number of processes, hold the same frames.
 #pragma once
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/util/progress.h"
-#include "datagen/datagen_options.h"
-#include "datagen/frame_generator.h"
+#include "core/synth/datagen_options.h"
+#include "core/synth/frame_generator.h"
 
 namespace ppc {
 
@@ -48,8 +48,5 @@ struct OutputStats {
 
 // HDF5 shards: OUT/obj_XXXXXX/shard_XXXXX.h5 + manifest.json per target object.
 OutputStats WriteHdf5Shards(const OutputContext& context);
-// A BOP split in OUT: one scene per shard (scene_id = shard index), every object annotated, and
-// OUT/test_targets_bop19.json listing the targets of all finished scenes.
-OutputStats WriteBopSplit(const OutputContext& context);
 
 }  // namespace ppc

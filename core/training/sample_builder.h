@@ -13,9 +13,9 @@
 #include "core/model/critic_options.h"
 #include "core/refine/patches.h"
 #include "core/render/renderer.h"
-#include "train/proposal_sampler.h"
-#include "train/sample_sources.h"
-#include "train/train_options.h"
+#include "core/training/proposal_sampler.h"
+#include "core/training/sample_sources.h"
+#include "core/training/train_options.h"
 
 namespace ppc {
 
