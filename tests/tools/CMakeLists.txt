@@ -1,0 +1,3 @@
+# tools/lib_graph.py: the executables' libraries side by side on core (docs/architecture.md).
+add_test(NAME tools/lib_graph_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lib_graph_test.sh)
+set_tests_properties(tools/lib_graph_test PROPERTIES ENVIRONMENT "PPC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
