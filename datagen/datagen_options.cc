@@ -15,6 +15,8 @@ void PlacementOptions::Check() const {
   PPC_CHECK_MSG(rotation == "uniform" || rotation == "split", "placement.rotation: uniform or split");
   PPC_CHECK_GT(depth_min_mm, 0.0);
   PPC_CHECK_LE(depth_min_mm, depth_max_mm);
+  PPC_CHECK_MSG((depth_min_diam == 0 && depth_max_diam == 0) || (0 < depth_min_diam && depth_min_diam <= depth_max_diam),
+                "placement.depth_min_diam / depth_max_diam: both 0 (depth in mm) or 0 < min <= max");
   PPC_CHECK_GE(max_outside_fraction, 0.0);
   PPC_CHECK_LT(max_outside_fraction, 1.0);
   PPC_CHECK_GT(max_tries, 0);

@@ -32,6 +32,9 @@ struct PlacementOptions {
   std::string rotation = "uniform";
   std::string rotation_split = "train";
   double depth_min_mm = 600.0, depth_max_mm = 1200.0;  // camera z of the model's bounding-box centre
+  // > 0: z is instead U(depth_min_diam, depth_max_diam) times the object's diameter, so objects of
+  // any size (a pool from 40 to 400 mm) cover the same range of image sizes (f * diameter / z px).
+  double depth_min_diam = 0.0, depth_max_diam = 0.0;
   // Share of the bounding circle's radius that may lie outside the frame: 0 keeps the object fully
   // inside, 0.5 lets its centre reach the frame border.
   double max_outside_fraction = 0.0;
@@ -43,6 +46,8 @@ struct PlacementOptions {
     v("rotation_split", rotation_split);
     v("depth_min_mm", depth_min_mm);
     v("depth_max_mm", depth_max_mm);
+    v("depth_min_diam", depth_min_diam);
+    v("depth_max_diam", depth_max_diam);
     v("max_outside_fraction", max_outside_fraction);
     v("max_tries", max_tries);
   }

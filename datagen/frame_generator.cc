@@ -48,6 +48,7 @@ FrameGenerator::FrameGenerator(const DatagenOptions& options,
     m.center_mm = info.min_mm + 0.5 * info.size_mm;
     const Eigen::Vector3f c = m.center_mm.cast<float>();
     m.radius_mm = (mesh.vertices.colwise() - c).colwise().norm().maxCoeff();
+    m.diameter_mm = info.diameter_mm;
     models_[obj_id] = m;
     all_ids_.push_back(obj_id);
   }
@@ -91,8 +92,9 @@ Rigid3d FrameGenerator::SampleTargetPose(int obj_id, Rng& rng) const {
   } else {
     rotation = RandomRotation(rng);
   }
-  const double z = Uniform(rng, p.depth_min_mm, p.depth_max_mm);
   const double radius = models_.at(obj_id).radius_mm;
+  const double z = p.depth_max_diam > 0 ? Uniform(rng, p.depth_min_diam, p.depth_max_diam) * models_.at(obj_id).diameter_mm
+                                        : Uniform(rng, p.depth_min_mm, p.depth_max_mm);
   const double keep = 1.0 - 2.0 * p.max_outside_fraction;  // share of the radius kept inside
   auto coordinate = [&](double f, int size) {
     const double margin = keep * f * radius / z;

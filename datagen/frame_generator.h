@@ -85,6 +85,7 @@ class FrameGenerator {
     int mesh_id = 0;
     Eigen::Vector3d center_mm;  // bounding-box centre
     double radius_mm = 0.0;     // largest vertex distance from the centre
+    double diameter_mm = 0.0;   // models_info
   };
   Rigid3d SampleTargetPose(int obj_id, Rng& rng) const;
   Rigid3d SampleOccluderPose(int obj_id, const Rigid3d& target, int target_id, Rng& rng) const;

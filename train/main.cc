@@ -1,6 +1,8 @@
 // ppc_train --config FILE --dataset DIR --obj ID --shards DIR --out DIR
 //           [--real-split NAME --real-list FILE] [--resume] [--validate CRITIC] [--set key.path=value ...]
-// Trains one critic for one object (train/trainer.h lists what lands in OUT/).
+// ppc_train --config FILE --dataset DIR --objects SPEC --val-objects SPEC --out DIR [--resume] ...
+// Trains one critic for one object, or one critic over a pool of objects (train/trainer.h lists
+// what lands in OUT/).
 #include <CLI/CLI.hpp>
 
 #include <fmt/format.h>
@@ -8,6 +10,7 @@
 
 #include "core/cli/cli_app.h"
 #include "core/util/config.h"
+#include "core/util/errors.h"
 #include "core/util/logging.h"
 #include "train/trainer.h"
 
@@ -20,17 +23,26 @@ int main(int argc, char** argv) {
   ppc::TrainPaths paths;
   app.add_option("--config", config, "YAML config (configs/train/*.yaml)")->required();
   app.add_option("--dataset", paths.dataset, "BOP dataset root (models/, models_info.json)")->required();
-  app.add_option("--obj", paths.obj_id, "object id")->required();
-  app.add_option("--shards", paths.shards, "shard folder (manifest.json) or ppc_datagen --out")->required();
+  app.add_option("--obj", paths.obj_id, "object id (a per-object critic)");
+  app.add_option("--objects", paths.objects,
+                 "a pool of objects for one critic over all of them: \"1-1150\", \"1,4,7\", \"all\" (online frames only)");
+  app.add_option("--val-objects", paths.val_objects, "the pool's validation objects, never trained on");
+  app.add_option("--shards", paths.shards, "shard folder (manifest.json) or ppc_datagen --out (with --obj)");
   app.add_option("--out", paths.out, "output folder")->required();
   app.add_option("--real-split", paths.real_split, "real BOP split to mix in (e.g. train)");
   app.add_option("--real-list", paths.real_list, "image list of the real split: 'scene_id im_id' per line");
   app.add_flag("--resume", paths.resume, "continue from OUT/checkpoints/last.pt");
+  app.add_option("--stop-after-minutes", paths.stop_after_minutes,
+                 "stop cleanly after the first epoch ending past this many minutes (continue with --resume)")
+      ->check(CLI::NonNegativeNumber);
   std::string validate;
   app.add_option("--validate", validate,
                  "score this critic.pt on the config's validation samples (writes OUT/validation.json) instead of training");
   app.add_option("--set", overrides, "config override key.path=value (repeatable)");
   return ppc::RunApp(app, "ppc_train", argc, argv, [&] {
+    if ((paths.obj_id > 0) == !paths.objects.empty())
+      throw ppc::UsageError("give --obj ID (a per-object critic) or --objects SPEC (a pool), not both or neither");
+    if (paths.obj_id > 0 && paths.shards.empty()) throw ppc::UsageError("--obj needs --shards DIR");
     ppc::TrainOptions options;
     ppc::ReadOptions(ppc::LoadConfigYaml(config, overrides), config + ":", &options);
     if (!validate.empty()) {
@@ -42,6 +54,8 @@ int main(int argc, char** argv) {
       return;
     }
     const ppc::TrainSummary summary = ppc::RunTraining(options, paths);
-    std::cout << ppc::SummaryLine(summary, paths.obj_id) << std::endl;
+    std::cout << ppc::SummaryLine(summary, paths.objects.empty() ? "obj " + std::to_string(paths.obj_id)
+                                                                 : "pool " + paths.objects)
+              << std::endl;
   });
 }

@@ -174,12 +174,17 @@ struct TrainOptions {
 // The command line's paths and ids.
 struct TrainPaths {
   std::string dataset;     // BOP root (models/, models_info.json, real splits)
-  int obj_id = 0;
+  int obj_id = 0;            // the object of a per-object critic (0 with a pool)
+  std::string objects;       // a pool (core/io/bop/object_pool.h syntax: "1-1150", "all"); "" = obj_id alone
+  std::string val_objects;   // the pool's validation objects, disjoint from `objects`
   std::string shards;      // shard folder (with manifest.json) or ppc_datagen --out (obj_XXXXXX inside)
   std::string out;         // output folder
   std::string real_split;  // "" = shards only
   std::string real_list;   // "scene_id im_id" per line
   bool resume = false;
+  // > 0: stop cleanly after the first epoch that ends this many minutes after the start (a long
+  // run split over sessions: the checkpoint of that epoch is written, --resume continues).
+  double stop_after_minutes = 0;
 };
 
 }  // namespace ppc

@@ -228,6 +228,11 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
                  epoch + 1, sch.epochs, loss_sum / sch.batches_per_epoch, m.mae_px, m.spearman, m.spearman_near,
                  m.count_near);
     summary.epochs_done = epoch + 1;
+    if (paths.stop_after_minutes > 0 && epoch + 1 < end_epoch && NowSeconds() - t0 >= 60.0 * paths.stop_after_minutes) {
+      PPC_LOG_INFO("stopping after epoch {} of {}: --stop-after-minutes {} reached; continue with --resume", epoch + 1,
+                   sch.epochs, paths.stop_after_minutes);
+      break;
+    }
   }
   progress.Finish();
   summary.seconds = NowSeconds() - t0;
@@ -239,7 +244,8 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
     summary.val_spearman = last.val_spearman;
     summary.val_spearman_near = last.val_spearman_near;
   }
-  summary.samples_per_s = summary.seconds > 0 ? count * sch.batch_size / summary.seconds : 0;
+  summary.samples_per_s =
+      summary.seconds > 0 ? static_cast<double>(step - first_seq) * sch.batch_size / summary.seconds : 0;
   summary.data_wait_share = summary.seconds > 0 ? loader.wait_seconds() / summary.seconds : 0;
   if (summary.completed) {
     // critic.pt: the weights validation scored (the moving average when there is one).
@@ -276,11 +282,11 @@ ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, 
   return m;
 }
 
-std::string SummaryLine(const TrainSummary& s, int obj_id) {
+std::string SummaryLine(const TrainSummary& s, const std::string& what) {
   return fmt::format(
-      "ppc_train obj {}: {} epochs ({}), val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f}, "
+      "ppc_train {}: {} epochs ({}), val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f}, "
       "{:.1f} samples/s, data wait {:.0f} %, {:.0f} s on {}",
-      obj_id, s.epochs_done, s.completed ? "complete" : "stopped", s.val_mae_px, s.val_spearman,
+      what, s.epochs_done, s.completed ? "complete" : "stopped", s.val_mae_px, s.val_spearman,
       s.val_spearman_near, s.samples_per_s, 100 * s.data_wait_share, s.seconds, s.device);
 }
 

@@ -36,6 +36,6 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths);
 ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, const std::string& critic_path);
 
 // One line: "ppc_train obj 1: 10 epochs, val MAE 3.1 px, Spearman 0.91 / 0.72 (<10 px), ...".
-std::string SummaryLine(const TrainSummary& summary, int obj_id);
+std::string SummaryLine(const TrainSummary& summary, const std::string& what);
 
 }  // namespace ppc

@@ -1,10 +1,15 @@
 #include "train/training_data.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <fmt/format.h>
+#include <map>
 
+#include "core/io/bop/object_pool.h"
 #include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
+#include "core/util/progress.h"
 #include "datagen/frame_generator.h"
 #include "train/batch_loader.h"
 
@@ -25,28 +30,67 @@ std::string OnlineConfigPath(const DataOptions& data, const std::string& shards)
 
 }  // namespace
 
+void TrainingData::LoadObject(int obj_id) {
+  const ObjectInfo& info = dataset_->object_info(obj_id);
+  meshes_.push_back(LoadMesh(dataset_->ModelPath(obj_id)));
+  SampleObject o;
+  o.diameter_mm = info.diameter_mm;
+  o.points_in_model = SubsampleVertices(meshes_.back().vertices, options_.sample.model_points);
+  o.mesh_id = static_cast<int>(objects_.size());
+  if (options_.sample.symmetric_target && info.IsSymmetric())
+    o.symmetries = info.SymmetryTransforms(options_.sample.symmetry_step_deg);
+  objects_.push_back(std::move(o));
+  object_ids_.push_back(obj_id);
+}
+
 TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths) : options_(options) {
   dataset_ = std::make_unique<BopDataset>(paths.dataset);
-  mesh_ = LoadMesh(dataset_->ModelPath(paths.obj_id));
-  object_.diameter_mm = dataset_->object_info(paths.obj_id).diameter_mm;
-  object_.points_in_model = SubsampleVertices(mesh_.vertices, options.sample.model_points);
-  object_.mesh_id = 0;
-  const ObjectInfo& info = dataset_->object_info(paths.obj_id);
-  if (options.sample.symmetric_target && info.IsSymmetric()) {
-    object_.symmetries = info.SymmetryTransforms(options.sample.symmetry_step_deg);
-    PPC_LOG_INFO("object {}: symmetry-aware targets over {} equivalent poses", paths.obj_id, object_.symmetries.size());
+  pool_ = !paths.objects.empty();
+  if (pool_) {
+    if (paths.obj_id != 0) throw UsageError("--obj and --objects exclude each other: one object or a pool");
+    if (paths.val_objects.empty())
+      throw UsageError("--objects needs --val-objects: a pool critic is validated on objects training never sees");
+    if (!paths.shards.empty() || !paths.real_split.empty())
+      throw UsageError("a pool (--objects) trains on online frames only: drop --shards / --real-split");
+    if (options.data.online_share != 1.0)
+      throw ConfigError(fmt::format("a pool (--objects) needs data.online_share = 1 (every sample observes a frame of "
+                                    "its own object, generated during training), not {}",
+                                    options.data.online_share));
+    const std::string info_path = dataset_->root() + "/models/models_info.json";
+    const std::vector<int> train_ids = ParseObjectPool(paths.objects, ObjectIds(dataset_->models_info()), info_path);
+    const std::vector<int> val_ids = ParseObjectPool(paths.val_objects, ObjectIds(dataset_->models_info()), info_path);
+    for (int id : val_ids)
+      if (std::binary_search(train_ids.begin(), train_ids.end(), id))
+        throw UsageError(fmt::format("object {} is in both --objects and --val-objects: validation objects must be "
+                                     "unseen in training",
+                                     id));
+    std::vector<int> all = train_ids;
+    all.insert(all.end(), val_ids.begin(), val_ids.end());
+    std::sort(all.begin(), all.end());
+    Progress progress("load objects", static_cast<int64_t>(all.size()));
+    for (int id : all) {
+      LoadObject(id);
+      const int index = static_cast<int>(objects_.size()) - 1;
+      (std::binary_search(val_ids.begin(), val_ids.end(), id) ? val_index_ : train_index_).push_back(index);
+      progress.Add();
+    }
+    progress.Finish();
+  } else {
+    LoadObject(paths.obj_id);
+    if (objects_[0].symmetries.size() > 1)
+      PPC_LOG_INFO("object {}: symmetry-aware targets over {} equivalent poses", paths.obj_id,
+                   objects_[0].symmetries.size());
+    const double split = 1.0 - options.data.val_fraction;
+    const bool cache = options.data.cache_frames;
+    train_ = std::make_unique<ShardSource>(paths.shards, paths.obj_id, 0.0, split, cache);
+    val_ = std::make_unique<ShardSource>(paths.shards, paths.obj_id, split, 1.0, cache);
+    if (!paths.real_split.empty()) {
+      if (paths.real_list.empty()) throw ConfigError("--real-split needs --real-list (\"scene_id im_id\" per line)");
+      real_ = std::make_unique<BopSource>(*dataset_, paths.real_split, paths.real_list, paths.obj_id);
+    } else if (options.data.real_share > 0) {
+      PPC_LOG_WARN("data.real_share = {} but no --real-split: training on shards alone", options.data.real_share);
+    }
   }
-  const double split = 1.0 - options.data.val_fraction;
-  const bool cache = options.data.cache_frames;
-  train_ = std::make_unique<ShardSource>(paths.shards, paths.obj_id, 0.0, split, cache);
-  val_ = std::make_unique<ShardSource>(paths.shards, paths.obj_id, split, 1.0, cache);
-  if (!paths.real_split.empty()) {
-    if (paths.real_list.empty()) throw ConfigError("--real-split needs --real-list (\"scene_id im_id\" per line)");
-    real_ = std::make_unique<BopSource>(*dataset_, paths.real_split, paths.real_list, paths.obj_id);
-  } else if (options.data.real_share > 0) {
-    PPC_LOG_WARN("data.real_share = {} but no --real-split: training on shards alone", options.data.real_share);
-  }
-  obj_id_ = paths.obj_id;
   if (options.data.online_share > 0) {
     const std::string path = OnlineConfigPath(options.data, paths.shards);
     YAML::Node node = LoadConfigYaml(path);
@@ -58,9 +102,22 @@ TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths)
                  100.0 * options.data.online_share, options.data.online_frames_per_batch, path,
                  online_backgrounds_->Describe());
   }
-  PPC_LOG_INFO("object {}: diameter {:.1f} mm, {} model points; {} training / {} held-out shard samples, {} real",
-               paths.obj_id, object_.diameter_mm, object_.points_in_model.cols(), train_->size(), val_->size(),
-               real_ ? real_->size() : 0);
+  if (pool_) {
+    int symmetric = 0;
+    for (const SampleObject& o : objects_) symmetric += o.symmetries.size() > 1;
+    PPC_LOG_INFO("{}; {} with symmetry-aware targets", Describe(), symmetric);
+  } else {
+    PPC_LOG_INFO("object {}: diameter {:.1f} mm, {} model points; {} training / {} held-out shard samples, {} real",
+                 paths.obj_id, objects_[0].diameter_mm, objects_[0].points_in_model.cols(), train_->size(),
+                 val_->size(), real_ ? real_->size() : 0);
+  }
+}
+
+std::string TrainingData::Describe() const {
+  if (!pool_) return fmt::format("object {}", object_ids_.front());
+  return fmt::format("a pool of {} training objects (ids {}-{}), validation on {} others", train_index_.size(),
+                     object_ids_[static_cast<size_t>(train_index_.front())],
+                     object_ids_[static_cast<size_t>(train_index_.back())], val_index_.size());
 }
 
 std::unique_ptr<Renderer> TrainingData::MakeRenderer() const {
@@ -70,7 +127,7 @@ std::unique_ptr<Renderer> TrainingData::MakeRenderer() const {
   ro.software_threads = options_.data.render_threads;  // before the process's first context opens
   ro.atlas_max_pixels = std::max(ro.atlas_max_pixels, ro.max_width * ro.max_height);
   auto renderer = std::make_unique<Renderer>(ro);
-  renderer->AddMesh(mesh_);
+  for (const Mesh& mesh : meshes_) renderer->AddMesh(mesh);
   return renderer;
 }
 
@@ -78,55 +135,69 @@ std::unique_ptr<SampleWorker> TrainingData::MakeWorker() const {
   auto worker = std::make_unique<SampleWorker>();
   worker->renderer = MakeRenderer();
   if (online_options_) {
-    worker->generator = std::make_unique<FrameGenerator>(*online_options_, *dataset_, std::vector<int>{obj_id_},
+    worker->generator = std::make_unique<FrameGenerator>(*online_options_, *dataset_, object_ids_,
                                                          *online_backgrounds_, false);
   }
   return worker;
 }
 
 TrainingSample TrainingData::Make(Renderer& renderer, const ObservationSource& source, Rng& rng) const {
-  return MakeFrom(renderer, source.Get(UniformInt(rng, 0, source.size() - 1)), rng);
+  return MakeFrom(renderer, source.Get(UniformInt(rng, 0, source.size() - 1)), 0, rng);
 }
 
-TrainingSample TrainingData::MakeFrom(Renderer& renderer, const Observation& obs, Rng& rng) const {
-  const Proposal p = SampleProposal(obs.cam_from_model, object_.diameter_mm, options_.proposals, rng);
-  return BuildSample(obs, p, object_, options_.sample, SamplePatchOptions(options_.model, options_.sample), renderer,
+TrainingSample TrainingData::MakeFrom(Renderer& renderer, const Observation& obs, int index, Rng& rng) const {
+  const SampleObject& object = objects_.at(static_cast<size_t>(index));
+  const Proposal p = SampleProposal(obs.cam_from_model, object.diameter_mm, options_.proposals, rng);
+  return BuildSample(obs, p, object, options_.sample, SamplePatchOptions(options_.model, options_.sample), renderer,
                      options_.model.mismatch_head);
 }
 
-std::vector<TrainingSample> TrainingData::TrainBatch(SampleWorker& worker, int64_t epoch, int64_t batch) const {
+Observation TrainingData::OnlineFrame(SampleWorker& worker, int index, uint64_t base, uint64_t key) const {
+  PPC_CHECK_MSG(worker.generator, "online frames need a worker made by MakeWorker()");
+  for (uint64_t attempt = 0;; ++attempt) {
+    try {
+      const Frame frame =
+          worker.generator->Generate({object_ids_.at(static_cast<size_t>(index))}, DeriveSeed(base, key, attempt));
+      return Observation{frame.rgb, frame.objects.front().mask_visib, frame.k, frame.objects.front().cam_from_model};
+    } catch (const std::runtime_error&) {
+      if (attempt >= 8) throw;
+    }
+  }
+}
+
+std::vector<TrainingSample> TrainingData::TrainBatch(SampleWorker& worker, int64_t epoch, int64_t batch, int begin,
+                                                     int end) const {
   const DataOptions& d = options_.data;
+  if (end < 0) end = options_.train.batch_size;
+  const uint64_t batch_seed =
+      DeriveSeed(options_.train.seed, 555, static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch));
+  // Online frame f of this batch and the index of its object, generated on first use.
   std::vector<Observation> online(static_cast<size_t>(d.online_frames_per_batch));
-  // Online frame f of this batch, generated on first use (a failed placement moves to the next seed).
+  std::vector<int> online_index(online.size(), 0);
   auto online_frame = [&](int f) -> const Observation& {
     Observation& o = online[static_cast<size_t>(f)];
     if (o.rgb.empty()) {
-      PPC_CHECK_MSG(worker.generator, "online frames need a worker made by MakeWorker()");
-      for (uint64_t attempt = 0;; ++attempt) {
-        const uint64_t seed = DeriveSeed(DeriveSeed(options_.train.seed, 555, static_cast<uint64_t>(epoch),
-                                                    static_cast<uint64_t>(batch)),
-                                         static_cast<uint64_t>(f), attempt);
-        try {
-          const Frame frame = worker.generator->Generate({obj_id_}, seed);
-          o = Observation{frame.rgb, frame.objects.front().mask_visib, frame.k, frame.objects.front().cam_from_model};
-          break;
-        } catch (const std::runtime_error&) {
-          if (attempt >= 8) throw;
-        }
+      if (pool_) {
+        Rng pick(DeriveSeed(DeriveSeed(options_.train.seed, 556, static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch)),
+                            static_cast<uint64_t>(f)));
+        online_index[static_cast<size_t>(f)] =
+            train_index_[static_cast<size_t>(UniformInt(pick, 0, static_cast<int>(train_index_.size()) - 1))];
       }
+      o = OnlineFrame(worker, online_index[static_cast<size_t>(f)], batch_seed, static_cast<uint64_t>(f));
     }
     return o;
   };
   std::vector<TrainingSample> out;
-  for (int i = 0; i < options_.train.batch_size; ++i) {
+  for (int i = begin; i < end; ++i) {
     Rng rng(DeriveSeed(options_.train.seed, 100 + static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch),
                        static_cast<uint64_t>(i)));
     const bool real = real_ && Bernoulli(rng, d.real_share);
     if (real) {
       out.push_back(Make(*worker.renderer, *real_, rng));
     } else if (online_options_ && Bernoulli(rng, d.online_share / (1.0 - (real_ ? d.real_share : 0.0)))) {
-      const Observation& obs = online_frame(UniformInt(rng, 0, d.online_frames_per_batch - 1));
-      out.push_back(MakeFrom(*worker.renderer, obs, rng));
+      const int f = UniformInt(rng, 0, d.online_frames_per_batch - 1);
+      const Observation& obs = online_frame(f);
+      out.push_back(MakeFrom(*worker.renderer, obs, online_index[static_cast<size_t>(f)], rng));
     } else {
       out.push_back(Make(*worker.renderer, *train_, rng));
     }
@@ -137,16 +208,30 @@ std::vector<TrainingSample> TrainingData::TrainBatch(SampleWorker& worker, int64
 std::vector<std::vector<TrainingSample>> TrainingData::ValidationBatches(int batch_size) const {
   const int n = options_.data.val_samples;
   const int64_t count = (n + batch_size - 1) / batch_size;
-  BatchLoader loader(count, options_.data.workers, options_.data.prefetch_batches, [this] {
+  // A pool's validation: kSamplesPerFrame proposals on each online frame of a validation object,
+  // the objects taken in turn.
+  constexpr int kSamplesPerFrame = 4;
+  BatchLoader loader(count, options_.data.workers, options_.data.prefetch_batches,
+                     [this] {
+                       if (pool_) return MakeWorker();
                        auto w = std::make_unique<SampleWorker>();
                        w->renderer = MakeRenderer();
                        return w;
                      },
                      [this, n, batch_size](SampleWorker& w, int64_t seq) {
                        std::vector<TrainingSample> out;
+                       std::map<int, Observation> frames;
                        for (int i = static_cast<int>(seq) * batch_size; i < std::min(n, static_cast<int>(seq + 1) * batch_size); ++i) {
                          Rng rng(DeriveSeed(options_.train.seed, 7777777, static_cast<uint64_t>(i)));
-                         out.push_back(Make(*w.renderer, *val_, rng));
+                         if (!pool_) {
+                           out.push_back(Make(*w.renderer, *val_, rng));
+                           continue;
+                         }
+                         const int j = i / kSamplesPerFrame;
+                         const int index = val_index_[static_cast<size_t>(j) % val_index_.size()];
+                         if (!frames.count(j))
+                           frames[j] = OnlineFrame(w, index, DeriveSeed(options_.train.seed, 7777778), static_cast<uint64_t>(j));
+                         out.push_back(MakeFrom(*w.renderer, frames[j], index, rng));
                        }
                        return out;
                      });

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/io/bop/dataset.h"
@@ -21,38 +22,58 @@ namespace ppc {
 
 class TrainingData {
  public:
-  // Opens the dataset (models_info, mesh of paths.obj_id), the shards and the real split if given.
+  // Opens the dataset and the objects: one (paths.obj_id: its mesh, the shards, the real split if
+  // given) or a pool (paths.objects: every sample draws its object among them and observes an online
+  // frame; validation on paths.val_objects, which training never sees).
   TrainingData(const TrainOptions& options, const TrainPaths& paths);
 
-  // A Renderer with the object's mesh uploaded; call from the thread that will use it.
+  // A Renderer with the objects' meshes uploaded; call from the thread that will use it.
   std::unique_ptr<Renderer> MakeRenderer() const;
-  // A worker's renderer and, with data.online_share > 0, its frame generator; call from the thread
-  // that will use them.
+  // A worker's renderer and, with online frames, its frame generator; call from the thread that
+  // will use them.
   std::unique_ptr<SampleWorker> MakeWorker() const;
 
   // Training batch `batch` of epoch `epoch`: sample i is seeded by (seed, epoch, batch, i), picks a
   // real frame with probability real_share (if a real split is given), an online frame with
   // probability online_share (one of the batch's online_frames_per_batch frames, each generated
-  // from (seed, epoch, batch, frame) when first needed), else a training shard sample.
-  std::vector<TrainingSample> TrainBatch(SampleWorker& worker, int64_t epoch, int64_t batch) const;
+  // from (seed, epoch, batch, frame) when first needed; in a pool each frame's object is drawn from
+  // the training objects by the same seed), else a training shard sample. Only samples
+  // [begin, end) are built (a rank's share of the global batch, train/distributed.h); end = -1:
+  // the whole batch.
+  std::vector<TrainingSample> TrainBatch(SampleWorker& worker, int64_t epoch, int64_t batch, int begin = 0,
+                                         int end = -1) const;
 
-  // The held-out validation set (data.val_samples proposals on the shards' held-out tail, fixed
-  // seed), built on worker threads, in batches of `batch_size`.
+  // The held-out validation set (data.val_samples proposals, fixed seed: on the shards' held-out
+  // tail, or in a pool on online frames of the validation objects), built on worker threads, in
+  // batches of `batch_size`.
   std::vector<std::vector<TrainingSample>> ValidationBatches(int batch_size) const;
 
-  const SampleObject& object() const { return object_; }
+  // The single object (objects()[0]) or the pool's objects, in ascending obj_id.
+  const SampleObject& object() const { return objects_.front(); }
+  const std::vector<SampleObject>& objects() const { return objects_; }
+  const std::vector<int>& object_ids() const { return object_ids_; }
+  bool is_pool() const { return pool_; }
+  // One line naming the objects: "object 5" or "a pool of 1150 objects (ids 1-1150), validation on 50".
+  std::string Describe() const;
 
  private:
-  // A sample of a random observation of `source` / of `obs`, under a proposal drawn with `rng`.
+  // A sample of a random observation of `source` / of `obs` (an observation of objects_[index]),
+  // under a proposal drawn with `rng`.
   TrainingSample Make(Renderer& renderer, const ObservationSource& source, Rng& rng) const;
-  TrainingSample MakeFrom(Renderer& renderer, const Observation& obs, Rng& rng) const;
+  TrainingSample MakeFrom(Renderer& renderer, const Observation& obs, int index, Rng& rng) const;
+  // The online frame of objects_[index] drawn from DeriveSeed(base, key, attempt), attempt 0 first
+  // (a failed placement moves to the next attempt).
+  Observation OnlineFrame(SampleWorker& worker, int index, uint64_t base, uint64_t key) const;
+  void LoadObject(int obj_id);
 
   TrainOptions options_;
   std::unique_ptr<BopDataset> dataset_;
-  Mesh mesh_;
-  SampleObject object_;
+  std::vector<Mesh> meshes_;
+  std::vector<SampleObject> objects_;     // mesh_id = index
+  std::vector<int> object_ids_;           // obj_id of objects_[i]
+  std::vector<int> train_index_, val_index_;  // pool: indices into objects_
+  bool pool_ = false;
   std::unique_ptr<ObservationSource> train_, val_, real_;
-  int obj_id_ = 0;
   std::unique_ptr<DatagenOptions> online_options_;  // set when data.online_share > 0
   std::unique_ptr<BackgroundSource> online_backgrounds_;
 };
