@@ -148,8 +148,10 @@ TrainingSample TrainingData::Make(Renderer& renderer, const ObservationSource& s
 TrainingSample TrainingData::MakeFrom(Renderer& renderer, const Observation& obs, int index, Rng& rng) const {
   const SampleObject& object = objects_.at(static_cast<size_t>(index));
   const Proposal p = SampleProposal(obs.cam_from_model, object.diameter_mm, options_.proposals, rng);
-  return BuildSample(obs, p, object, options_.sample, SamplePatchOptions(options_.model, options_.sample), renderer,
-                     options_.model.mismatch_head);
+  TrainingSample sample =
+      BuildSample(obs, p, object, options_.sample, options_.Patches(), renderer, options_.model.mismatch_head);
+  sample.object = index;
+  return sample;
 }
 
 Observation TrainingData::OnlineFrame(SampleWorker& worker, int index, uint64_t base, uint64_t key) const {

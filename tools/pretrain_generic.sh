@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Pretrains the generic critic (issue 13; configs/train/generic.yaml) for at most MINUTES, then
+# stops cleanly after the epoch in progress and saves the resumable state in its one fixed place,
+# configs/critics/generic/ (replaced each time, never multiplied; git keeps the history). Run it
+# again, on this machine or a fresh one, and it continues bit for bit where the saved state ends.
+#   tools/pretrain_generic.sh [MINUTES]        (default 60; PPC_GENERIC_RUN: the run folder,
+#                                               default generic_run/; PPC_BUILD_DIR as in demo.sh)
+# 1. builds ppc_datagen / ppc_train if needed (tools/install_deps.sh first)
+# 2. makes the object pool, ppc_datagen objects --count 1200 --seed 7 (same seed, same bytes):
+#    ids 1-1150 train, 1151-1200 are the held-out validation objects
+# 3. restores the saved state into the run folder if the folder has none, trains with --resume
+#    --stop-after-minutes MINUTES, copies the state back and appends a line to runs.csv (date,
+#    machine, epochs, seconds, samples/s: the total CPU time is the sum of its lines)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+minutes=${1:-60}
+build=${PPC_BUILD_DIR:-$root/build}
+run=${PPC_GENERIC_RUN:-$root/generic_run}
+pool=${PPC_GENERIC_POOL:-$root/generic_pool}
+state=$root/configs/critics/generic
+cd "$root"
+
+if [[ ! -x $build/train/ppc_train || ! -x $build/datagen/ppc_datagen ]]; then
+  bash "$root/tools/install_deps.sh"
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$build" -j "$(nproc)" --target ppc_datagen ppc_train
+fi
+if [[ ! -f $pool/models/models_info.json ]]; then
+  "$build/datagen/ppc_datagen" objects --out "$pool" --count 1200 --seed 7
+fi
+
+mkdir -p "$run"
+if [[ ! -f $run/checkpoints/last.pt && -f $state/checkpoints/last.pt ]]; then
+  echo "pretrain_generic: restoring the saved state of $state into $run"
+  cp -a "$state/." "$run/"
+  rm -f "$run/runs.csv"
+fi
+first_epoch=$( [[ -f $run/epochs.csv ]] && tail -n +2 "$run/epochs.csv" | wc -l || echo 0)
+start=$(date +%s)
+"$build/train/ppc_train" --config configs/train/generic.yaml --dataset "$pool" \
+  --objects 1-1150 --val-objects 1151-1200 --out "$run" --resume --stop-after-minutes "$minutes"
+seconds=$(( $(date +%s) - start ))
+last_epoch=$(tail -n +2 "$run/epochs.csv" | wc -l)
+
+mkdir -p "$state/checkpoints"
+cp "$run/checkpoints/last.pt" "$state/checkpoints/last.pt.tmp" && mv "$state/checkpoints/last.pt.tmp" "$state/checkpoints/last.pt"
+for f in epochs.csv train_log.csv resolved_config.yaml summary.json training_curves.png val_scatter.png critic.pt; do
+  [[ -f $run/$f ]] && cp "$run/$f" "$state/$f"
+done
+[[ -f $state/runs.csv ]] || echo "date,host_cpus,cpu_model,first_epoch,last_epoch,seconds,samples_per_s" > "$state/runs.csv"
+cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//; s/,/ /g')
+sps=$(sed -n 's/.*"samples_per_s": *\([0-9.]*\).*/\1/p' "$run/summary.json")
+echo "$(date -u +%FT%TZ),$(nproc),$cpu,$first_epoch,$last_epoch,$seconds,$sps" >> "$state/runs.csv"
+echo "pretrain_generic: epochs $first_epoch -> $last_epoch in $seconds s; state saved in $state (commit it)"
