@@ -114,10 +114,15 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
     PPC_LOG_INFO("epoch {}/{}: loss {:.4f}, val MAE {:.2f} px, Spearman {:.3f}, near {:.3f} ({} samples < 10 px)",
                  epoch + 1, sch.epochs, loss, m.mae_px, m.spearman, m.spearman_near, m.count_near);
     summary.epochs_done = epoch + 1;
+    if (paths.stop_after_minutes > 0 && epoch + 1 < end_epoch && NowSeconds() - t0 >= 60.0 * paths.stop_after_minutes) {
+      PPC_LOG_INFO("stopping after epoch {} of {}: --stop-after-minutes {} reached; continue with --resume", epoch + 1,
+                   sch.epochs, paths.stop_after_minutes);
+      break;
+    }
   }
   progress.Finish();
   summary.steps_done = model.step;
-  FillSummary(&summary, files, sch, start_epoch, count, NowSeconds() - t0, loader.wait_seconds());
+  FillSummary(&summary, files, sch, start_epoch, model.step - first_seq, NowSeconds() - t0, loader.wait_seconds());
   if (summary.completed) {  // critic.pt: the weights validation scored (the average when there is one)
     SaveCheckpoint(paths.out + "/critic.pt", model.Scored(), nullptr,
                    {sch.epochs, model.step, "", config_yaml, options.Patches()});
@@ -157,11 +162,11 @@ ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, 
   return m;
 }
 
-std::string SummaryLine(const TrainSummary& s, int obj_id) {
+std::string SummaryLine(const TrainSummary& s, const std::string& what) {
   return fmt::format(
-      "ppc_train obj {}: {} epochs ({}), val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f}, "
+      "ppc_train {}: {} epochs ({}), val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f}, "
       "{:.1f} samples/s, data wait {:.0f} %, {:.0f} s on {}",
-      obj_id, s.epochs_done, s.completed ? "complete" : "stopped", s.val_mae_px, s.val_spearman,
+      what, s.epochs_done, s.completed ? "complete" : "stopped", s.val_mae_px, s.val_spearman,
       s.val_spearman_near, s.samples_per_s, 100 * s.data_wait_share, s.seconds, s.device);
 }
 

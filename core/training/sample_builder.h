@@ -28,6 +28,7 @@ struct TrainingSample {
   float target_px = 0;  // saturated eq. (1) error, reference-patch pixels
   float true_px = 0;    // unsaturated eq. (1) error
   Proposal proposal;
+  int object = 0;       // its object: the index into TrainingData::objects() (0 for one object)
 };
 
 // The object the samples are of.
