@@ -39,14 +39,15 @@ int main(int argc, char** argv) {
   ppc::SetupCommonOptions(app, "ppc_datagen_contact_sheet");
   app.add_option("--shards", dirs, "shard folder(s) with manifest.json")->required();
   app.add_option("--out", out, "output PNG")->required();
-  app.add_option("--per-dir", per_dir, "frames taken from each folder (first occluded and clean alternate)");
-  app.add_option("--cols", cols, "tiles per row");
-  app.add_option("--tile-width", tile_width, "tile width, pixels");
+  app.add_option("--per-dir", per_dir, "frames taken from each folder (first occluded and clean alternate)")
+      ->check(ppc::IntInRange(1, 10000));
+  app.add_option("--cols", cols, "tiles per row")->check(ppc::IntInRange(1, 1000));
+  app.add_option("--tile-width", tile_width, "tile width, pixels")->check(ppc::IntInRange(16, 4096));
   return ppc::RunApp(app, "ppc_datagen_contact_sheet", argc, argv, [&] {
     std::vector<cv::Mat> tiles;
     for (const std::string& dir : dirs) {
       std::vector<ppc::ShardSample> occluded, clean;
-      for (const std::string& path : ppc::ListCompleteShards(dir)) {
+      for (const std::string& path : ppc::ListCompleteShards(dir, ppc::BadShards::kWarn)) {
         const ppc::ShardReader reader(path);
         for (int i = 0; i < reader.size(); ++i) {
           auto& list = reader.ReadMeta(i).occluder_ids.empty() ? clean : occluded;

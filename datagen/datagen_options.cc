@@ -7,6 +7,8 @@ namespace ppc {
 void CameraOptions::Check() const {
   PPC_CHECK_GT(width, 0);
   PPC_CHECK_GT(height, 0);
+  PPC_CHECK_LE(width, 16384);
+  PPC_CHECK_LE(height, 16384);
   PPC_CHECK_GT(fx, 0.0);
   PPC_CHECK_GT(fy, 0.0);
 }
@@ -54,10 +56,13 @@ void HsvNoiseOptions::Check() const {
 
 void OutputOptions::Check() const {
   PPC_CHECK_GT(frames, 0);
+  PPC_CHECK_LE(frames, 100000000);
   PPC_CHECK_GT(frames_per_shard, 0);
+  PPC_CHECK_LE(frames_per_shard, 1000000);
   PPC_CHECK_MSG(rgb_format == ".jpg" || rgb_format == ".png", "output.rgb_format: .jpg or .png");
   PPC_CHECK(1 <= jpeg_quality && jpeg_quality <= 100);
   PPC_CHECK_GE(targets_per_frame, 1);
+  PPC_CHECK_LE(targets_per_frame, 1000);
   PPC_CHECK_GT(depth_scale, 0.0);
 }
 

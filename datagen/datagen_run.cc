@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 
 #include "core/io/backgrounds.h"
@@ -52,6 +53,21 @@ YAML::Node ResolvedConfig(const DatagenOptions& options, const DatagenArgs& a, c
   return root;
 }
 
+// IoError if OUT, a BOP split, holds finished scenes (a scene_gt.json) made with another
+// configuration or seed than `resolved`: they would be kept and reported finished under a
+// resolved_config.yaml that does not describe them.
+void CheckSplitMadeAlike(const std::string& out, const YAML::Node& resolved) {
+  const std::string path = out + "/resolved_config.yaml";
+  if (!std::filesystem::is_regular_file(path)) return;
+  bool finished = false;
+  for (const auto& e : std::filesystem::directory_iterator(out))
+    finished = finished || std::filesystem::exists(e.path() / "scene_gt.json");
+  const std::string changes = finished ? YamlChanges(LoadConfigYaml(path), resolved) : "";
+  if (changes.empty()) return;
+  throw IoError(out + " holds finished scenes made with another configuration or seed (" + path + " -> now):" +
+                changes + "\nthey would be kept as they are: use another --out, or delete " + out + " to regenerate it");
+}
+
 std::function<void()> AbortHook() {
   const char* env = std::getenv("PPC_DATAGEN_ABORT_AFTER_FRAMES");
   if (!env) return {};
@@ -100,6 +116,7 @@ DatagenSummary RunLike(const DatagenArgs& args,
   options.renderer.atlas_max_pixels =
       std::max(options.renderer.atlas_max_pixels, options.renderer.max_width * options.renderer.max_height);
   EnsureDirectory(args.out);
+  CheckSplitMadeAlike(args.out, ResolvedConfig(options, args, plan));
   WriteYamlFile(ResolvedConfig(options, args, plan), args.out + "/resolved_config.yaml");
   FrameGenerator generator(options, dataset, {}, backgrounds, true);
   PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, the Phong twin of {}: {} images in {} scenes, targets {}",
@@ -134,6 +151,7 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
   }
   const YAML::Node resolved = ResolvedConfig(options, args, plan);
   EnsureDirectory(args.out);
+  if (args.format == "bop") CheckSplitMadeAlike(args.out, resolved);
   WriteYamlFile(resolved, args.out + "/resolved_config.yaml");
 
   FrameGenerator generator(options, dataset, args.obj_ids, backgrounds, args.format == "bop");

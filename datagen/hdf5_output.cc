@@ -32,16 +32,6 @@ ShardSample ToSample(const Frame& frame) {
   return s;
 }
 
-// Removes temporary files of `path` left by killed runs.
-void RemoveStaleTemps(const std::string& path) {
-  const std::filesystem::path p(path);
-  if (!std::filesystem::is_directory(p.parent_path())) return;
-  const std::string prefix = p.filename().string() + ".tmp.";
-  for (const auto& entry : std::filesystem::directory_iterator(p.parent_path())) {
-    if (entry.path().filename().string().rfind(prefix, 0) == 0) std::filesystem::remove(entry.path());
-  }
-}
-
 // True if a finished shard is already at `path` (made with the same configuration).
 bool AlreadyFinished(const std::string& path, const OutputContext& c) {
   if (!IsCompleteShard(path)) return false;
@@ -69,7 +59,6 @@ OutputStats WriteHdf5Shards(const OutputContext& c) {
         ++stats.shards_skipped;
         continue;
       }
-      RemoveStaleTemps(path);
       ShardHeader header;
       header.shard_index = shard;
       header.base_seed = c.seed;

@@ -18,16 +18,20 @@ int main(int argc, char** argv) {
   app.add_option("--config", args.config, "datagen YAML (configs/datagen/*.yaml)")->required();
   app.add_option("--dataset", args.dataset, "BOP dataset root (models/models_info.json)")->required();
   app.add_option("--obj", args.obj_ids, "target object id(s), comma separated (required without --like)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(ppc::IntInRange(1, 999999));
   app.add_option("--like", args.like, "ROOT/SPLIT: render the Phong twin of this BOP split (with --format bop)");
   app.add_option("--out", args.out, "output folder")->required();
   app.add_option("--backgrounds", args.backgrounds, "VOCdevkit/VOC2012 root or photo folder (default: procedural)");
-  app.add_option("--shard-index", args.shard_index, "build only this shard (array jobs)");
-  app.add_option("--num-shards", args.num_shards, "number of shards (default: frames / output.frames_per_shard)");
+  app.add_option("--shard-index", args.shard_index, "build only this shard (array jobs)")
+      ->check(ppc::IntInRange(0, 999999));
+  app.add_option("--num-shards", args.num_shards, "number of shards (default: frames / output.frames_per_shard)")
+      ->check(ppc::IntInRange(1, 999999));
   app.add_option("--format", args.format, "hdf5 (training shards) or bop (a BOP split)")
       ->check(CLI::IsMember({"hdf5", "bop"}));
-  app.add_option("--frames", args.frames, "frames (per object for hdf5), overrides output.frames");
-  app.add_option("--seed", args.seed, "base seed");
+  app.add_option("--frames", args.frames, "frames (per object for hdf5), overrides output.frames")
+      ->check(ppc::IntInRange(1, 100000000));
+  app.add_option("--seed", args.seed, "base seed")->check(ppc::SeedValue());
   app.add_option("--set", args.overrides, "config override key.path=value (repeatable)");
   return ppc::RunApp(app, "ppc_datagen", argc, argv, [&args] {
     const ppc::DatagenSummary s = ppc::RunDatagen(args);

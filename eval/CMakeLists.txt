@@ -6,7 +6,7 @@ ppc_add_library(ppc_eval_shards
   PUBLIC_LINK_LIBS ppc_io ppc_cli CLI11::CLI11
   PRIVATE_LINK_LIBS fmt::fmt nlohmann_json::nlohmann_json)
 ppc_add_library(ppc_eval_lib
-  SRCS eval_config.cc eval_objects.cc montage.cc plot.cc refine_command.cc sweep_command.cc
+  SRCS eval_config.cc eval_objects.cc montage.cc plot.cc refine_command.cc refine_rows.cc sweep_command.cc
        perturb_command.cc
   PUBLIC_LINK_LIBS ppc_eval_shards ppc_refine_critic ppc_refine ppc_model ppc_render ppc_io ppc_cli CLI11::CLI11
                    nlohmann_json::nlohmann_json)

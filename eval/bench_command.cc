@@ -5,6 +5,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <unistd.h>
 
 #include "core/cli/cli_app.h"
 #include "core/util/check.h"
@@ -93,7 +94,9 @@ int RunBench(BenchCommandOptions options) {
   ctx.eval = LoadEvalConfig(options.config, options.overrides);
   if (!options.train_config.empty())
     ReadOptions(LoadConfigYaml(options.train_config), options.train_config + ":", &ctx.train);
-  ctx.scratch = options.json + ".scratch";
+  ctx.scratch = IsStdout(options.json) ? (std::filesystem::temp_directory_path() /
+                                          ("ppc_bench.scratch." + std::to_string(::getpid()))).string()
+                                       : options.json + ".scratch";
   ScratchGuard guard{ctx.scratch};
   std::filesystem::remove_all(ctx.scratch);
   EnsureDirectory(ctx.scratch);
@@ -104,9 +107,10 @@ int RunBench(BenchCommandOptions options) {
     PPC_LOG_INFO("bench {} ({:.1f} s): {}", s, NowSeconds() - t0, figures.dump());
     for (const auto& [key, value] : figures.items()) out[key] = value;
   }
-  for (const auto& [key, value] : out.items()) std::cout << fmt::format("  {:<40} {}\n", key, FormatValue(value));
-  WriteFileAtomic(options.json, out.dump(2) + "\n");
-  std::cout << SummaryLine(out, options.json) << std::endl;
+  std::ostream& summary = SummaryStream({options.json});
+  for (const auto& [key, value] : out.items()) summary << fmt::format("  {:<40} {}\n", key, FormatValue(value));
+  WriteOutput(options.json, out.dump(2) + "\n");
+  summary << SummaryLine(out, options.json) << std::endl;
   return 0;
 }
 
@@ -117,23 +121,39 @@ void SetupBench(CLI::App& app) {
   sub->add_option("--sections", opt->sections, "comma-separated subset of render,critic,refine,train,datagen,score")
       ->delimiter(',');
   sub->add_flag("--quick", opt->quick, "2 repeats, small batches, 3 iterations (a short run)");
-  sub->add_option("--json", opt->json, "output JSON of the figures")->required();
+  sub->add_option("--json", opt->json, "output JSON of the figures (- : standard output)")->required();
   sub->add_option("--config", opt->config, "eval YAML for refine (configs/eval/*.yaml; default: built-in)");
   sub->add_option("--set", opt->overrides, "eval config override key.path=value (repeatable)");
   sub->add_option("--train-config", opt->train_config, "train YAML: the CPU profile and the train section")
       ->capture_default_str();
   sub->add_option("--datagen-config", opt->datagen_config, "datagen YAML")->capture_default_str();
   sub->add_option("--dataset", opt->dataset, "BOP root with models/ and models_info.json")->capture_default_str();
-  sub->add_option("--obj", opt->obj_id, "object id for datagen, train and refine")->capture_default_str();
+  sub->add_option("--obj", opt->obj_id, "object id for datagen, train and refine")
+      ->capture_default_str()
+      ->check(IntInRange(1, 999999));
   sub->add_option("--critic", opt->critic, "refine: critic checkpoint (default: a random CPU-profile critic)");
   sub->add_option("--mesh", opt->mesh, "refine: object mesh (default: the dataset's model of --obj)");
-  sub->add_option("--instances", opt->instances, "refine: objects refined jointly")->capture_default_str();
-  sub->add_option("--iterations", opt->iterations, "refine: iterations timed")->capture_default_str();
-  sub->add_option("--repeats", opt->repeats, "timed repeats per measurement (median)")->capture_default_str();
-  sub->add_option("--render-batch", opt->render_batch, "render: requests per batch")->capture_default_str();
-  sub->add_option("--critic-batch", opt->critic_batch, "critic: the small batch size")->capture_default_str();
-  sub->add_option("--train-batches", opt->train_batches, "train: timed batches")->capture_default_str();
-  sub->add_option("--datagen-frames", opt->datagen_frames, "datagen: frames (>= 10)")->capture_default_str();
+  sub->add_option("--instances", opt->instances, "refine: objects refined jointly")
+      ->capture_default_str()
+      ->check(IntInRange(1, 1024));
+  sub->add_option("--iterations", opt->iterations, "refine: iterations timed")
+      ->capture_default_str()
+      ->check(IntInRange(1, 10000));
+  sub->add_option("--repeats", opt->repeats, "timed repeats per measurement (median)")
+      ->capture_default_str()
+      ->check(IntInRange(1, 1000));
+  sub->add_option("--render-batch", opt->render_batch, "render: requests per batch")
+      ->capture_default_str()
+      ->check(IntInRange(1, 4096));
+  sub->add_option("--critic-batch", opt->critic_batch, "critic: the small batch size")
+      ->capture_default_str()
+      ->check(IntInRange(1, 4096));
+  sub->add_option("--train-batches", opt->train_batches, "train: timed batches")
+      ->capture_default_str()
+      ->check(IntInRange(1, 10000));
+  sub->add_option("--datagen-frames", opt->datagen_frames, "datagen: frames (>= 10)")
+      ->capture_default_str()
+      ->check(IntInRange(10, 100000));
   sub->callback([opt]() {
     CheckCommandLine(*opt);
     RunBench(*opt);

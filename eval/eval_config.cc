@@ -5,7 +5,10 @@
 
 namespace ppc {
 
-void OracleConfig::Check() const { PPC_CHECK_GT(max_points, 0); }
+void OracleConfig::Check() const {
+  PPC_CHECK_GT(max_points, 0);
+  PPC_CHECK_LE(max_points, 10000000);
+}
 
 void EvalConfig::Check() const {
   refine.Check();
@@ -13,6 +16,7 @@ void EvalConfig::Check() const {
   renderer.Check();
   oracle.Check();
   PPC_CHECK_GT(montage_patch_size, 0);
+  PPC_CHECK_LE(montage_patch_size, 4096);
 }
 
 EvalConfig LoadEvalConfig(const std::string& path, const std::vector<std::string>& overrides) {

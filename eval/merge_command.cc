@@ -20,9 +20,10 @@ int RunMerge(const MergeCommandOptions& options) {
   options.Check();
   const ShardSet shards = CheckShardSet(options.shards);
   const std::string text = MergeShardCsvs(shards);
-  WriteFileAtomic(options.out, text);
+  std::ostream& summary = SummaryStream({options.out});
+  WriteOutput(options.out, text);
   const ShardManifest& m = shards.manifests.front();
-  std::cout << fmt::format("ppc_eval merge: {} rows from {} shards of {} -> {}", m.proposals_rows,
+  summary << fmt::format("ppc_eval merge: {} rows from {} shards of {} -> {}", m.proposals_rows,
                            shards.csvs.size(), m.proposals, options.out)
             << std::endl;
   return 0;
@@ -32,7 +33,7 @@ void SetupMerge(CLI::App& app) {
   auto opt = std::make_shared<MergeCommandOptions>();
   CLI::App* sub = app.add_subcommand(
       "merge", "join the shard CSVs of `refine --num-shards` into one results CSV");
-  sub->add_option("--out", opt->out, "merged BOP results CSV")->required();
+  sub->add_option("--out", opt->out, "merged BOP results CSV (- : standard output)")->required();
   sub->add_option("shards", opt->shards,
                   "shard CSVs (each with its .shard.json) or folders of them")
       ->required();

@@ -5,10 +5,12 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "core/geometry/so3.h"
 #include "core/io/bop/dataset.h"
+#include "core/cli/cli_app.h"
 #include "core/io/bop/results_csv.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
@@ -59,21 +61,28 @@ void SetupPerturb(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("perturb", "proposals from perturbed ground truth (BOP CSV)");
   sub->add_option("--dataset", options->dataset, "BOP dataset root")->required();
   sub->add_option("--split", options->split, "split folder (test, train, ...)");
-  sub->add_option("--out", options->out, "output results CSV")->required();
-  sub->add_option("--obj", options->objects, "object ids, comma separated (default: all)")->delimiter(',');
+  sub->add_option("--out", options->out, "output results CSV (- : standard output)")->required();
+  sub->add_option("--obj", options->objects, "object ids, comma separated (default: all)")
+      ->delimiter(',')
+      ->check(IntInRange(1, 999999));
   // Deprecated spelling, kept so that older scripts still run (docs/cli.md).
-  sub->add_option("--objects", options->objects)->delimiter(',')->group("");
+  sub->add_option("--objects", options->objects)->delimiter(',')->group("")->check(IntInRange(1, 999999));
   sub->add_option("--rot-deg", options->rot_deg, "rotation error, degrees");
   sub->add_option("--lateral-frac", options->lateral_frac, "lateral error / diameter");
   sub->add_option("--depth-frac", options->depth_frac, "relative depth error");
   sub->add_flag("--jitter", options->jitter, "draw magnitudes from |N(m, 0.25 m)|");
-  sub->add_option("--seed", options->seed, "random seed");
+  sub->add_option("--seed", options->seed, "random seed")->check(SeedValue());
   sub->callback([options] { RunPerturb(*options); });
 }
 
 int RunPerturb(const PerturbOptions& options) {
   options.Check();
   const BopDataset dataset(options.dataset);
+  std::map<int, int> instances_of;  // requested obj_id -> instances perturbed
+  for (const int id : options.objects) {
+    dataset.object_info(id);  // IoError naming models_info.json for an unknown object
+    instances_of[id] = 0;
+  }
   std::vector<PoseEstimate> out;
   for (const int scene_id : dataset.SceneIds(options.split)) {
     const Scene& scene = dataset.LoadScene(options.split, scene_id);
@@ -93,11 +102,24 @@ int RunPerturb(const PerturbOptions& options) {
         e.cam_from_model =
             PerturbPose(inst.cam_from_model, dataset.object_info(inst.obj_id).diameter_mm, options, rng);
         out.push_back(e);
+        ++instances_of[inst.obj_id];
       }
     }
   }
+  std::ostream& summary = SummaryStream({options.out});
+  for (const auto& [id, count] : instances_of) {
+    if (count == 0) {
+      throw IoError(fmt::format("ppc_eval perturb: split '{}' of {} has no ground-truth instance of object {} "
+                                "(--obj); nothing to perturb",
+                                options.split, options.dataset, id));
+    }
+  }
+  if (out.empty()) {
+    throw IoError(fmt::format("ppc_eval perturb: split '{}' of {} has no ground-truth instances", options.split,
+                              options.dataset));
+  }
   WriteResultsCsv(out, options.out);
-  std::cout << fmt::format("ppc_eval perturb: {} proposals ({:.1f} deg, {:.1f} % lateral, {:.1f} % depth) -> {}",
+  summary << fmt::format("ppc_eval perturb: {} proposals ({:.1f} deg, {:.1f} % lateral, {:.1f} % depth) -> {}",
                            out.size(), options.rot_deg, 100 * options.lateral_frac, 100 * options.depth_frac,
                            options.out)
             << std::endl;

@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "core/cli/cli_app.h"
 #include "core/io/bop/dataset.h"
+#include "core/io/bop/frame_images.h"
 #include "core/io/bop/results_csv.h"
 #include "core/io/image.h"
 #include "core/refine/oracle_error.h"
@@ -20,6 +22,7 @@
 #include "core/util/progress.h"
 #include "eval/eval_objects.h"
 #include "eval/montage.h"
+#include "eval/refine_rows.h"
 #include "eval/refine_shards.h"
 
 namespace ppc {
@@ -27,21 +30,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using FrameKey = std::pair<int, int>;  // scene_id, im_id
-
-// The ground-truth instance of `obj_id` nearest (in translation) to the proposal; -1 if none.
-int NearestGt(const std::vector<GtInstance>& gts, int obj_id, const Rigid3d& proposal) {
-  int best = -1;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < gts.size(); ++i) {
-    if (gts[i].obj_id != obj_id) continue;
-    const double d = proposal.AllFinite() ? (gts[i].cam_from_model.translation - proposal.translation).norm() : 0.0;
-    if (best < 0 || d < best_d) {
-      best = static_cast<int>(i);
-      best_d = d;
-    }
-  }
-  return best;
-}
 
 struct FrameData {
   FrameKey key;
@@ -106,6 +94,7 @@ class RefineRun {
   BopDataset dataset_;
   Refiner refiner_;
   std::unique_ptr<Renderer> renderer_;
+  std::optional<cv::Size> image_size_;  // <dataset>/camera.json's, when it gives one
   std::map<int, EvalObject> objects_;
   std::map<int, int> montage_mesh_;
   std::vector<PoseEstimate> proposals_, refined_;
@@ -139,8 +128,8 @@ BatchProblems RefineRun::MakeProblems(std::vector<FrameData>& frames) {
   for (size_t fi = 0; fi < frames.size(); ++fi) {
     FrameData& f = frames[fi];
     const Scene& scene = dataset_.LoadScene(args_.split, f.key.first);
-    f.camera = scene.camera.at(f.key.second);
-    f.rgb = ReadImageRgb(dataset_.RgbPath(args_.split, f.key.first, f.key.second));
+    f.camera = FrameCamera(scene, dataset_.SceneDir(args_.split, f.key.first), f.key.second);
+    f.rgb = ReadFrameRgb(dataset_.RgbPath(args_.split, f.key.first, f.key.second), f.camera.k, image_size_);
     const auto gt_it = scene.gt.find(f.key.second);
     for (size_t ri = 0; ri < f.rows.size(); ++ri) {
       const size_t row = f.rows[ri];
@@ -201,12 +190,6 @@ void RefineRun::RefineFrames(std::vector<FrameData>& frames) {
   }
   if (!results.empty()) totals_.error_time += results.front().stats.error_time_s;
   totals_.refine_time += t;
-}
-
-double Mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (const double x : v) s += x;
-  return v.empty() ? 0.0 : s / v.size();
 }
 
 void RefineRun::WriteSummary(double wall_s) const {
@@ -326,6 +309,10 @@ int RefineRun::Run() {
     PPC_LOG_WARN("shard {} of {} has no frames (fewer frames than shards in {}): a header-only CSV",
                  args_.shard_index, args_.num_shards, args_.proposals);
   }
+  std::vector<PoseEstimate> rows;
+  for (const size_t i : rows_) rows.push_back(proposals_[i]);
+  CheckEstimatesInSplit(dataset_, args_.split, rows, args_.proposals);  // before any work
+  image_size_ = DatasetImageSize(dataset_.root());
   std::vector<FrameData> frames = GroupFrames();
   std::set<int> ids;
   for (const size_t i : rows_) ids.insert(proposals_[i].obj_id);
@@ -350,6 +337,8 @@ void RefineCommandOptions::Check() const {
   PPC_CHECK_MSG(!dataset.empty(), "--dataset is required");
   PPC_CHECK_MSG(!proposals.empty(), "--proposals is required");
   PPC_CHECK_MSG(!out.empty(), "--out is required");
+  PPC_CHECK_MSG(!IsStdout(out), "--out -: refine writes OUT.summary.json and resolved_config.yaml beside its CSV, "
+                                "so it needs a file name");
   PPC_CHECK_MSG(!critics.empty(), "--critics is required (a folder or 'oracle')");
   PPC_CHECK_GE(montage_count, 0);
   PPC_CHECK_GE(batch_frames, 1);
@@ -377,12 +366,14 @@ void SetupRefine(CLI::App& app) {
   sub->add_option("--critics", opt->critics, "folder of obj_XXXXXX/ ppc_train outputs, or 'oracle'")->required();
   sub->add_option("--out", opt->out, "refined poses, BOP results CSV")->required();
   sub->add_option("--montage-dir", opt->montage_dir, "write iterate montages (PNG) here");
-  sub->add_option("--montage-count", opt->montage_count, "number of montages");
-  sub->add_option("--batch-frames", opt->batch_frames, "frames refined jointly (batched)");
+  sub->add_option("--montage-count", opt->montage_count, "number of montages")->check(IntInRange(0, 100000));
+  sub->add_option("--batch-frames", opt->batch_frames, "frames refined jointly (batched)")->check(IntInRange(1, 4096));
   sub->add_option("--num-shards", opt->num_shards,
                   "refine only shard --shard-index of this many (frame k of the sorted (scene, image) list goes to "
-                  "shard k mod N) and write <out>.shard.json; 0: all rows, no sidecar");
-  sub->add_option("--shard-index", opt->shard_index, "this run's shard, 0 .. --num-shards - 1");
+                  "shard k mod N) and write <out>.shard.json; 0: all rows, no sidecar")
+      ->check(IntInRange(0, 100000));
+  sub->add_option("--shard-index", opt->shard_index, "this run's shard, 0 .. --num-shards - 1")
+      ->check(IntInRange(0, 99999));
   auto time = std::make_shared<std::string>("total");
   sub->add_option("--time", *time, "the output's time column: total (proposal + refinement per image, BOP) or refine")
       ->check(CLI::IsMember({"total", "refine"}));

@@ -58,8 +58,8 @@ std::vector<std::string> ExpandPaths(const std::vector<std::string>& paths) {
     }
     if (in_dir.empty())
       throw IoError(
-          fmt::format("{}: a folder with no *{} shard sidecars; is it the refine "
-                      "--out folder of a sharded run?",
+          fmt::format("{} is a directory with no *{} shard sidecars; expected a results CSV, or the "
+                      "refine --out folder of a sharded run",
                       p, kSidecarSuffix));
     std::sort(in_dir.begin(), in_dir.end());
     csvs.insert(csvs.end(), in_dir.begin(), in_dir.end());

@@ -32,6 +32,9 @@ void ScoreOptions::Check() const {
     throw ConfigError("ppc_eval score: --instances takes one --results file; with several use --out DIR "
                       "(instances_<column>.csv each)");
   }
+  if (json == "-" && instances == "-") {
+    throw ConfigError("ppc_eval score: --json - and --instances - both want standard output; give one a file name");
+  }
   if (im_width < 0) throw ConfigError("ppc_eval score: --im-width must be positive");
   BopOptions b = bop_metrics;
   b.image_width = 640;  // checked where it is known
@@ -53,16 +56,18 @@ void SetupScore(CLI::App& app) {
   sub->add_option("--results", opt->results, "BOP results CSV, or a folder of `refine --num-shards` shards scored as one CSV (repeatable: "
                   "one column each)")->required();
   sub->add_option("--targets", opt->targets, "test_targets_bop19.json-style targets (default: every GT instance)");
-  sub->add_option("--obj", opt->objects, "scored obj_ids, comma-separated (default: all)")->delimiter(',');
+  sub->add_option("--obj", opt->objects, "scored obj_ids, comma-separated (default: all)")
+      ->delimiter(',')
+      ->check(IntInRange(1, 999999));
   CLI::Option* objects = sub->add_option("--objects", opt->objects, "deprecated alias of --obj")->delimiter(',')->group("");
   CLI::Option* sym = sub->add_option("--symmetric", opt->symmetric,
                                      "obj_ids scored with ADD-S (default: those models_info declares symmetric)")
                          ->delimiter(',')
                          ->expected(0, 1000);
-  sub->add_option("--json", opt->json, "write the recalls as JSON here");
+  sub->add_option("--json", opt->json, "write the recalls as JSON here (- : standard output)");
   sub->add_option("--table", opt->table, "printed table format: md, latex or csv")->capture_default_str();
   sub->add_option("--out", opt->out, "write scores.{json,md,tex,csv} and instances_<column>.csv into this folder");
-  sub->add_option("--instances", opt->instances, "write the per-instance CSV (errors, pass flags) here");
+  sub->add_option("--instances", opt->instances, "write the per-instance CSV (errors, pass flags) here (- : standard output)");
   sub->add_option("--bop", opt->bop, "BOP 19 metrics: auto (when scene_gt_info and the image width are there), on, off")
       ->capture_default_str();
   sub->add_flag("--no-vsd", opt->no_vsd, "skip VSD (no depth reading or rendering)");
@@ -75,7 +80,8 @@ void SetupScore(CLI::App& app) {
   sub->add_option("--visib-gt-min", b.visib_gt_min, "BOP metrics count instances with visib_fract >= this")
       ->capture_default_str();
   sub->add_option("--im-width", opt->im_width, "image width (px) for MSPD (0: <dataset>/camera.json width)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(IntInRange(0, 32768));
   sub->add_option("--vsd-dump", opt->vsd_dump, "write the depth images VSD used (for tools/check_bop_metrics.py)")
       ->group("");
   sub->callback([opt, sym, objects]() {
@@ -209,8 +215,8 @@ void WriteOutputs(const ScoreOptions& options, const std::vector<RecallTable>& t
   const std::vector<double>& taus = options.bop_metrics.vsd_tau;
   std::vector<std::string> instances;
   for (const RecallTable& t : tables) instances.push_back(InstancesCsv(t, taus));
-  if (!options.json.empty()) WriteFileAtomic(options.json, json);
-  if (!options.instances.empty()) WriteFileAtomic(options.instances, instances[0]);
+  if (!options.json.empty()) WriteOutput(options.json, json);
+  if (!options.instances.empty()) WriteOutput(options.instances, instances[0]);
   if (options.out.empty()) return;
   EnsureDirectory(options.out);
   WriteFileAtomic(options.out + "/scores.json", json);
@@ -271,8 +277,9 @@ int RunScore(const ScoreOptions& options) {
   nlohmann::json scores = ScoresJson(tables, names);
   if (tables.size() > 1) AddRegressions(tables, names, &scores);
   // All output is computed; now write (each file atomically).
+  std::ostream& summary = SummaryStream({options.json, options.instances});
   WriteOutputs(options, tables, names, scores.dump(2) + "\n");
-  std::cout << FormatTables(tables, names, format) << Summary(tables, names) << std::endl;
+  summary << FormatTables(tables, names, format) << Summary(tables, names) << std::endl;
   return 0;
 }
 

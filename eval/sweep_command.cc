@@ -10,6 +10,7 @@
 #include "core/geometry/reprojection.h"
 #include "core/geometry/so3.h"
 #include "core/io/bop/dataset.h"
+#include "core/io/bop/frame_images.h"
 #include "core/io/image.h"
 #include "core/refine/oracle_error.h"
 #include "core/util/check.h"
@@ -22,6 +23,8 @@
 namespace ppc {
 namespace {
 
+constexpr int kMaxSweepPoints = 100001;  // poses per frame (each rendered): 2 range / step + 1
+
 struct FrameSpec {
   int scene_id, im_id, obj_id;
 };
@@ -30,8 +33,9 @@ FrameSpec ParseFrame(const std::string& text) {
   FrameSpec f{};
   char c1 = 0, c2 = 0;
   std::istringstream is(text);
-  if (!(is >> f.scene_id >> c1 >> f.im_id >> c2 >> f.obj_id) || c1 != ':' || c2 != ':') {
-    throw ConfigError("--frames: expected scene:im:obj, got '" + text + "'");
+  if (!(is >> f.scene_id >> c1 >> f.im_id >> c2 >> f.obj_id) || c1 != ':' || c2 != ':' || !(is >> std::ws).eof() ||
+      f.scene_id < 0 || f.im_id < 0 || f.obj_id < 1) {
+    throw UsageError("--frames: expected scene:im:obj (non-negative ids, obj >= 1), got '" + text + "'");
   }
   return f;
 }
@@ -56,8 +60,9 @@ void SweepFrame(const SweepCommandOptions& args, const EvalConfig& config, const
     throw IoError(fmt::format("scene {} image {}: no ground truth of object {} in {}", spec.scene_id, spec.im_id,
                               spec.obj_id, dataset.SceneDir(args.split, spec.scene_id)));
   }
-  const Intrinsics k = scene.camera.at(spec.im_id).k;
-  const cv::Mat rgb = ReadImageRgb(dataset.RgbPath(args.split, spec.scene_id, spec.im_id));
+  const Intrinsics k = FrameCamera(scene, dataset.SceneDir(args.split, spec.scene_id), spec.im_id).k;
+  const cv::Mat rgb =
+      ReadFrameRgb(dataset.RgbPath(args.split, spec.scene_id, spec.im_id), k, DatasetImageSize(dataset.root()));
   std::vector<double> angles;
   std::vector<Rigid3d> poses;
   const bool depth = args.axis == "depth";
@@ -116,6 +121,12 @@ void SweepCommandOptions::Check() const {
   PPC_CHECK_MSG(axis != "depth" || range_deg < 100.0, "--axis depth: --range-deg (in percent) must be below 100");
   PPC_CHECK_GT(range_deg, 0.0);
   PPC_CHECK_GT(step_deg, 0.0);
+  const double points = 2.0 * range_deg / step_deg + 1.0;  // checked before anything is allocated
+  PPC_CHECK_MSG(points <= kMaxSweepPoints, fmt::format("--range-deg {:g} and --step-deg {:g} make {:.3g} sweep points, "
+                                                       "more than {}; take a larger step",
+                                                       range_deg, step_deg, points, kMaxSweepPoints));
+  PPC_CHECK_MSG(axis == "depth" || range_deg <= 180.0, "--range-deg is a half range of rotation: at most 180 degrees");
+  for (const std::string& f : frames) ParseFrame(f);
 }
 
 int RunSweep(const SweepCommandOptions& options) {

@@ -20,17 +20,22 @@ int main(int argc, char** argv) {
   ppc::TrainPaths paths;
   app.add_option("--config", config, "YAML config (configs/train/*.yaml)")->required();
   app.add_option("--dataset", paths.dataset, "BOP dataset root (models/, models_info.json)")->required();
-  app.add_option("--obj", paths.obj_id, "object id")->required();
+  app.add_option("--obj", paths.obj_id, "object id")->required()->check(ppc::IntInRange(1, 999999));
   app.add_option("--shards", paths.shards, "shard folder (manifest.json) or ppc_datagen --out")->required();
   app.add_option("--out", paths.out, "output folder")->required();
   app.add_option("--real-split", paths.real_split, "real BOP split to mix in (e.g. train)");
   app.add_option("--real-list", paths.real_list, "image list of the real split: 'scene_id im_id' per line");
-  app.add_flag("--resume", paths.resume, "continue from OUT/checkpoints/last.pt");
+  app.add_flag("--resume", paths.resume,
+               "continue from OUT/checkpoints/last.pt (none: a warning, training from scratch; a changed config: "
+               "an error naming the keys)");
+  app.add_flag("--resume-changed-config", paths.resume_changed_config,
+               "with --resume: continue although the config differs from the checkpoint's (a warning per key)");
   std::string validate;
   app.add_option("--validate", validate,
                  "score this critic.pt on the config's validation samples (writes OUT/validation.json) instead of training");
   app.add_option("--set", overrides, "config override key.path=value (repeatable)");
   return ppc::RunApp(app, "ppc_train", argc, argv, [&] {
+    if (paths.resume_changed_config && !paths.resume) throw ppc::UsageError("--resume-changed-config needs --resume");
     ppc::TrainOptions options;
     ppc::ReadOptions(ppc::LoadConfigYaml(config, overrides), config + ":", &options);
     if (!validate.empty()) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/io/bop/frame_images.h"
 #include "core/io/bop/targets.h"
 #include "core/io/image.h"
 #include "core/io/shards/manifest.h"
@@ -12,16 +13,20 @@
 namespace ppc {
 
 ShardSource::ShardSource(const std::string& dir, int obj_id, double begin_fraction, double end_fraction, bool cache) {
-  std::string folder = dir;
-  if (!std::filesystem::exists(folder + "/manifest.json") &&
-      std::filesystem::exists(ShardDirForObject(dir, obj_id) + "/manifest.json"))
-    folder = ShardDirForObject(dir, obj_id);
+  const std::string folder = std::filesystem::exists(ShardDirForObject(dir, obj_id) + "/manifest.json")
+                                 ? ShardDirForObject(dir, obj_id)
+                                 : dir;
   std::vector<std::pair<int, int>> all;
-  for (const std::string& path : ListCompleteShards(folder)) {
+  for (const std::string& path : ListCompleteShardsForObject(dir, obj_id)) {  // IoError for a bad shard
     readers_.push_back(std::make_unique<ShardReader>(path));
     const ShardReader& reader = *readers_.back();
-    for (int i = 0; i < reader.size(); ++i)
-      if (reader.ReadMeta(i).obj_id == obj_id) all.emplace_back(static_cast<int>(readers_.size()) - 1, i);
+    for (int i = 0; i < reader.size(); ++i) {
+      const int sample_obj = reader.ReadMeta(i).obj_id;
+      if (sample_obj != obj_id)
+        throw IoError(path + ": sample " + std::to_string(i) + " is of object " + std::to_string(sample_obj) +
+                      ", not " + std::to_string(obj_id) + " (a foreign shard under manifest.json)");
+      all.emplace_back(static_cast<int>(readers_.size()) - 1, i);
+    }
   }
   if (all.empty())
     throw IoError(folder + ": no shard sample of object " + std::to_string(obj_id) +
@@ -63,6 +68,12 @@ BopSource::BopSource(const BopDataset& dataset, const std::string& split, const 
   if (items_.empty())
     throw IoError(list_path + ": no instance of object " + std::to_string(obj_id) + " in the listed frames of " +
                   split_);
+  const std::optional<cv::Size> size = DatasetImageSize(dataset_.root());
+  for (const Item& it : items_) {  // before training: images that do not fit their camera or each other
+    CheckFrameFiles(dataset_.RgbPath(split_, it.scene_id, it.im_id),
+                    {dataset_.MaskVisibPath(split_, it.scene_id, it.im_id, it.gt_index)},
+                    dataset_.LoadScene(split_, it.scene_id).camera.at(it.im_id).k, size);
+  }
 }
 
 Observation BopSource::Get(int i) const {

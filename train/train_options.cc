@@ -23,6 +23,8 @@ void SampleOptions::Check() const {
   PPC_CHECK_GT(reference_patch, 0);
   PPC_CHECK_GT(target_saturation_px, 0.0);
   PPC_CHECK_GE(model_points, 1);
+  PPC_CHECK_LE(model_points, 10000000);
+  PPC_CHECK_LE(reference_patch, 4096);
   PPC_CHECK_GT(symmetry_step_deg, 0.0);
 }
 
@@ -32,8 +34,11 @@ void DataOptions::Check() const {
   PPC_CHECK_GT(val_fraction, 0.0);
   PPC_CHECK_LT(val_fraction, 1.0);
   PPC_CHECK_GE(val_samples, 2);
+  PPC_CHECK_LE(val_samples, 1000000);
   PPC_CHECK_GE(workers, 1);
+  PPC_CHECK_LE(workers, 256);
   PPC_CHECK_GE(prefetch_batches, 1);
+  PPC_CHECK_LE(prefetch_batches, 256);
   PPC_CHECK_GE(render_threads, 0);
   PPC_CHECK_GE(online_share, 0.0);
   PPC_CHECK_LE(real_share + online_share, 1.0);
@@ -42,8 +47,11 @@ void DataOptions::Check() const {
 
 void ScheduleOptions::Check() const {
   PPC_CHECK_GE(epochs, 1);
+  PPC_CHECK_LE(epochs, 1000000);
   PPC_CHECK_GE(batches_per_epoch, 1);
+  PPC_CHECK_LE(batches_per_epoch, 100000000);
   PPC_CHECK_GE(batch_size, 1);
+  PPC_CHECK_LE(batch_size, 65536);  // resource limit: checked before a batch is allocated
   PPC_CHECK_GT(lr, 0.0);
   PPC_CHECK_GT(lr_gamma, 0.0);
   PPC_CHECK_GE(lr_step_epochs, 1);

@@ -180,6 +180,7 @@ struct TrainPaths {
   std::string real_split;  // "" = shards only
   std::string real_list;   // "scene_id im_id" per line
   bool resume = false;
+  bool resume_changed_config = false;  // --resume-changed-config: resume although the config changed
 };
 
 }  // namespace ppc

@@ -1,5 +1,7 @@
 #include "train/trainer.h"
 
+#include "train/resume_check.h"
+
 #include <torch/torch.h>
 
 #include <cmath>
@@ -144,6 +146,8 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   TrainingData data(options, paths);
   EnsureDirectory(paths.out);
   const std::string config_yaml = YAML::Dump(OptionsToYaml(options));
+  const bool resume = paths.resume && CheckResume(RunFiles(paths.out).LastCheckpoint(), config_yaml,
+                                                  paths.resume_changed_config);  // before anything is written
   WriteFileAtomic(paths.out + "/resolved_config.yaml", config_yaml + "\n");
 
   torch::manual_seed(DeriveSeed(sch.seed, 1));
@@ -165,7 +169,7 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   RunFiles files(paths.out);
   int start_epoch = 0;
   int64_t step = 0;
-  if (paths.resume && std::filesystem::exists(files.LastCheckpoint())) {
+  if (resume) {
     const CheckpointState st = LoadCheckpoint(files.LastCheckpoint(), critic, &adam, averaged_ptr);
     start_epoch = static_cast<int>(st.epoch);
     step = st.step;

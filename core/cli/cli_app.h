@@ -8,8 +8,10 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/util/errors.h"
 
@@ -23,10 +25,27 @@ constexpr int kExitUsageError = 2;
 // --help, and adds --version. `tool` is the executable's name, e.g. "ppc_eval".
 void SetupCommonOptions(CLI::App& app, const std::string& tool);
 
+// The exit code RunApp gives for an error: kExitUsageError for a UsageError or a CLI11 parse error,
+// kExitRuntimeError for any other (tests of bad input assert it without spawning a process).
+int ExitCodeOf(const std::exception& e);
+
 // Parses the command line and runs the tool: subcommand callbacks run inside the parse, then `run`
 // (if given). Maps the outcome to the exit codes above; errors go to stderr as
 // "TOOL: error: ..." (runtime) or "TOOL: usage error: ..." plus a pointer to --help (usage).
 int RunApp(CLI::App& app, const std::string& tool, int argc, char** argv, const std::function<void()>& run = {});
+
+// Validators for integer flags, with plain messages (a usage error, exit 2):
+//   IntInRange(1, 1000000) on --frames 0: "--frames: 0 is not an integer in [1, 1000000]";
+//   SeedValue() on --seed -1: "--seed: -1 is not a seed (an integer in [0, 2^64 - 1])" (CLI11 would
+//   wrap it to 18446744073709551615).
+// Each applies to every element of a list option.
+CLI::Validator IntInRange(long long min, long long max);
+CLI::Validator SeedValue();
+
+// Where the results table and the one-line summary go: stdout, or stderr when one of `outputs` is
+// "-" (standard output, core/util/fs.h), so that the output stream holds that output alone.
+// UsageError if more than one of them is "-".
+std::ostream& SummaryStream(const std::vector<std::string>& outputs);
 
 // Calls `options.Check()` and turns what it rejects (std::invalid_argument: PPC_CHECK, ConfigError)
 // into a UsageError, so that a subcommand's bad flag values exit with 2. For options structs that

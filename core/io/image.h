@@ -3,15 +3,30 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace ppc {
 
-// Reads an RGB image (grey images are expanded); IoError naming the path if unreadable.
+// Images larger than this are refused before anything is decoded (a header can claim any size).
+constexpr int kMaxImageSide = 32768;            // px, width or height
+constexpr int64_t kMaxImagePixels = 1LL << 28;  // width x height
+
+// Reads an RGB image (grey images are expanded); IoError naming the path if it is missing, a
+// directory, truncated (a PNG without its IEND chunk, a JPEG without its end-of-image marker after
+// the scan), larger than the limits above, or cannot be decoded.
 cv::Mat ReadImageRgb(const std::string& path);
-// Reads a single-channel 8- or 16-bit image unchanged (masks, depth).
+// Reads a single-channel 8- or 16-bit image unchanged (masks, depth); the same checks.
 cv::Mat ReadImageGray(const std::string& path);
+
+// The width and height that a PNG or JPEG file's header gives, read without decoding; IoError as
+// ReadImageRgb (also for other formats: ppc's images are PNG or JPEG).
+cv::Size ReadImageFileSize(const std::string& path);
+
+// IoError "PATH: image is W x H px, expected EW x EH (WHY)" unless `image` is `expected`.
+void CheckImageSize(const cv::Mat& image, cv::Size expected, const std::string& path, const std::string& why);
 // Writes an RGB (CV_8UC3) or single-channel (8- or 16-bit) image; format from the extension
 // (`jpeg_quality` for .jpg); atomic.
 void WriteImage(const cv::Mat& image, const std::string& path, int jpeg_quality = 95);

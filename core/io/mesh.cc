@@ -57,31 +57,63 @@ int PlyTypeBytes(const std::string& type) {
   return 0;
 }
 
-// Assimp loops forever or crashes on some truncated PLY files, so a PLY's header must be complete
-// and a binary body at least as long as its fixed-size part (lists counted as empty) before assimp
-// sees it. Non-PLY files pass through.
+[[noreturn]] void PlyHeaderError(const std::string& path, int line_no, const std::string& problem) {
+  throw IoError("mesh " + path + ": PLY header line " + std::to_string(line_no) + ": " + problem);
+}
+
+// The count of "element NAME COUNT": a non-negative integer up to kMaxPlyElements.
+long long PlyElementCount(const std::string& path, int line_no, const std::string& name, const std::string& text) {
+  if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos)
+    PlyHeaderError(path, line_no, "element '" + name + "' has count '" + text + "'; expected a non-negative integer");
+  const long long count = std::stoll(text);
+  if (count > kMaxPlyElements) {
+    PlyHeaderError(path, line_no, "element '" + name + "' declares " + text + " entries, more than ppc reads (at most " +
+                                      std::to_string(kMaxPlyElements) + ")");
+  }
+  return count;
+}
+
+// Assimp loops forever, crashes or allocates what a header claims on some malformed PLY files, so
+// a PLY's header must be well formed (known format and types, counts that are non-negative
+// integers up to kMaxPlyElements) and its body at least as long as the header's fixed-size part
+// (lists counted as empty) before assimp sees it. Non-PLY files pass through.
 void CheckPlyComplete(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
-  bool binary = false, ended = false;
-  long long min_body = 0, count = 0;
-  while (std::getline(in, line)) {
+  bool binary = false, ended = false, elements = false;
+  long long min_body = 0, values = 0, count = 0;
+  for (int line_no = 2; !ended && std::getline(in, line); ++line_no) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
-    std::string key, a, b;
-    words >> key >> a >> b;
-    if (key == "format") binary = a != "ascii";
-    if (key == "element") count = std::atoll(b.c_str());
-    if (key == "property") min_body += count * PlyTypeBytes(a == "list" ? b : a);
-    if (key == "end_header") {
+    std::string key, a, b, c;
+    words >> key >> a >> b >> c;
+    if (key == "format") {
+      if (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian")
+        PlyHeaderError(path, line_no, "unknown format '" + a + "' (ascii, binary_little_endian or binary_big_endian)");
+      binary = a != "ascii";
+    } else if (key == "element") {
+      count = PlyElementCount(path, line_no, a, b);
+      elements = true;
+    } else if (key == "property") {
+      if (!elements) PlyHeaderError(path, line_no, "a property before any element");
+      const std::string type = a == "list" ? c : a;
+      if (PlyTypeBytes(type) == 0 || (a == "list" && PlyTypeBytes(b) == 0))
+        PlyHeaderError(path, line_no, "unknown property type in '" + line + "'");
+      min_body += count * (a == "list" ? PlyTypeBytes(b) : PlyTypeBytes(a));
+      values += count;
+    } else if (key == "end_header") {
       ended = true;
-      break;
+    } else if (key != "comment" && key != "obj_info" && !key.empty()) {
+      PlyHeaderError(path, line_no, "unknown keyword '" + key + "'");
     }
+    if (line_no > 10000) break;
   }
   if (!ended) throw IoError("mesh " + path + ": truncated PLY header (no end_header)");
   const long long header = static_cast<long long>(in.tellg());
   const long long size = static_cast<long long>(std::filesystem::file_size(path));
-  if (binary && size - header < min_body) {
+  if (!binary) min_body = std::max(0LL, 2 * values - 1);  // each value a character and a separator
+  if (size - header < min_body) {
     throw IoError("mesh " + path + ": truncated PLY (" + std::to_string(size - header) +
                   " body bytes, the header needs at least " + std::to_string(min_body) + ")");
   }
@@ -93,6 +125,7 @@ Mesh LoadMesh(const std::string& path, float scale) {
   if (!std::filesystem::exists(path)) {
     throw IoError("mesh " + path + " does not exist; is the dataset's models/ folder complete?");
   }
+  CheckInputFile(path, "a mesh file (PLY or OBJ)");
   CheckPlyComplete(path);
   Assimp::Importer importer;
   // No JoinIdenticalVertices: BOP's PLY vertices are kept one-to-one so model points are exact.

@@ -22,7 +22,13 @@ struct Mesh {
   void ComputeNormals();
 };
 
-// Loads a mesh; IoError naming the path if it cannot be read, is truncated, or has no triangles.
+// The most entries (vertices, faces) a PLY header may declare per element: 64 M, far above BOP's
+// models (at most a few 100 k vertices) and below what a header can make assimp allocate.
+constexpr long long kMaxPlyElements = 1LL << 26;
+
+// Loads a mesh; IoError naming the path if it is missing or a directory, cannot be read, has a
+// malformed PLY header (unknown format, keyword or type; an element count that is not a
+// non-negative integer or above kMaxPlyElements), is truncated, or has no triangles.
 // `scale` multiplies the vertices (1 for BOP models, which are already in mm).
 Mesh LoadMesh(const std::string& path, float scale = 1.0f);
 

@@ -2,8 +2,8 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 
-#include <cstdio>
 #include <filesystem>
+
 #include <vector>
 
 #include "core/util/config.h"
@@ -25,6 +25,19 @@ int64_t ReadInt(torch::serialize::InputArchive& archive, const std::string& key,
   if (!archive.try_read(key, value) || !value.isInt())
     throw IoError(path + ": checkpoint has no integer '" + key + "'");
   return value.toInt();
+}
+
+// Opens the archive; IoError "truncated or corrupt checkpoint" when libtorch cannot read it whole
+// (a killed copy, a file cut short), so that it is not mistaken for a critic of other options.
+void LoadArchive(const std::string& path, torch::serialize::InputArchive* root) {
+  if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
+  CheckInputFile(path, "a checkpoint (.pt) of ppc_train");
+  try {
+    root->load_from(path);
+  } catch (const c10::Error& e) {
+    throw IoError(path + ": truncated or corrupt checkpoint file (not a complete libtorch archive: " +
+                  std::string(e.what_without_backtrace()).substr(0, 200) + ")");
+  }
 }
 
 }  // namespace
@@ -53,29 +66,22 @@ void SaveCheckpoint(const std::string& path,
   root.write("config_yaml", c10::IValue(state.config_yaml));
   root.write("critic_options_yaml", c10::IValue(YAML::Dump(OptionsToYaml(critic->options()))));
   root.write("torch_cpu_rng", at::detail::getDefaultCPUGenerator().get_state());
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) EnsureDirectory(parent.string());
-  const std::string tmp = TempPathFor(path);
+  AtomicWrite write(path);  // a failed or killed write leaves no file that a later run keeps
   try {
-    root.save_to(tmp);
+    root.save_to(write.temp());
   } catch (const c10::Error& e) {
-    std::remove(tmp.c_str());
     throw IoError(path + ": cannot write checkpoint: " + e.what_without_backtrace());
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw IoError(path + ": cannot rename the temporary checkpoint into place");
-  }
+  write.Commit();
 }
 
 CheckpointState LoadCheckpoint(const std::string& path,
                                Critic& critic,
                                torch::optim::Optimizer* optimizer,
                                Critic* averaged) {
-  if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
   torch::serialize::InputArchive root;
+  LoadArchive(path, &root);
   try {
-    root.load_from(path);
     torch::serialize::InputArchive model_archive;
     root.read("model", model_archive);
     // Module::load adopts the stored shapes silently; compare them to the critic's own.
@@ -116,16 +122,17 @@ CheckpointState LoadCheckpoint(const std::string& path,
   return state;
 }
 
+std::string ReadCheckpointConfig(const std::string& path) {
+  torch::serialize::InputArchive root;
+  LoadArchive(path, &root);
+  return ReadString(root, "config_yaml", path);
+}
+
 Critic LoadCriticForInference(const std::string& path, CriticOptions* options_out) {
-  if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
   CriticOptions options;
   {
     torch::serialize::InputArchive root;
-    try {
-      root.load_from(path);
-    } catch (const c10::Error& e) {
-      throw IoError(path + ": not a libtorch archive (" + e.what_without_backtrace() + ")");
-    }
+    LoadArchive(path, &root);
     ReadOptions(YAML::Load(ReadString(root, "critic_options_yaml", path)), path + ": critic_options_yaml:", &options);
   }
   Critic critic(options);

@@ -28,13 +28,18 @@ void SaveCheckpoint(const std::string& path,
                     Critic* averaged = nullptr);
 
 // Restores weights (and the optimiser state if `optimizer` is non-null, and torch's CPU generator)
-// from `path` into a critic built with the same options. IoError naming the path if it is missing
-// or does not fit (different architecture).
+// from `path` into a critic built with the same options. IoError naming the path if it is missing,
+// a directory, truncated or corrupt ("truncated or corrupt checkpoint") or does not fit (different
+// architecture).
 // With `averaged`, also the moving average saved beside the weights (IoError if it has none).
 CheckpointState LoadCheckpoint(const std::string& path,
                                Critic& critic,
                                torch::optim::Optimizer* optimizer,
                                Critic* averaged = nullptr);
+
+// The `config_yaml` a checkpoint was saved with (the trainer's resolved configuration), read without
+// loading the weights; IoError as LoadCheckpoint for a missing, truncated or corrupt file.
+std::string ReadCheckpointConfig(const std::string& path);
 
 // Builds the critic a checkpoint was trained with (its stored CriticOptions), loads the weights,
 // and returns it in eval() mode on the CPU; `options_out` (optional) receives the options.

@@ -38,10 +38,12 @@ struct CriticOptions {
     PPC_CHECK_MSG(backbone == "flownets" || backbone == "resnet18",
                   "model.backbone must be flownets or resnet18, got '" << backbone << "'");
     PPC_CHECK_GE(input_size, 64);
+    PPC_CHECK_LE(input_size, 2048);  // resource limit: the paper's 512 and then some
     PPC_CHECK_MSG(input_size % 64 == 0, "model.input_size must be a multiple of 64, got " << input_size);
     PPC_CHECK_GT(width, 0.0);
     PPC_CHECK_LE(width, 4.0);
     PPC_CHECK_GE(fc_hidden, 1);
+    PPC_CHECK_LE(fc_hidden, 65536);
     PPC_CHECK_GE(dropout, 0.0);
     PPC_CHECK_LT(dropout, 1.0);
     PPC_CHECK_GE(render_size, 0);

@@ -12,6 +12,7 @@ void PatchOptions::Check() const {
   PPC_CHECK_GT(patch_size, 0);
   PPC_CHECK_GT(render_size, 0);
   PPC_CHECK_LE(render_size, patch_size);
+  PPC_CHECK_LE(patch_size, 4096);
   PPC_CHECK_GE(render_supersample, 1);
   PPC_CHECK_LE(render_supersample, 8);
 }

@@ -66,6 +66,7 @@ AdamOptions RefineOptions::DefaultDepth() {
 
 void RefineOptions::Check() const {
   PPC_CHECK_GE(iterations, 0);
+  PPC_CHECK_LE(iterations, 100000);
   PPC_CHECK_MSG(gradient == "forward_random_sign" || gradient == "central",
                 "gradient must be forward_random_sign or central, got '" << gradient << "'");
   PPC_CHECK_GT(fd_step_rotation, 0.0);
@@ -78,6 +79,7 @@ void RefineOptions::Check() const {
                 "result must be last or best, got '" << result << "'");
   PPC_CHECK_GT(zoom_scale, 0.0);
   PPC_CHECK_GT(reference_patch_size, 0);
+  PPC_CHECK_LE(reference_patch_size, 4096);
 }
 
 }  // namespace ppc

@@ -113,6 +113,10 @@ cv::Mat ExtractFlipped(const cv::Mat& atlas, const Placement& place, int width, 
 void RendererOptions::Check() const {
   PPC_CHECK_GT(max_width, 0);
   PPC_CHECK_GT(max_height, 0);
+  // Resource limits, checked before a framebuffer is allocated (GL's own limit is often 16384).
+  PPC_CHECK_LE(max_width, 16384);
+  PPC_CHECK_LE(max_height, 16384);
+  PPC_CHECK_LE(static_cast<int64_t>(atlas_max_pixels), int64_t{1} << 28);
   PPC_CHECK_GE(static_cast<int64_t>(atlas_max_pixels), static_cast<int64_t>(max_width) * max_height);
   PPC_CHECK_GE(software_threads, 0);
 }

@@ -15,6 +15,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <functional>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -24,9 +25,17 @@
 
 namespace ppc {
 
-// Loads a YAML file (an IoError if unreadable, ConfigError if malformed) and applies overrides of
+// Loads a YAML file (an IoError if missing, a directory or unreadable; ConfigError if malformed or
+// if a key is given twice in one map, naming the key path and both lines) and applies overrides of
 // the form "section.key=value" (value parsed as YAML). An empty path gives an empty map.
 YAML::Node LoadConfigYaml(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The keys whose values differ between two configurations, one "\n  key.path: OLD -> NEW" line each
+// (values as flow YAML, "(absent)" for a key only one has), in key order; keys for which `ignore`
+// returns true are left out. Empty if they agree.
+std::string YamlChanges(const YAML::Node& before,
+                        const YAML::Node& now,
+                        const std::function<bool(const std::string&)>& ignore = {});
 
 // Writes `node` to `path` atomically (temporary name, then rename).
 void WriteYamlFile(const YAML::Node& node, const std::string& path);

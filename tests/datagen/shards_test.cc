@@ -171,7 +171,9 @@ TEST_CASE("Shards.Manifest", "[datagen]") {
   REQUIRE(entries.size() == 3);
   CHECK(entries[0].shard_index == 0);
   CHECK(entries[1].shard_index == 2);
-  const auto shards = ListCompleteShards(dir.path());
+  // A listed shard that is missing stops a training run; a preview skips it with a warning.
+  CHECK_THROWS_WITH(ListCompleteShards(dir.path()), Catch::Contains("shard_00005.h5") && Catch::Contains("missing"));
+  const auto shards = ListCompleteShards(dir.path(), BadShards::kWarn);
   REQUIRE(shards.size() == 2);
   CHECK(shards[0] == dir.File("shard_00000.h5"));
   // Another insertion order gives the same manifest bytes.
@@ -182,7 +184,7 @@ TEST_CASE("Shards.Manifest", "[datagen]") {
   CHECK(ReadFile(other.File("manifest.json")) == bytes);
   CHECK_FALSE(std::filesystem::exists(dir.File("manifest.json.lock")));  // the lock leaves nothing behind
   CHECK(ShardDirForObject("/x", 12) == "/x/obj_000012");
-  CHECK(ListCompleteShardsForObject(dir.path(), 3).size() == 2);  // a shard folder itself
+  CHECK(ListCompleteShardsForObject(dir.path(), 3, BadShards::kWarn).size() == 2);  // a shard folder itself
   CHECK(ListCompleteShardsForObject(dir.path(), 4).empty());
   testing::TempDir out;  // a ppc_datagen --out folder
   std::filesystem::create_directories(ShardDirForObject(out.path(), 3));

@@ -10,6 +10,7 @@
 
 #include "core/util/errors.h"
 #include "core/util/fs.h"
+#include "core/util/printable.h"
 
 namespace ppc {
 namespace {
@@ -107,7 +108,7 @@ std::vector<PoseEstimate> ReadResultsCsv(const std::string& path) {
   if (!std::getline(in, line)) throw IoError(path + ": empty file; expected the header " + std::string(kHeader));
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != kHeader) {
-    throw IoError(path + ": line 1: expected the header '" + std::string(kHeader) + "', got '" + line +
+    throw IoError(path + ": line 1: expected the header '" + std::string(kHeader) + "', got '" + PrintableText(line) +
                   "'; is this a BOP results CSV?");
   }
   std::vector<PoseEstimate> out;
@@ -130,7 +131,7 @@ void WriteResultsCsv(const std::vector<PoseEstimate>& estimates, const std::stri
                         e.score, r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1),
                         r(2, 2), t.x(), t.y(), t.z(), e.time_s);
   }
-  WriteFileAtomic(path, text);
+  WriteOutput(path, text);
 }
 
 }  // namespace ppc

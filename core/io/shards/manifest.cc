@@ -11,11 +11,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "core/io/shards/shard_reader.h"
 #include "core/util/errors.h"
 #include "core/util/fs.h"
+#include "core/util/logging.h"
 
 namespace ppc {
 namespace {
@@ -102,33 +104,83 @@ void AddToManifest(const std::string& dir, const ManifestEntry& entry) {
   WriteFileAtomic(ManifestPath(dir), j.dump(2) + "\n");
 }
 
-std::vector<std::string> ListCompleteShards(const std::string& dir) {
+namespace {
+
+// Why the shard of `e` at `path` cannot be used ("" if it can): ShardReader's own message.
+std::string ShardProblem(const std::string& path, const ManifestEntry& e, int obj_id) {
+  if (obj_id > 0 && e.obj_id != obj_id) {
+    return "manifest.json lists it as a shard of object " + std::to_string(e.obj_id) + ", not of object " +
+           std::to_string(obj_id) + " (a foreign shard)";
+  }
+  if (!std::filesystem::exists(path)) return "the file is missing";
+  if (std::filesystem::is_regular_file(path) && std::filesystem::file_size(path) == 0) return "the file is empty (0 bytes)";
+  try {
+    const ShardReader reader(path);
+    if (reader.size() != e.count) {
+      return "it holds " + std::to_string(reader.size()) + " samples, manifest.json says " + std::to_string(e.count);
+    }
+  } catch (const IoError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// Warns about shard files in `dir` that `entries` do not list.
+void WarnUnlisted(const std::string& dir, const std::vector<ManifestEntry>& entries) {
+  for (const auto& f : std::filesystem::directory_iterator(dir)) {
+    const std::string name = f.path().filename().string();
+    if (name.rfind("shard_", 0) != 0 || f.path().extension() != ".h5") continue;
+    if (std::none_of(entries.begin(), entries.end(), [&](const ManifestEntry& e) { return e.file == name; })) {
+      PPC_LOG_WARN("{}/{} is not in manifest.json (its ppc_datagen run did not finish?): not used; rerun ppc_datagen "
+                   "with the same arguments to list it",
+                   dir, name);
+    }
+  }
+}
+
+// The usable shards among `entries` (those `take` accepts) of `dir`, bad ones handled as `bad` says.
+std::vector<std::string> CheckedShards(const std::string& dir,
+                                       const std::vector<ManifestEntry>& entries,
+                                       BadShards bad,
+                                       int obj_id,
+                                       const std::function<bool(const ManifestEntry&)>& take) {
+  std::vector<std::string> paths;
+  for (const ManifestEntry& e : entries) {
+    if (!take(e)) continue;
+    const std::string path = dir + "/" + e.file;
+    const std::string problem = ShardProblem(path, e, obj_id);
+    if (problem.empty()) {
+      paths.push_back(path);
+    } else if (bad == BadShards::kError) {
+      throw IoError(path + ": listed in manifest.json but cannot be used: " + problem +
+                    "; rebuild it (delete it, rerun ppc_datagen with the same arguments) or remove it from manifest.json");
+    } else {
+      PPC_LOG_WARN("{}: skipped, listed in manifest.json but cannot be used: {}", path, problem);
+    }
+  }
+  WarnUnlisted(dir, entries);
+  return paths;
+}
+
+}  // namespace
+
+std::vector<std::string> ListCompleteShards(const std::string& dir, BadShards bad, int obj_id) {
   if (!std::filesystem::exists(ManifestPath(dir))) {
     throw IoError("no manifest.json in " + dir + "; is it a shard folder of ppc_datagen (one per object: "
                   "OUT/obj_000001)?");
   }
-  std::vector<std::string> paths;
-  for (const ManifestEntry& e : ReadManifest(dir)) {
-    const std::string path = dir + "/" + e.file;
-    if (IsCompleteShard(path)) paths.push_back(path);
-  }
-  return paths;
+  return CheckedShards(dir, ReadManifest(dir), bad, obj_id, [](const ManifestEntry&) { return true; });
 }
 
-std::vector<std::string> ListCompleteShardsForObject(const std::string& dir, int obj_id) {
+std::vector<std::string> ListCompleteShardsForObject(const std::string& dir, int obj_id, BadShards bad) {
   const std::string sub = ShardDirForObject(dir, obj_id);
-  if (std::filesystem::exists(ManifestPath(sub))) return ListCompleteShards(sub);
+  if (std::filesystem::exists(ManifestPath(sub))) return ListCompleteShards(sub, bad, obj_id);
   if (!std::filesystem::exists(ManifestPath(dir))) {
     throw IoError("no shards of object " + std::to_string(obj_id) + " in " + dir + " (neither " +
                   ManifestPath(sub) + " nor " + ManifestPath(dir) + "); run ppc_datagen --obj " +
                   std::to_string(obj_id) + " --out " + dir);
   }
-  std::vector<std::string> paths;
-  for (const ManifestEntry& e : ReadManifest(dir)) {
-    const std::string path = dir + "/" + e.file;
-    if (e.obj_id == obj_id && IsCompleteShard(path)) paths.push_back(path);
-  }
-  return paths;
+  return CheckedShards(dir, ReadManifest(dir), bad, 0, [obj_id](const ManifestEntry& e) { return e.obj_id == obj_id; });
 }
 
 std::string ShardDirForObject(const std::string& out_dir, int obj_id) {

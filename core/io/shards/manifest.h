@@ -29,15 +29,27 @@ std::vector<ManifestEntry> ReadManifest(const std::string& dir);
 // Adds or replaces (same file name) `entry` in DIR/manifest.json, atomically and under the lock.
 void AddToManifest(const std::string& dir, const ManifestEntry& entry);
 
-// Full paths of the shards that DIR/manifest.json lists and that exist with `complete` set, in shard
-// order. IoError with a hint if DIR has no manifest.json (ppc_datagen writes one folder per object:
-// pass OUT/obj_000001, see ShardDirForObject).
-std::vector<std::string> ListCompleteShards(const std::string& dir);
+// What a listing does with a shard that DIR/manifest.json lists but that cannot be used: missing
+// from disk, 0 bytes, truncated, random bytes, without `complete`, or of another object. ppc_datagen
+// lists a shard only once it is complete, so such a shard was damaged afterwards; training on the
+// rest would be a silently smaller data set (kError, ppc_train). A preview may go on (kWarn: one
+// `warning:` line per shard with the reason, the contact-sheet tool).
+enum class BadShards { kError, kWarn };
 
-// The complete shards of object `obj_id` under `dir`, which is either a ppc_datagen --out folder
-// (then OUT/obj_XXXXXX is used) or a shard folder itself (then only entries with that obj_id).
-// IoError with a hint if neither holds a manifest.
-std::vector<std::string> ListCompleteShardsForObject(const std::string& dir, int obj_id);
+// Full paths of the shards that DIR/manifest.json lists, in shard order, each checked (opened as
+// ShardReader does); a bad one is an IoError naming it and the reason, or (kWarn) skipped with a
+// warning. `obj_id` > 0: DIR is that object's folder, an entry of another object is bad too.
+// Shard files in DIR that the manifest does not list (a run killed between its rename and the
+// manifest update) are not used, with a `warning:` line each. IoError with a hint if DIR has no
+// manifest.json (ppc_datagen writes one folder per object: pass OUT/obj_000001, see ShardDirForObject).
+std::vector<std::string> ListCompleteShards(const std::string& dir, BadShards bad = BadShards::kError, int obj_id = 0);
+
+// The shards of object `obj_id` under `dir`, which is either a ppc_datagen --out folder (then
+// OUT/obj_XXXXXX is used, checked as ListCompleteShards with `obj_id`) or a shard folder of several
+// objects itself (then only the entries with that obj_id, checked). IoError with a hint if neither
+// holds a manifest, and for bad shards as ListCompleteShards.
+std::vector<std::string> ListCompleteShardsForObject(const std::string& dir, int obj_id,
+                                                     BadShards bad = BadShards::kError);
 
 // The shard folder of one object under a ppc_datagen --out folder: OUT/obj_XXXXXX (six digits).
 std::string ShardDirForObject(const std::string& out_dir, int obj_id);

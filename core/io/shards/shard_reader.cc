@@ -75,7 +75,12 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
   d.header.base_seed = h5::ReadAttrUint(f, "base_seed", path);
   d.header.config_hash = h5::ReadAttrString(f, "config_hash", path);
   d.header.rgb_format = h5::ReadAttrString(f, "rgb_format", path);
-  d.count = static_cast<int>(h5::ReadAttrInt(f, "count", path));
+  const int64_t count = h5::ReadAttrInt(f, "count", path);
+  if (count < 0 || count > kMaxShardSamples) {  // checked before the arrays are allocated
+    throw IoError("shard " + path + ": attribute 'count' is " + std::to_string(count) + ", expected 0 to " +
+                  std::to_string(kMaxShardSamples) + " samples (a corrupt shard)");
+  }
+  d.count = static_cast<int>(count);
   const size_t n = d.count, m = kMaxShardOccluders;
   auto read = [&](const char* name, hid_t type, size_t elems, auto& vec) {
     vec.resize(elems);

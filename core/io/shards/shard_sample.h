@@ -23,6 +23,8 @@ inline constexpr int kShardSchemaVersion = 2;
 inline constexpr int kOldestShardSchemaVersion = 1;
 // Occluder slots per sample in the fixed-shape occluder arrays (unused slots: id 0, identity pose).
 inline constexpr int kMaxShardOccluders = 4;
+// The most samples a shard may hold (output.frames_per_shard is at most this), a resource limit.
+inline constexpr int64_t kMaxShardSamples = 1000000;
 
 struct ShardSample {
   cv::Mat rgb;         // CV_8UC3, RGB order, the synthetic observation

@@ -111,19 +111,9 @@ void ShardWriter::WriteFile(const std::string& tmp) const {
 void ShardWriter::Finish() {
   PPC_CHECK(!finished_);
   finished_ = true;
-  const auto parent = std::filesystem::path(path_).parent_path();
-  if (!parent.empty()) EnsureDirectory(parent.string());
-  const std::string tmp = TempPathFor(path_);
-  try {
-    WriteFile(tmp);
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path_, ec);
-  if (ec) throw IoError("cannot rename " + tmp + " to " + path_ + ": " + ec.message());
+  AtomicWrite write(path_);  // removes the temporary if WriteFile throws
+  WriteFile(write.temp());
+  write.Commit();
 }
 
 }  // namespace ppc

@@ -1,0 +1,41 @@
+#include "train/resume_check.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+#include "core/model/checkpoint.h"
+#include "core/util/config.h"
+#include "core/util/errors.h"
+#include "core/util/logging.h"
+
+namespace ppc {
+
+bool IsRunOnlyKey(const std::string& key_path) {
+  static const std::set<std::string> kRunOnly = {"train.stop_after_epochs", "train.intra_op_threads", "train.device",
+                                                 "data.workers",           "data.prefetch_batches",  "data.render_threads"};
+  return kRunOnly.count(key_path) > 0;
+}
+
+bool CheckResume(const std::string& checkpoint, const std::string& config_yaml, bool allow_changes) {
+  if (!std::filesystem::exists(checkpoint)) {
+    PPC_LOG_WARN("--resume: no checkpoint {} (no earlier run in this folder, or it ended before its first epoch): "
+                 "training from scratch",
+                 checkpoint);
+    return false;
+  }
+  const std::string changes =
+      YamlChanges(YAML::Load(ReadCheckpointConfig(checkpoint)), YAML::Load(config_yaml), IsRunOnlyKey);
+  if (changes.empty()) return true;
+  if (!allow_changes) {
+    throw ConfigError("--resume: the configuration differs from the one " + checkpoint +
+                      " was trained with (checkpoint -> now):" + changes +
+                      "\nresume with the same config, or pass --resume-changed-config to continue with the new values");
+  }
+  PPC_LOG_WARN("--resume-changed-config: continuing {} with a changed configuration (checkpoint -> now):{}", checkpoint,
+               changes);
+  return true;
+}
+
+}  // namespace ppc

@@ -1,0 +1,23 @@
+// What `ppc_train --resume` may continue from (issue 15): never silently from scratch, never with a
+// configuration other than the one the checkpoint was trained with.
+#pragma once
+
+#include <string>
+
+namespace ppc {
+
+// The keys that may change between a run and its resume: they say how to run, not what is
+// trained (stop_after_epochs interrupts a run on purpose; threads, workers and the device do not
+// change the result, which is seeded per batch).
+bool IsRunOnlyKey(const std::string& key_path);
+
+// Whether a `--resume` run continues from `checkpoint` (checkpoints/last.pt of the output folder):
+//   - no checkpoint: a `warning:` line, false (the run trains from scratch);
+//   - a checkpoint whose config differs from `config_yaml` (the resolved configuration now) in a key
+//     other than the run-only ones: ConfigError naming each key with its old and new value, unless
+//     `allow_changes` (--resume-changed-config), then a `warning:` line per key;
+//   - otherwise true.
+// Called before resolved_config.yaml is written, so a refused resume leaves the folder as it was.
+bool CheckResume(const std::string& checkpoint, const std::string& config_yaml, bool allow_changes);
+
+}  // namespace ppc
