@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 
 #include "core/io/backgrounds.h"
@@ -96,6 +97,7 @@ DatagenSummary RunLike(const DatagenArgs& args,
   }
   options.renderer.atlas_max_pixels =
       std::max(options.renderer.atlas_max_pixels, options.renderer.max_width * options.renderer.max_height);
+  CheckSplitMadeAlike(args.out, options, Record(args, plan));
   WriteSynthRunFiles(options, Record(args, plan), args.out);
   FrameGenerator generator(options, dataset, {}, backgrounds, true);
   PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, the Phong twin of {}: {} images in {} scenes, targets {}",
@@ -126,6 +128,7 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
     throw UsageError("--shard-index " + std::to_string(args.shard_index) + " is out of range: there are " +
                      std::to_string(plan.num_shards) + " shards");
   }
+  if (args.format == "bop") CheckSplitMadeAlike(args.out, options, Record(args, plan));
   const std::string config_hash = WriteSynthRunFiles(options, Record(args, plan), args.out);
 
   FrameGenerator generator(options, dataset, args.obj_ids, backgrounds, args.format == "bop");

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   ppc::TrainPaths paths;
   app.add_option("--config", config, "YAML config (configs/train/*.yaml)")->required();
   app.add_option("--dataset", paths.dataset, "BOP dataset root (models/, models_info.json)")->required();
-  app.add_option("--obj", paths.obj_id, "object id (a per-object critic)");
+  app.add_option("--obj", paths.obj_id, "object id (a per-object critic)")->check(ppc::IntInRange(1, 999999));
   app.add_option("--objects", paths.objects,
                  "a pool of objects for one critic over all of them: \"1-1150\", \"1,4,7\", \"all\" (online frames only)");
   app.add_option("--val-objects", paths.val_objects, "the pool's validation objects, never trained on");
@@ -31,7 +31,11 @@ int main(int argc, char** argv) {
   app.add_option("--out", paths.out, "output folder")->required();
   app.add_option("--real-split", paths.real_split, "real BOP split to mix in (e.g. train)");
   app.add_option("--real-list", paths.real_list, "image list of the real split: 'scene_id im_id' per line");
-  app.add_flag("--resume", paths.resume, "continue from OUT/checkpoints/last.pt");
+  app.add_flag("--resume", paths.resume,
+               "continue from OUT/checkpoints/last.pt (none: a warning, training from scratch; a changed config: "
+               "an error naming the keys)");
+  app.add_flag("--resume-changed-config", paths.resume_changed_config,
+               "with --resume: continue although the config differs from the checkpoint's (a warning per key)");
   app.add_option("--stop-after-minutes", paths.stop_after_minutes,
                  "stop cleanly after the first epoch ending past this many minutes (continue with --resume)")
       ->check(CLI::NonNegativeNumber);
@@ -43,6 +47,7 @@ int main(int argc, char** argv) {
     if ((paths.obj_id > 0) == !paths.objects.empty())
       throw ppc::UsageError("give --obj ID (a per-object critic) or --objects SPEC (a pool), not both or neither");
     if (paths.obj_id > 0 && paths.shards.empty()) throw ppc::UsageError("--obj needs --shards DIR");
+    if (paths.resume_changed_config && !paths.resume) throw ppc::UsageError("--resume-changed-config needs --resume");
     const ppc::TrainOptions options = ppc::LoadOptions<ppc::TrainOptions>(config, overrides);
     if (!validate.empty()) {
       const ppc::ValMetrics m = ppc::ValidateCritic(options, paths, validate);

@@ -1,5 +1,7 @@
 #include "train/trainer.h"
 
+#include "train/resume_check.h"
+
 #include <torch/torch.h>
 
 #include <cmath>
@@ -38,8 +40,9 @@ void WriteValidationFiles(const std::string& out, const std::vector<ValPredictio
 
 // Restores model and schedule position from OUT/checkpoints/last.pt (--resume) or starts the logs
 // afresh; returns the epochs already done.
-int StartOrResume(TrainModel& model, RunFiles& files, const TrainOptions& options, const TrainPaths& paths) {
-  if (!paths.resume || !std::filesystem::exists(files.LastCheckpoint())) {
+// `resume`: CheckResume said the run continues from files.LastCheckpoint().
+int StartOrResume(TrainModel& model, RunFiles& files, const TrainOptions& options, bool resume) {
+  if (!resume) {
     files.Reset();
     return 0;
   }
@@ -80,10 +83,12 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   TrainingData data(options, paths);
   EnsureDirectory(paths.out);
   const std::string config_yaml = YAML::Dump(OptionsToYaml(options));
+  const bool resume = paths.resume && CheckResume(RunFiles(paths.out).LastCheckpoint(), config_yaml,
+                                                  paths.resume_changed_config);  // before anything is written
   WriteFileAtomic(paths.out + "/resolved_config.yaml", config_yaml + "\n");
   TrainModel model(options, device);
   RunFiles files(paths.out);
-  const int start_epoch = StartOrResume(model, files, options, paths);
+  const int start_epoch = StartOrResume(model, files, options, resume);
 
   std::vector<Batch> val;
   for (const auto& samples : data.ValidationBatches(sch.batch_size)) val.push_back(ToBatch(samples, device));

@@ -29,13 +29,17 @@ int64_t ReadInt(torch::serialize::InputArchive& archive, const std::string& key,
   return value.toInt();
 }
 
+// Opens the archive; IoError "truncated or corrupt checkpoint" when libtorch cannot read it whole
+// (a killed copy, a file cut short), so that it is not mistaken for a critic of other options.
 torch::serialize::InputArchive OpenArchive(const std::string& path) {
   if (!std::filesystem::exists(path)) throw IoError(path + ": no such checkpoint");
+  CheckInputFile(path, "a checkpoint (.pt) of ppc_train");
   torch::serialize::InputArchive root;
   try {
     root.load_from(path);
   } catch (const c10::Error& e) {
-    throw IoError(path + ": not a libtorch archive (" + e.what_without_backtrace() + ")");
+    throw IoError(path + ": truncated or corrupt checkpoint file (not a complete libtorch archive: " +
+                  std::string(e.what_without_backtrace()).substr(0, 200) + ")");
   }
   return root;
 }
@@ -183,19 +187,13 @@ void SaveCheckpoint(const std::string& path,
   root.write("critic_options_yaml", c10::IValue(YAML::Dump(OptionsToYaml(critic->options()))));
   root.write("patch_geometry_yaml", c10::IValue(YAML::Dump(OptionsToYaml(state.patch))));
   root.write("torch_cpu_rng", at::detail::getDefaultCPUGenerator().get_state());
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) EnsureDirectory(parent.string());
-  const std::string tmp = TempPathFor(path);
+  AtomicWrite write(path);  // a failed or killed write leaves no file that a later run keeps
   try {
-    root.save_to(tmp);
+    root.save_to(write.temp());
   } catch (const c10::Error& e) {
-    std::remove(tmp.c_str());
     throw IoError(path + ": cannot write checkpoint: " + e.what_without_backtrace());
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw IoError(path + ": cannot rename the temporary checkpoint into place");
-  }
+  write.Commit();
 }
 
 CheckpointState LoadCheckpoint(const std::string& path,
@@ -206,6 +204,11 @@ CheckpointState LoadCheckpoint(const std::string& path,
   CheckpointState state = LoadState(root, path, critic, optimizer, averaged);
   state.patch = ReadPatch(root, path, critic->options());
   return state;
+}
+
+std::string ReadCheckpointConfig(const std::string& path) {
+  torch::serialize::InputArchive root = OpenArchive(path);
+  return ReadString(root, "config_yaml", path);
 }
 
 CriticContract ReadCriticContract(const std::string& path) {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "core/synth/datagen_options.h"
 
 namespace ppc {
@@ -19,6 +21,14 @@ struct SynthRunRecord {
   std::string like;             // the BOP split a Phong twin was made of ("" = none)
   std::vector<int> obj_ids;     // target objects (none for --like)
 };
+
+// The record as run.yaml holds it.
+YAML::Node RecordToYaml(const SynthRunRecord& record);
+
+// IoError if OUT, a BOP split, holds finished scenes (a scene_gt.json) made with another
+// configuration or record (seed, objects, ...) than these: they would be kept and reported finished
+// under run files that do not describe them. Nothing to check in a new folder.
+void CheckSplitMadeAlike(const std::string& out, const DatagenOptions& options, const SynthRunRecord& record);
 
 // Writes OUT/resolved_config.yaml and OUT/run.yaml (atomically) and returns the shards' config
 // hash: YamlHash of the options with the record under a `run` key (the single file of ppc before

@@ -188,6 +188,7 @@ struct TrainPaths {
   // > 0: stop cleanly after the first epoch that ends this many minutes after the start (a long
   // run split over sessions: the checkpoint of that epoch is written, --resume continues).
   double stop_after_minutes = 0;
+  bool resume_changed_config = false;  // --resume-changed-config: resume although the config changed
 };
 
 }  // namespace ppc
