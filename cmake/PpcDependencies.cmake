@@ -38,3 +38,15 @@ if(NOT TARGET ppc::opencv)
   target_include_directories(ppc_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 endif()
 message(STATUS "ppc: libtorch ${Torch_VERSION} from ${Torch_DIR}, CUDA: ${CUDA_FOUND}")
+
+# Data-parallel training (train/distributed.h) uses libtorch's ProcessGroupGloo, whose header needs
+# Gloo's headers: Debian's libgloo-dev (its libgloo0 is already a dependency of libtorch), or the
+# copy inside an official libtorch. Without them ppc_train still builds and refuses WORLD_SIZE > 1.
+find_path(PPC_GLOO_INCLUDE_DIR gloo/context.h HINTS ${TORCH_INCLUDE_DIRS})
+if(PPC_GLOO_INCLUDE_DIR AND EXISTS "${PPC_GLOO_INCLUDE_DIR}/gloo/context.h")
+  set(PPC_HAVE_GLOO ON)
+  message(STATUS "ppc: Gloo headers in ${PPC_GLOO_INCLUDE_DIR}: multi-process training on")
+else()
+  set(PPC_HAVE_GLOO OFF)
+  message(STATUS "ppc: no Gloo headers (libgloo-dev): ppc_train runs as one process only")
+endif()

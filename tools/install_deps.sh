@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config
-  libtorch-dev
+  libtorch-dev libgloo-dev  # Gloo headers: multi-process training (train/distributed.h)
   libopencv-dev
   libeigen3-dev
   libassimp-dev

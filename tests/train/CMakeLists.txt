@@ -1,2 +1,3 @@
 ppc_add_test(NAME train/proposal_sampler_test SRCS proposal_sampler_test.cc LINK_LIBS ppc_train_lib)
 ppc_add_test(NAME train/pipeline_test SRCS pipeline_test.cc LINK_LIBS ppc_train_lib nlohmann_json::nlohmann_json)
+ppc_add_test(NAME train/distributed_test SRCS distributed_test.cc LINK_LIBS ppc_train_lib)
