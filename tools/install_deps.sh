@@ -27,6 +27,9 @@ BLENDER_PACKAGES=(blender)
 # Optional: what a bop_toolkit checkout needs for tools/verify_with_bop_toolkit.py (not a test of the
 # suite: it needs that external checkout; docs/bop_conformance.md); installed with --with-bop-toolkit.
 BOP_TOOLKIT_PACKAGES=(python3-scipy python3-png python3-imageio python3-opencv python3-vispy python3-opengl)
+# Optional: clang 14 with libFuzzer and the sanitizer runtimes for the fuzz targets (tools/fuzz.sh,
+# docs/testing.md); installed with --with-fuzz. The normal build and tools/sanitize.sh use g++.
+FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
 
 want=("${PACKAGES[@]}")
 for arg in "$@"; do
@@ -34,7 +37,8 @@ for arg in "$@"; do
     --with-python) ;;  # accepted for older scripts: the Python packages are in the default list now
     --with-blender) want+=("${BLENDER_PACKAGES[@]}") ;;
     --with-bop-toolkit) want+=("${BOP_TOOLKIT_PACKAGES[@]}") ;;
-    *) echo "install_deps: unknown option $arg (--with-blender, --with-bop-toolkit)" >&2; exit 2 ;;
+    --with-fuzz) want+=("${FUZZ_PACKAGES[@]}") ;;
+    *) echo "install_deps: unknown option $arg (--with-blender, --with-bop-toolkit, --with-fuzz)" >&2; exit 2 ;;
   esac
 done
 

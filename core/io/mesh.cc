@@ -10,8 +10,8 @@
 #include <assimp/Importer.hpp>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/util/errors.h"
 #include "core/util/fs.h"
@@ -57,33 +57,114 @@ int PlyTypeBytes(const std::string& type) {
   return 0;
 }
 
-// Assimp loops forever or crashes on some truncated PLY files, so a PLY's header must be complete
-// and a binary body at least as long as its fixed-size part (lists counted as empty) before assimp
-// sees it. Non-PLY files pass through.
+bool IsPlyIntegerType(const std::string& type) {
+  return PlyTypeBytes(type) > 0 && type.find("float") == std::string::npos && type != "double";
+}
+
+struct PlyProperty {
+  int bytes = 0;        // scalar: its size; list: the size of one item
+  int count_bytes = 0;  // list: the size of its count (> 0); scalar: 0
+  bool count_signed = false;
+};
+struct PlyElement {
+  long long count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+// The list count stored at `p` (`bytes` bytes, the file's byte order); -1 if negative.
+long long ReadPlyCount(const char* p, int bytes, bool big_endian, bool is_signed) {
+  unsigned long long v = 0;
+  for (int i = 0; i < bytes; ++i) {
+    const auto byte = static_cast<unsigned char>(p[big_endian ? i : bytes - 1 - i]);
+    v = (v << 8) | byte;
+  }
+  if (is_signed && bytes < 8 && (v >> (8 * bytes - 1)) != 0) return -1;
+  return static_cast<long long>(v);
+}
+
+// Assimp loops forever, aborts or reads out of bounds on some truncated or malformed PLY files
+// (several found by fuzz/ply_mesh), so before assimp sees a PLY: the header must be complete and
+// name only known property types, and a binary body must hold every element and list it declares.
+// Non-PLY files pass through.
 void CheckPlyComplete(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
-  bool binary = false, ended = false;
-  long long min_body = 0, count = 0;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string key, a, b;
-    words >> key >> a >> b;
-    if (key == "format") binary = a != "ascii";
-    if (key == "element") count = std::atoll(b.c_str());
-    if (key == "property") min_body += count * PlyTypeBytes(a == "list" ? b : a);
-    if (key == "end_header") {
+  const std::string file = ReadFile(path);
+  if (file.rfind("ply", 0) != 0) return;
+  const auto fail = [&path](const std::string& what) { throw IoError("mesh " + path + ": " + what); };
+  bool binary = false, big_endian = false, ended = false;
+  std::vector<PlyElement> elements;
+  size_t pos = 0;
+  for (int line_no = 1; pos < file.size() && !ended; ++line_no) {
+    const size_t eol = file.find('\n', pos);
+    if (eol == std::string::npos) break;
+    std::istringstream words(file.substr(pos, eol - pos));
+    pos = eol + 1;
+    std::string key, a, b, c;
+    words >> key >> a >> b >> c;
+    if (key == "format") {
+      binary = a != "ascii";
+      big_endian = a == "binary_big_endian";
+    } else if (key == "element") {
+      elements.push_back({std::atoll(b.c_str()), {}});
+    } else if (key == "property") {
+      const bool list = a == "list";
+      if (elements.empty()) fail("PLY header line " + std::to_string(line_no) + ": a property before any element");
+      if (list ? !IsPlyIntegerType(b) || PlyTypeBytes(c) == 0 : PlyTypeBytes(a) == 0) {
+        fail("PLY header line " + std::to_string(line_no) +
+             ": a property of unknown type (known: [u]char, [u]short, [u]int, float, double, [u]int8..32, "
+             "float32/64; list counts are integers)");
+      }
+      PlyProperty property;
+      property.bytes = PlyTypeBytes(list ? c : a);
+      property.count_bytes = list ? PlyTypeBytes(b) : 0;
+      property.count_signed = list && b[0] != 'u';
+      elements.back().properties.push_back(property);
+    } else if (key == "end_header") {
       ended = true;
-      break;
+    } else if (line_no > 1 && key != "comment" && key != "obj_info" && !key.empty()) {
+      // assimp takes some misspelt lines for others and then leaks or misreads (fuzz/ply_mesh).
+      fail("PLY header line " + std::to_string(line_no) +
+           ": unknown keyword (expected format, element, property, comment, obj_info or end_header)");
     }
   }
-  if (!ended) throw IoError("mesh " + path + ": truncated PLY header (no end_header)");
-  const long long header = static_cast<long long>(in.tellg());
-  const long long size = static_cast<long long>(std::filesystem::file_size(path));
-  if (binary && size - header < min_body) {
-    throw IoError("mesh " + path + ": truncated PLY (" + std::to_string(size - header) +
-                  " body bytes, the header needs at least " + std::to_string(min_body) + ")");
+  if (!ended) fail("truncated PLY header (no end_header)");
+  if (!binary) return;
+  // Walks the body: fixed-size elements at once, elements with lists instance by instance (each
+  // instance takes at least one byte, so the walk ends within the file).
+  const long long size = static_cast<long long>(file.size());
+  long long at = static_cast<long long>(pos);
+  const auto truncated = [&](size_t e) {
+    fail("truncated PLY (" + std::to_string(size - static_cast<long long>(pos)) + " body bytes; element " +
+         std::to_string(e) + " of the header does not fit)");
+  };
+  for (size_t e = 0; e < elements.size(); ++e) {
+    const PlyElement& element = elements[e];
+    if (element.count < 0) fail("PLY element " + std::to_string(e) + " has a negative count");
+    bool has_list = false;
+    long long stride = 0;
+    for (const PlyProperty& p : element.properties) {
+      has_list = has_list || p.count_bytes > 0;
+      stride += p.count_bytes > 0 ? p.count_bytes : p.bytes;
+    }
+    if (!has_list) {
+      if (stride > 0 && element.count > (size - at) / stride) truncated(e);
+      at += stride * element.count;
+      continue;
+    }
+    for (long long i = 0; i < element.count; ++i) {
+      for (const PlyProperty& p : element.properties) {
+        if (p.count_bytes == 0) {
+          if (size - at < p.bytes) truncated(e);
+          at += p.bytes;
+          continue;
+        }
+        if (size - at < p.count_bytes) truncated(e);
+        const long long n = ReadPlyCount(file.data() + at, p.count_bytes, big_endian, p.count_signed);
+        if (n < 0) fail("PLY element " + std::to_string(e) + ", instance " + std::to_string(i) + ": a negative list length");
+        at += p.count_bytes;
+        if (n > (size - at) / p.bytes) truncated(e);
+        at += n * p.bytes;
+      }
+    }
   }
 }
 
@@ -96,11 +177,25 @@ Mesh LoadMesh(const std::string& path, float scale) {
   CheckPlyComplete(path);
   Assimp::Importer importer;
   // No JoinIdenticalVertices: BOP's PLY vertices are kept one-to-one so model points are exact.
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (!scene || !scene->mRootNode || scene->mNumMeshes == 0) {
     throw IoError("cannot read mesh " + path + ": " + importer.GetErrorString() +
                   "; is it a complete PLY/OBJ file?");
+  }
+  // Assimp's triangulation aborts the process (an ai_assert) on a face without indices, as a PLY
+  // face line "0" or an ASCII PLY that ends before its faces gives (found by fuzz/): refuse those
+  // first, then triangulate.
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces; ++f) {
+      if (scene->mMeshes[m]->mFaces[f].mNumIndices == 0) {
+        throw IoError("mesh " + path + ": face " + std::to_string(f) +
+                      " has no vertex indices (a truncated or malformed face list?)");
+      }
+    }
+  }
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
+  if (!scene || scene->mNumMeshes == 0) {
+    throw IoError("cannot read mesh " + path + ": " + importer.GetErrorString());
   }
   Mesh mesh;
   size_t nv = 0, nf = 0;

@@ -40,7 +40,14 @@ YAML::Node LoadConfigYaml(const std::string& path, const std::vector<std::string
     std::stringstream ss(key_path);
     for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
     std::vector<YAML::Node> chain{root};
+    // yaml-cpp throws its own BadSubscript for a key below a value (found by fuzz/).
+    auto check_section = [&](size_t i) {
+      if (i > 0 && !chain.back().IsMap()) {
+        throw ConfigError("override '" + item + "': '" + parts[i - 1] + "' holds a value, not a section of keys");
+      }
+    };
     for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      check_section(i);
       YAML::Node next = chain.back()[parts[i]];
       if (!next || next.IsNull()) {
         chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
@@ -48,6 +55,7 @@ YAML::Node LoadConfigYaml(const std::string& path, const std::vector<std::string
       }
       chain.push_back(next);
     }
+    check_section(parts.size() - 1);
     chain.back()[parts.back()] = value;
   }
   return root;

@@ -77,6 +77,11 @@ class YamlReader {
   void CheckNoUnknownKeys() const {
     if (!node_ || !node_.IsMap()) return;
     for (const auto& kv : node_) {
+      // A list or map as a key would make yaml-cpp throw its own bad conversion (found by fuzz/).
+      if (!kv.first.IsScalar()) {
+        const std::string at = where_.empty() ? "config:" : where_.back() == ':' ? where_ : where_ + ":";
+        throw ConfigError(at + " a key is not a name: '" + YAML::Dump(kv.first) + "'");
+      }
       const std::string key = kv.first.as<std::string>();
       if (!seen_.count(key)) {
         std::string known;

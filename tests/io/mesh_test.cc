@@ -89,5 +89,38 @@ TEST_CASE("Mesh.TruncatedPlyFails", "[io]") {
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("none.ply")), Contains("does not exist"));
 }
 
+// Inputs from fuzz/ply_mesh on which assimp aborted the process, read out of bounds or leaked: each
+// is refused with an IoError naming the file before assimp sees it.
+TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
+  testing::TempDir dir;
+  const std::string ascii_header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  WriteFileAtomic(dir.File("no_faces.ply"), ascii_header);  // assimp's triangulation asserted
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("no_faces.ply")), Contains("no_faces.ply") && Contains("no vertex indices"));
+  WriteFileAtomic(dir.File("empty_face.ply"), ascii_header + "0\n");
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("empty_face.ply")), Contains("face 0 has no vertex indices"));
+  WriteFileAtomic(dir.File("ok.ply"), ascii_header + "3 0 1 2\n");
+  CHECK(LoadMesh(dir.File("ok.ply")).NumFaces() == 1);
+
+  WritePly(Tetrahedron(), dir.File("full.ply"));
+  const std::string bytes = ReadFile(dir.File("full.ply"));
+  std::string bad_type = bytes;
+  bad_type.replace(bad_type.find("uchar blue"), 5, "uchax");  // assimp read out of bounds
+  WriteFileAtomic(dir.File("bad_type.ply"), bad_type);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("bad_type.ply")),
+                      Contains("bad_type.ply") && Contains("header line 12") && Contains("unknown type"));
+  std::string bad_word = bytes;
+  bad_word.replace(bad_word.find("property float y"), 8, "propxrty");
+  WriteFileAtomic(dir.File("bad_word.ply"), bad_word);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("bad_word.ply")), Contains("header line 5") && Contains("unknown keyword"));
+  // The last face's list claims 200 indices: the body ends 800 bytes early.
+  std::string long_list = bytes;
+  long_list[long_list.size() - 13] = static_cast<char>(200);
+  WriteFileAtomic(dir.File("long_list.ply"), long_list);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("long_list.ply")),
+                      Contains("long_list.ply") && Contains("truncated PLY") && Contains("element 1"));
+}
+
 }  // namespace
 }  // namespace ppc

@@ -74,5 +74,22 @@ TEST_CASE("Config.Errors", "[util]") {
   REQUIRE_THROWS_AS(LoadConfigYaml("", {"novalue"}), ConfigError);
 }
 
+// Inputs from fuzz/yaml_config that made yaml-cpp's own exceptions escape instead of a ConfigError.
+TEST_CASE("Config.KeyBelowAValueAndNonScalarKeys", "[util]") {
+  testing::TempDir dir;
+  WriteYamlFile(YAML::Load("iterations: 7\ninner: {step: 0.25}\n"), dir.File("c.yaml"));
+  REQUIRE_THROWS_MATCHES(LoadConfigYaml(dir.File("c.yaml"), {"iterations.x=1"}), ConfigError,
+                         Catch::Matchers::Message("override 'iterations.x=1': 'iterations' holds a value, not a "
+                                                  "section of keys"));
+  REQUIRE_THROWS_WITH(LoadConfigYaml(dir.File("c.yaml"), {"inner.step.deeper.x=1"}),
+                      Catch::Contains("'step' holds a value"));
+  CHECK(LoadConfigYaml(dir.File("c.yaml"), {"inner.new.x=1"})["inner"]["new"]["x"].as<int>() == 1);
+  OuterOptions o;
+  REQUIRE_THROWS_AS(ReadOptions(YAML::Load("{[1, 2]: 3}"), "f.yaml:", &o), ConfigError);
+  REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("{[1, 2]: 3}"), "f.yaml:", &o), Catch::Contains("f.yaml: a key is not a name"));
+  REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("inner: {{a: 1}: 2}"), "f.yaml:", &o),
+                      Catch::Contains("f.yaml: inner: a key is not a name"));
+}
+
 }  // namespace
 }  // namespace ppc
