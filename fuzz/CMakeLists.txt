@@ -6,8 +6,11 @@ ppc_add_library(ppc_fuzz_entries
 
 if(PPC_BUILD_TESTS)
   ppc_add_executable(ppc_fuzz_replay SRCS corpus_replay.cc LINK_LIBS ppc_fuzz_entries)
-  target_compile_definitions(ppc_fuzz_replay PRIVATE PPC_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
-  add_test(NAME fuzz/corpus_replay COMMAND ppc_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+  target_compile_definitions(ppc_fuzz_replay PRIVATE PPC_FUZZ_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_test(NAME fuzz/corpus_replay
+           COMMAND ppc_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
+  # About a second; a past hang coming back fails here instead of at ctest's default timeout.
+  set_tests_properties(fuzz/corpus_replay PROPERTIES TIMEOUT 120)
 endif()
 
 if(PPC_FUZZ)

@@ -1,8 +1,10 @@
-// ppc_fuzz_replay [CORPUS_ROOT]: feeds every file of CORPUS_ROOT/<target>/ (default: fuzz/corpus of
-// the source tree) to the fuzz target's entry point, as the libFuzzer executables do, in a plain
-// (g++, uninstrumented unless PPC_SANITIZE) build: the corpora's regression run in the normal suite.
-// Exit 1 if any input makes a reader throw something other than IoError / ConfigError, if a corpus
-// folder has no target or a target no corpus, or if no target accepted one of its inputs.
+// ppc_fuzz_replay [CORPUS_ROOT [REGRESSIONS_ROOT]]: feeds every file of CORPUS_ROOT/<target>/
+// (default: fuzz/corpus of the source tree) and of REGRESSIONS_ROOT/<target>/ (default:
+// fuzz/regressions, the inputs of past findings, which must now be rejected cleanly) to the fuzz
+// target's entry point, as the libFuzzer executables do, in a plain (g++, uninstrumented unless
+// PPC_SANITIZE) build: the corpora's regression run in the normal suite.
+// Exit 1 if any input makes a reader throw something other than IoError / ConfigError, if a folder
+// has no target or a target no corpus, or if a target accepted none of its corpus.
 #include <algorithm>
 #include <cstdint>
 #include <exception>
@@ -10,7 +12,6 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -19,21 +20,40 @@
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
-  const fs::path root = argc > 1 ? fs::path(argv[1]) : fs::path(PPC_FUZZ_CORPUS_DIR);
+  const fs::path root = argc > 1 ? fs::path(argv[1]) : fs::path(PPC_FUZZ_SOURCE_DIR) / "corpus";
+  const fs::path regressions = argc > 2 ? fs::path(argv[2]) : fs::path(PPC_FUZZ_SOURCE_DIR) / "regressions";
   if (!fs::is_directory(root)) {
     std::cerr << "ppc_fuzz_replay: no corpus folder " << root << "\n";
     return 1;
   }
   int failures = 0;
-  std::set<std::string> dirs;
-  for (const auto& entry : fs::directory_iterator(root)) {
-    if (entry.is_directory()) dirs.insert(entry.path().filename().string());
-  }
-  for (const std::string& d : dirs) {
-    if (!ppc::fuzz::FindTarget(d)) {
-      std::cerr << "FAIL " << (root / d) << ": no fuzz target of that name\n";
-      ++failures;
+  for (const fs::path& r : {root, regressions}) {
+    if (!fs::is_directory(r)) continue;
+    for (const auto& entry : fs::directory_iterator(r)) {
+      if (entry.is_directory() && !ppc::fuzz::FindTarget(entry.path().filename().string())) {
+        std::cerr << "FAIL " << entry.path() << ": no fuzz target of that name\n";
+        ++failures;
+      }
     }
+  }
+  // Past findings: each must be rejected with the reader's own error or accepted, nothing else.
+  for (const ppc::fuzz::FuzzTarget& target : ppc::fuzz::Targets()) {
+    const fs::path dir = regressions / target.name;
+    if (!fs::is_directory(dir)) continue;
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      std::ifstream in(entry.path(), std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      ++count;
+      try {
+        ppc::fuzz::RunOne(target, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+      } catch (const std::exception& e) {
+        std::cerr << "FAIL " << entry.path() << ": " << target.name
+                  << " threw something other than IoError / ConfigError: " << e.what() << "\n";
+        ++failures;
+      }
+    }
+    std::cout << target.name << ": " << count << " past findings replayed\n";
   }
   for (const ppc::fuzz::FuzzTarget& target : ppc::fuzz::Targets()) {
     const fs::path dir = root / target.name;

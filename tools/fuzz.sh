@@ -75,10 +75,14 @@ rm -rf "$work/artifacts"
 mkdir -p "$work/corpus" "$work/artifacts"
 log="$work/fuzz.log"
 echo "fuzz.sh: fuzzing $target for $seconds s (log: $log)"
+# Past findings (fuzz/regressions/TARGET) seed the run too.
+regressions=()
+[[ -d $root/fuzz/regressions/$target ]] && regressions=("$root/fuzz/regressions/$target")
 start=$(date +%s)
 set +e
 (cd "$work" && nice -n 15 "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-  -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" "$root/fuzz/corpus/$target") >"$log" 2>&1
+  -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" "$root/fuzz/corpus/$target" \
+  "${regressions[@]}") >"$log" 2>&1
 rc=$?
 set -e
 elapsed=$(( $(date +%s) - start ))

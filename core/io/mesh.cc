@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <assimp/Importer.hpp>
 #include <cstring>
@@ -85,11 +86,19 @@ long long ReadPlyCount(const char* p, int bytes, bool big_endian, bool is_signed
 // Assimp loops forever, aborts or reads out of bounds on some truncated or malformed PLY files
 // (several found by fuzz/ply_mesh), so before assimp sees a PLY: the header must be complete and
 // name only known property types, and a binary body must hold every element and list it declares.
+// A .ply file that does not start with the line "ply" is refused.
 // Non-PLY files pass through.
 void CheckPlyComplete(const std::string& path) {
   const std::string file = ReadFile(path);
-  if (file.rfind("ply", 0) != 0) return;
   const auto fail = [&path](const std::string& what) { throw IoError("mesh " + path + ": " + what); };
+  // assimp takes a .ply file, or one starting with "ply" in any case, for a PLY, and loops forever on
+  // a header such as "plY" with no end_header (fuzz/ply_mesh).
+  std::string ext = std::filesystem::path(path).extension().string(), magic = file.substr(0, 3);
+  for (std::string* s : {&ext, &magic}) {
+    std::transform(s->begin(), s->end(), s->begin(), [](unsigned char ch) { return std::tolower(ch); });
+  }
+  if (ext != ".ply" && magic != "ply") return;
+  if (file.rfind("ply\n", 0) != 0 && file.rfind("ply\r\n", 0) != 0) fail("not a PLY file: the first line is not 'ply'");
   bool binary = false, big_endian = false, ended = false;
   std::vector<PlyElement> elements;
   size_t pos = 0;

@@ -114,6 +114,9 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   bad_word.replace(bad_word.find("property float y"), 8, "propxrty");
   WriteFileAtomic(dir.File("bad_word.ply"), bad_word);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("bad_word.ply")), Contains("header line 5") && Contains("unknown keyword"));
+  // assimp looped forever on a .ply whose magic is not exactly "ply" and that has no end_header.
+  WriteFileAtomic(dir.File("magic.ply"), "plY\nformat ascii 1.0\nelement vertex 3\n");
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("magic.ply")), Contains("magic.ply") && Contains("not a PLY file"));
   // The last face's list claims 200 indices: the body ends 800 bytes early.
   std::string long_list = bytes;
   long_list[long_list.size() - 13] = static_cast<char>(200);
