@@ -33,3 +33,15 @@ if(NOT PPC_SANITIZE STREQUAL "")
   endif()
   message(STATUS "ppc: sanitizers: ${PPC_SANITIZE}")
 endif()
+
+# Instrumented code runs 2-10x slower (libtorch and Mesa are not instrumented, ppc's loops are):
+# tests with a TIMEOUT get PPC_TIMEOUT_SCALE times theirs. ppc_set_test_timeout(TEST SECONDS).
+if(PPC_SANITIZE STREQUAL "")
+  set(PPC_TIMEOUT_SCALE 1)
+else()
+  set(PPC_TIMEOUT_SCALE 8)
+endif()
+function(ppc_set_test_timeout test seconds)
+  math(EXPR scaled "${seconds} * ${PPC_TIMEOUT_SCALE}")
+  set_tests_properties(${test} PROPERTIES TIMEOUT ${scaled})
+endfunction()

@@ -10,7 +10,7 @@ if(PPC_BUILD_TESTS)
   add_test(NAME fuzz/corpus_replay
            COMMAND ppc_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
   # About a second; a past hang coming back fails here instead of at ctest's default timeout.
-  set_tests_properties(fuzz/corpus_replay PROPERTIES TIMEOUT 120)
+  ppc_set_test_timeout(fuzz/corpus_replay 120)
 endif()
 
 if(PPC_FUZZ)
