@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <assimp/Importer.hpp>
@@ -81,7 +82,15 @@ long long PlyElementCount(const std::string& path, int line_no, const std::strin
 void CheckPlyComplete(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
+  if (!std::getline(in, line)) return;
+  std::string magic = line.substr(0, 3), ext = std::filesystem::path(path).extension().string();
+  for (std::string* t : {&magic, &ext})
+    for (char& ch : *t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  // assimp takes a .ply file, or one starting with "ply" in any case, for a PLY, and loops forever on
+  // a header such as "plY" with no end_header (found by fuzz/ply_mesh): such a file is refused.
+  if (ext != ".ply" && magic != "ply") return;
+  if (line != "ply") throw IoError("mesh " + path + ": not a PLY file: the first line is not 'ply'");
   bool binary = false, ended = false, elements = false;
   long long min_body = 0, values = 0, count = 0;
   for (int line_no = 2; !ended && std::getline(in, line); ++line_no) {
