@@ -187,7 +187,7 @@ TEST_CASE("Outputs.KilledCheckpointWriteIsNotKept", "[robustness]") {
   CriticOptions o;
   o.input_size = 64, o.width = 0.125, o.fc_hidden = 8;
   Critic critic(o);
-  SaveCheckpoint(dir.File("first/last.pt"), critic, nullptr, CheckpointState{3, 30, "rng", "cfg"});
+  SaveCheckpoint(dir.File("first/last.pt"), critic, nullptr, CheckpointState{3, 30, "rng", "cfg", {}});
   // A run killed while writing its next checkpoint left a partial temporary beside last.pt; this
   // process has not written into that folder yet, as a new run would not have.
   const std::string last = dir.File("checkpoints/last.pt");
@@ -196,7 +196,7 @@ TEST_CASE("Outputs.KilledCheckpointWriteIsNotKept", "[robustness]") {
   const std::string partial = last + ".tmp." + std::to_string(DeadPid());
   WriteBytes(partial, ReadFile(last).substr(0, 1000));
   CHECK(LoadCheckpoint(last, critic, nullptr).epoch == 3);  // the finished one is what a resume sees
-  SaveCheckpoint(last, critic, nullptr, CheckpointState{4, 40, "rng", "cfg"});
+  SaveCheckpoint(last, critic, nullptr, CheckpointState{4, 40, "rng", "cfg", {}});
   CHECK(Entries(dir.File("checkpoints")) == std::vector<std::string>{"last.pt"});
   CHECK(LoadCheckpoint(last, critic, nullptr).epoch == 4);
 }
