@@ -42,7 +42,7 @@ CLI::Validator IntInRange(long long min, long long max) {
         }
         return PrintableText(value) + " is not an integer in " + range;
       },
-      "INT in " + range);
+      "");  // no text beside INT in --help: tools read "--flag INT=default"
 }
 
 CLI::Validator SeedValue() {
@@ -53,7 +53,7 @@ CLI::Validator SeedValue() {
           return "";
         return PrintableText(value) + " is not a seed (an integer in [0, 2^64 - 1])";
       },
-      "SEED >= 0");
+      "");
 }
 
 std::ostream& SummaryStream(const std::vector<std::string>& outputs) {

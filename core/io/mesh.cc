@@ -85,6 +85,7 @@ void CheckPlyComplete(const std::string& path) {
   bool binary = false, ended = false, elements = false;
   long long min_body = 0, values = 0, count = 0;
   for (int line_no = 2; !ended && std::getline(in, line); ++line_no) {
+    if (in.eof()) break;  // a last line without its newline: the header was cut
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string key, a, b, c;

@@ -128,10 +128,8 @@ StaleTemps& GlobalStaleTemps() {
 
 void WriteBytes(const std::string& path, const std::string& bytes, bool allow_stdout) {
   if (IsStdout(path) && allow_stdout) return WriteStdout(bytes);
-  if (!IsStdout(path)) {
-    const std::string target = FollowSymlinks(path);
-    if (IsDeviceOrFifo(TypeOf(target))) return WriteDirect(target, bytes);
-  }
+  // stat follows links as open does, also /proc's magic ones (/dev/stdout -> /proc/self/fd/1 -> a pipe).
+  if (!IsStdout(path) && IsDeviceOrFifo(TypeOf(path))) return WriteDirect(path, bytes);
   AtomicWrite write(path);
   {
     std::ofstream out(write.temp(), std::ios::binary);

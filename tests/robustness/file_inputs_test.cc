@@ -164,7 +164,9 @@ std::vector<BadInput> CheckpointCases(const std::string& d) {
   const std::string good = d + "/good.pt";
   {
     Critic critic(SmallCritic());
-    SaveCheckpoint(good, critic, nullptr, CheckpointState{});
+    CheckpointState state;
+    state.patch = SmallCritic().Patches(1.2, 512);
+    SaveCheckpoint(good, critic, nullptr, state);
   }
   const std::string bytes = ReadFile(good);
   const auto load = [d](const std::string& name, const std::string& content, std::vector<std::string> words) {

@@ -98,6 +98,14 @@ TEST_CASE("Outputs.FifoWrittenInPlace", "[robustness]") {
   CHECK(reader.get() == "through the pipe\n");
   CHECK(fs::is_fifo(fifo));
   CHECK(Entries(dir.path()) == std::vector<std::string>{"out.fifo"});
+  // A pipe reached through /dev/fd (as /dev/stdout is, when standard output is a pipe).
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  WriteOutput("/dev/fd/" + std::to_string(fds[1]), "via /dev/fd\n");
+  ::close(fds[1]);
+  char buffer[64] = {};
+  CHECK(std::string(buffer, ::read(fds[0], buffer, sizeof(buffer))) == "via /dev/fd\n");
+  ::close(fds[0]);
 }
 
 TEST_CASE("Outputs.DeviceNodeStaysADevice", "[robustness]") {
@@ -187,7 +195,8 @@ TEST_CASE("Outputs.KilledCheckpointWriteIsNotKept", "[robustness]") {
   CriticOptions o;
   o.input_size = 64, o.width = 0.125, o.fc_hidden = 8;
   Critic critic(o);
-  SaveCheckpoint(dir.File("first/last.pt"), critic, nullptr, CheckpointState{3, 30, "rng", "cfg"});
+  const auto state = [&o](int64_t epoch) { return CheckpointState{epoch, 10 * epoch, "rng", "cfg", o.Patches(1.2, 512)}; };
+  SaveCheckpoint(dir.File("first/last.pt"), critic, nullptr, state(3));
   // A run killed while writing its next checkpoint left a partial temporary beside last.pt; this
   // process has not written into that folder yet, as a new run would not have.
   const std::string last = dir.File("checkpoints/last.pt");
@@ -196,7 +205,7 @@ TEST_CASE("Outputs.KilledCheckpointWriteIsNotKept", "[robustness]") {
   const std::string partial = last + ".tmp." + std::to_string(DeadPid());
   WriteBytes(partial, ReadFile(last).substr(0, 1000));
   CHECK(LoadCheckpoint(last, critic, nullptr).epoch == 3);  // the finished one is what a resume sees
-  SaveCheckpoint(last, critic, nullptr, CheckpointState{4, 40, "rng", "cfg"});
+  SaveCheckpoint(last, critic, nullptr, state(4));
   CHECK(Entries(dir.File("checkpoints")) == std::vector<std::string>{"last.pt"});
   CHECK(LoadCheckpoint(last, critic, nullptr).epoch == 4);
 }

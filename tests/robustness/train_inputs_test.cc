@@ -162,7 +162,7 @@ TEST_CASE("Robustness.Resume", "[robustness]") {
   CriticOptions small;
   small.input_size = 64, small.width = 0.125, small.fc_hidden = 8;
   Critic critic(small);
-  SaveCheckpoint(last, critic, nullptr, CheckpointState{1, 2, "", TrainYaml(1e-3, 1)});
+  SaveCheckpoint(last, critic, nullptr, CheckpointState{1, 2, "", TrainYaml(1e-3, 1), small.Patches(1.2, 512)});
   CHECK(CheckResume(last, TrainYaml(1e-3, 0), false));  // stop_after_epochs is run-only
   const std::vector<BadInput> cases = {
       {"resume.ChangedLr", 1, {"last.pt", "train.lr: 0.001 -> 0.01", "--resume-changed-config"},
