@@ -17,8 +17,8 @@
 #include "tests/robustness/robustness_support.h"
 #include "tests/support/temp_dir.h"
 #include "train/resume_check.h"
-#include "core/training/sample_sources.h"
-#include "core/training/train_options.h"
+#include "train/sample_sources.h"
+#include "train/train_options.h"
 
 namespace ppc {
 namespace {
@@ -162,7 +162,7 @@ TEST_CASE("Robustness.Resume", "[robustness]") {
   CriticOptions small;
   small.input_size = 64, small.width = 0.125, small.fc_hidden = 8;
   Critic critic(small);
-  SaveCheckpoint(last, critic, nullptr, CheckpointState{1, 2, "", TrainYaml(1e-3, 1), {}});
+  SaveCheckpoint(last, critic, nullptr, CheckpointState{1, 2, "", TrainYaml(1e-3, 1), small.Patches(1.2, 512)});
   CHECK(CheckResume(last, TrainYaml(1e-3, 0), false));  // stop_after_epochs is run-only
   const std::vector<BadInput> cases = {
       {"resume.ChangedLr", 1, {"last.pt", "train.lr: 0.001 -> 0.01", "--resume-changed-config"},
