@@ -10,7 +10,8 @@ by floor: core/ (the libraries), then the executables' folders datagen/, train/,
   - a library of one executable's folder links a library of another executable's folder, or
   - a core/ library links a library of an executable's folder, or
   - a source file includes a header of another executable's folder (or core/ one of any),
-so datagen, train and eval stay side by side on one floor above core.
+so datagen, train and eval stay side by side on one floor above core. The harnesses, tests/ and
+fuzz/, stand above every floor and may link any library.
 """
 import argparse
 import os
@@ -32,7 +33,7 @@ def read_targets(root):
     targets = {}  # name -> (folder, [linked names])
     for folder, _, files in os.walk(root):
         rel = os.path.relpath(folder, root)
-        if rel.startswith(("build", ".git", "tests")) or "CMakeLists.txt" not in files:
+        if rel.startswith(("build", ".git", "tests", "fuzz")) or "CMakeLists.txt" not in files:
             continue
         text = open(os.path.join(folder, "CMakeLists.txt")).read()
         text = re.sub(r"#.*", "", text)

@@ -128,7 +128,8 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
   WriteFileAtomic(dir.File("no_faces.ply"), ascii_header);  // assimp's triangulation asserted
-  REQUIRE_THROWS_WITH(LoadMesh(dir.File("no_faces.ply")), Contains("no_faces.ply") && Contains("no vertex indices"));
+  // The face element is missing altogether: the size pre-check (one byte per scalar at least) sees it.
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("no_faces.ply")), Contains("no_faces.ply") && Contains("truncated PLY"));
   WriteFileAtomic(dir.File("empty_face.ply"), ascii_header + "0\n");
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("empty_face.ply")), Contains("face 0 has no vertex indices"));
   WriteFileAtomic(dir.File("ok.ply"), ascii_header + "3 0 1 2\n");

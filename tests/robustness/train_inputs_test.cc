@@ -5,20 +5,20 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <spdlog/sinks/ostream_sink.h>
 
 #include "core/io/bop/dataset.h"
 #include "core/io/image.h"
 #include "core/io/shards/manifest.h"
 #include "core/io/shards/shard_writer.h"
+#include "core/training/sample_sources.h"
+#include "core/training/train_options.h"
 #include "core/util/config.h"
 #include "core/util/fs.h"
 #include "core/util/logging.h"
 #include "tests/robustness/robustness_support.h"
+#include "tests/support/log_capture.h"
 #include "tests/support/temp_dir.h"
 #include "train/resume_check.h"
-#include "train/sample_sources.h"
-#include "train/train_options.h"
 
 namespace ppc {
 namespace {
@@ -116,26 +116,12 @@ TEST_CASE("Robustness.ShardsTrainingStops", "[robustness]") {
   CHECK(testing::CheckCatalogue(ShardListCases(dir.path())) >= 7);
 }
 
-class WarningCapture {
- public:
-  WarningCapture() : sink_(std::make_shared<spdlog::sinks::ostream_sink_mt>(stream_)) {
-    InitLogging();
-    spdlog::default_logger()->sinks().push_back(sink_);
-  }
-  ~WarningCapture() { spdlog::default_logger()->sinks().pop_back(); }
-  std::string text() const { return stream_.str(); }
-
- private:
-  std::ostringstream stream_;
-  std::shared_ptr<spdlog::sinks::ostream_sink_mt> sink_;
-};
-
 TEST_CASE("Robustness.ShardsContactSheetWarns", "[robustness]") {
   testing::TempDir dir;
   ShardFolder(dir.path(), [](const std::string& p) { WriteBytes(p, ""); });
   const std::string folder = ShardDirForObject(dir.path(), 1);
   WriteTestShard(folder + "/" + ShardFileName(4), 1, 2);  // on disk, not listed
-  WarningCapture warnings;
+  testing::LogCapture warnings;
   const std::vector<std::string> shards = ListCompleteShards(folder, BadShards::kWarn);
   CHECK(shards.size() == 2);
   CHECK_THAT(warnings.text(), Catch::Contains("warning") && Catch::Contains("shard_00002.h5: skipped") &&
@@ -154,7 +140,7 @@ TEST_CASE("Robustness.Resume", "[robustness]") {
   testing::TempDir dir;
   const std::string last = dir.File("checkpoints/last.pt");
   {
-    WarningCapture warnings;
+    testing::LogCapture warnings;
     CHECK_FALSE(CheckResume(last, TrainYaml(1e-3, 0), false));  // no checkpoint: from scratch, said so
     CHECK_THAT(warnings.text(), Catch::Contains("warning") && Catch::Contains("no checkpoint") &&
                                     Catch::Contains("training from scratch"));
@@ -173,7 +159,7 @@ TEST_CASE("Robustness.Resume", "[robustness]") {
        }},
   };
   CHECK(testing::CheckCatalogue(cases) == 2);
-  WarningCapture warnings;
+  testing::LogCapture warnings;
   CHECK(CheckResume(last, TrainYaml(1e-2, 0), true));  // --resume-changed-config
   CHECK_THAT(warnings.text(), Catch::Contains("train.lr: 0.001 -> 0.01"));
 }
@@ -194,7 +180,8 @@ TEST_CASE("Robustness.BopSplitOfAnotherSeed", "[robustness]") {
   const testing::ExeRun second = testing::RunExe("datagen/ppc_datagen", args + "--seed 2", dir.path());
   INFO("second: " << second.err);
   CHECK(second.exit_code == 1);
-  CHECK_THAT(second.err, Catch::Contains("another configuration or seed") && Catch::Contains("run.seed: 1 -> 2"));
+  CHECK_THAT(second.err, Catch::Contains("another configuration or seed") && Catch::Contains("run.yaml") &&
+                             Catch::Contains("seed: 1 -> 2"));
   CHECK(ReadFile(dir.File("synth/test/000000/rgb/000000.png")) == image);     // left as it was
   CHECK(ReadFile(dir.File("synth/test/resolved_config.yaml")) == config);  // and still describes it
   const testing::ExeRun again = testing::RunExe("datagen/ppc_datagen", args + "--seed 1", dir.path());
