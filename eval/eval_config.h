@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/refine/critic_error.h"
+#include "core/refine/critic_error_options.h"
 #include "core/refine/refine_options.h"
 #include "core/render/renderer.h"
 

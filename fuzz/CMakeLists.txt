@@ -2,7 +2,7 @@
 # (PPC_FUZZ=ON, clang; tools/fuzz.sh), and the corpus replay test of the normal suite.
 ppc_add_library(ppc_fuzz_entries
   SRCS fuzz_entries.cc
-  PUBLIC_LINK_LIBS ppc_io ppc_refine ppc_render ppc_util)
+  PUBLIC_LINK_LIBS ppc_eval_config ppc_io ppc_util)
 
 if(PPC_BUILD_TESTS)
   ppc_add_executable(ppc_fuzz_replay SRCS corpus_replay.cc LINK_LIBS ppc_fuzz_entries)

@@ -15,7 +15,7 @@
 #include "core/io/mesh.h"
 #include "core/util/config.h"
 #include "core/util/errors.h"
-#include "fuzz/fuzz_config.h"
+#include "eval/eval_config.h"
 
 namespace ppc::fuzz {
 namespace {
@@ -65,8 +65,7 @@ void LoadMeshFile(const std::string& path, const std::string&) {
   (void)mesh.ComputeDiameter();  // what the BOP dataset reader does next with a model
 }
 void LoadConfigFile(const std::string& path, const std::string& overrides) {
-  FuzzEvalConfig config;
-  ReadOptions(LoadConfigYaml(path, SplitLines(overrides)), path + ":", &config);
+  (void)LoadOptions<EvalConfig>(path, SplitLines(overrides));
 }
 
 }  // namespace

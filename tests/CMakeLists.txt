@@ -1,6 +1,6 @@
 # Catch2 (v2, Debian's catch2 package) tests mirroring core/ and the executables.
 find_package(Catch2 REQUIRED)
-add_library(ppc_test_main STATIC support/test_main.cc support/temp_dir.cc)
+add_library(ppc_test_main STATIC support/test_main.cc support/temp_dir.cc support/log_capture.cc)
 target_include_directories(ppc_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ppc_test_main PUBLIC Catch2::Catch2 ppc_util Eigen3::Eigen)
 

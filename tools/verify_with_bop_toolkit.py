@@ -44,13 +44,18 @@ THS = {"vsd": list(np.arange(0.05, 0.51, 0.05)), "mssd": list(np.arange(0.05, 0.
 def import_toolkit(path):
     sys.path.insert(0, os.path.abspath(path))
     try:
-        import imageio.v2  # noqa: F401
-    except ImportError:  # Debian 12's imageio 2.4 has no v2 module: same imread/imwrite
-        import imageio
-        sys.modules["imageio.v2"] = imageio
-    os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+        try:
+            import imageio.v2  # noqa: F401
+        except ImportError:  # Debian 12's imageio 2.4 has no v2 module: same imread/imwrite
+            import imageio
+            sys.modules["imageio.v2"] = imageio
+        os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+        from bop_toolkit_lib import inout, misc, pose_error, pose_matching, score, visibility
+    except ImportError as e:
+        sys.exit(f"verify_with_bop_toolkit: {e}; bop_toolkit's Python modules (imageio, scipy, pypng, ...) "
+                 "are installed by `bash tools/install_deps.sh --with-bop-toolkit` (this optional check is not "
+                 "part of the test suite)")
     g = globals()
-    from bop_toolkit_lib import inout, misc, pose_error, pose_matching, score, visibility
     g.update(inout=inout, misc=misc, pose_error=pose_error, pose_matching=pose_matching, score=score,
              visibility=visibility)
 

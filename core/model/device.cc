@@ -1,13 +1,9 @@
 #include "core/model/device.h"
 
+#include "core/util/check.h"
 #include "core/util/errors.h"
 
 namespace ppc {
-
-void CheckDeviceName(const std::string& wanted, const std::string& key) {
-  if (wanted != "auto" && wanted != "cpu" && wanted != "cuda")
-    throw std::invalid_argument(key + " must be auto, cpu or cuda, got '" + wanted + "'");
-}
 
 torch::Device PickDevice(const std::string& wanted, const std::string& key) {
   try {

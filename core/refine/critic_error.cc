@@ -17,14 +17,6 @@
 namespace ppc {
 namespace fs = std::filesystem;
 
-void CriticErrorOptions::Check() const {
-  PPC_CHECK_GE(render_size, 0);
-  PPC_CHECK_GT(max_batch, 0);
-  PPC_CHECK_GT(pipeline_min_chunk, 0);
-  PPC_CHECK_GE(intra_op_threads, 0);
-  CheckDeviceName(device, "critic.device");
-}
-
 std::string FindCriticCheckpoint(const std::string& dir) {
   if (!fs::is_directory(dir)) throw IoError("no critic folder " + dir + "; is --critics the folder of obj_XXXXXX/ ppc_train outputs?");
   for (const char* name : {"critic.pt", "final.pt", "last.pt"}) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/refine/critic_error_options.h"
 #include "core/util/check.h"
 
 namespace ppc {
@@ -80,6 +81,14 @@ void RefineOptions::Check() const {
   PPC_CHECK_GT(zoom_scale, 0.0);
   PPC_CHECK_GT(reference_patch_size, 0);
   PPC_CHECK_LE(reference_patch_size, 4096);
+}
+
+void CriticErrorOptions::Check() const {
+  PPC_CHECK_GE(render_size, 0);
+  PPC_CHECK_GT(max_batch, 0);
+  PPC_CHECK_GT(pipeline_min_chunk, 0);
+  PPC_CHECK_GE(intra_op_threads, 0);
+  CheckDeviceName(device, "critic.device");
 }
 
 }  // namespace ppc

@@ -35,13 +35,15 @@ FrameGenerator::FrameGenerator(const DatagenOptions& options,
                                const BopDataset& dataset,
                                const std::vector<int>& target_ids,
                                const BackgroundSource& backgrounds,
-                               bool annotate_occluders)
+                               bool annotate_occluders,
+                               const std::map<int, Mesh>* loaded)
     : options_(options), backgrounds_(backgrounds), annotate_occluders_(annotate_occluders) {
   options_.Check();
   renderer_ = std::make_unique<Renderer>(options_.renderer);
   gl_renderer_ = renderer_->gl_renderer();
   for (const auto& [obj_id, info] : dataset.models_info()) {
-    const Mesh mesh = LoadMesh(dataset.ModelPath(obj_id));
+    const auto known = loaded ? loaded->find(obj_id) : std::map<int, Mesh>::const_iterator();
+    const Mesh mesh = loaded && known != loaded->end() ? known->second : LoadMesh(dataset.ModelPath(obj_id));
     Model m;
     m.mesh_id = renderer_->AddMesh(mesh);
     meshes_.push_back(mesh);

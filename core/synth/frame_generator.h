@@ -60,11 +60,14 @@ class FrameGenerator {
   // Loads the models of every object in `dataset` (occluder candidates) and, for rotation "split",
   // the training rotations of `target_ids`. Calls options.Check().
   // @param annotate_occluders  compute occluders' masks and never make them transparent (BOP splits)
+  // @param loaded  meshes the caller has already read, by obj_id (a training pool's): used instead
+  //                of reading those models again; the others are read from the dataset
   FrameGenerator(const DatagenOptions& options,
                  const BopDataset& dataset,
                  const std::vector<int>& target_ids,
                  const BackgroundSource& backgrounds,
-                 bool annotate_occluders);
+                 bool annotate_occluders,
+                 const std::map<int, Mesh>* loaded = nullptr);
   ~FrameGenerator();
 
   // The frame drawn from `seed` with the objects `targets` (ids among target_ids; deterministic).

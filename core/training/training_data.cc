@@ -32,10 +32,10 @@ std::string OnlineConfigPath(const DataOptions& data, const std::string& shards)
 
 void TrainingData::LoadObject(int obj_id) {
   const ObjectInfo& info = dataset_->object_info(obj_id);
-  meshes_.push_back(LoadMesh(dataset_->ModelPath(obj_id)));
+  const Mesh& mesh = meshes_[obj_id] = LoadMesh(dataset_->ModelPath(obj_id));
   SampleObject o;
   o.diameter_mm = info.diameter_mm;
-  o.points_in_model = SubsampleVertices(meshes_.back().vertices, options_.sample.model_points);
+  o.points_in_model = SubsampleVertices(mesh.vertices, options_.sample.model_points);
   o.mesh_id = static_cast<int>(objects_.size());
   if (options_.sample.symmetric_target && info.IsSymmetric())
     o.symmetries = info.SymmetryTransforms(options_.sample.symmetry_step_deg);
@@ -131,7 +131,7 @@ std::unique_ptr<Renderer> TrainingData::MakeRenderer() const {
   ro.software_threads = options_.data.render_threads;  // before the process's first context opens
   ro.atlas_max_pixels = std::max(ro.atlas_max_pixels, ro.max_width * ro.max_height);
   auto renderer = std::make_unique<Renderer>(ro);
-  for (const Mesh& mesh : meshes_) renderer->AddMesh(mesh);
+  for (int id : object_ids_) renderer->AddMesh(meshes_.at(id));  // mesh id = index in objects_
   return renderer;
 }
 
@@ -140,7 +140,7 @@ std::unique_ptr<SampleWorker> TrainingData::MakeWorker() const {
   worker->renderer = MakeRenderer();
   if (online_options_) {
     worker->generator = std::make_unique<FrameGenerator>(*online_options_, *dataset_, object_ids_,
-                                                         *online_backgrounds_, false);
+                                                         *online_backgrounds_, false, &meshes_);
   }
   return worker;
 }

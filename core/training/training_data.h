@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,7 +69,7 @@ class TrainingData {
 
   TrainOptions options_;
   std::unique_ptr<BopDataset> dataset_;
-  std::vector<Mesh> meshes_;
+  std::map<int, Mesh> meshes_;            // by obj_id (also handed to the workers' frame generators)
   std::vector<SampleObject> objects_;     // mesh_id = index
   std::vector<int> object_ids_;           // obj_id of objects_[i]
   std::vector<int> train_index_, val_index_;  // pool: indices into objects_

@@ -3,14 +3,10 @@
 // sample.zoom_scale 1.1 and sample.reference_patch 256) load with their geometry taken from the
 // config and a warning; `UpgradeCheckpoint` adds the record; one without the config keys fails
 // saying how to convert.
-#include <spdlog/sinks/ostream_sink.h>
-#include <spdlog/spdlog.h>
-
-#include <sstream>
-
 #include "core/model/checkpoint.h"
 #include "core/util/config.h"
 #include "core/util/errors.h"
+#include "tests/support/log_capture.h"
 #include "tests/support/temp_dir.h"
 
 // glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
@@ -25,17 +21,9 @@ std::string OldCheckpoint() { return testing::SourceDir() + "/tests/model/data/c
 // The warnings logged while `f` runs.
 template <typename F>
 std::string Warnings(F&& f) {
-  std::ostringstream text;
-  auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(text);
-  spdlog::default_logger()->sinks().push_back(sink);
-  try {
-    f();
-  } catch (...) {
-    spdlog::default_logger()->sinks().pop_back();
-    throw;
-  }
-  spdlog::default_logger()->sinks().pop_back();
-  return text.str();
+  testing::LogCapture capture;
+  f();
+  return capture.text();
 }
 
 // The old critic's estimate on a fixed pair, as the code that wrote it computed it (10.0273771).

@@ -5,7 +5,6 @@
 #include "core/model/checkpoint.h"  // first: libtorch brings glog's CHECK, catch.hpp replaces it
 
 #include <fcntl.h>
-#include <spdlog/sinks/ostream_sink.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
@@ -25,6 +24,7 @@
 #include "core/util/fs.h"
 #include "core/util/logging.h"
 #include "tests/robustness/robustness_support.h"
+#include "tests/support/log_capture.h"
 #include "tests/support/temp_dir.h"
 
 namespace ppc {
@@ -48,21 +48,6 @@ long DeadPid() {
   ::waitpid(child, &status, 0);
   return child;
 }
-
-// Captures the warnings of the default logger while alive.
-class WarningCapture {
- public:
-  WarningCapture() : sink_(std::make_shared<spdlog::sinks::ostream_sink_mt>(stream_)) {
-    InitLogging();
-    spdlog::default_logger()->sinks().push_back(sink_);
-  }
-  ~WarningCapture() { spdlog::default_logger()->sinks().pop_back(); }
-  std::string text() const { return stream_.str(); }
-
- private:
-  std::ostringstream stream_;
-  std::shared_ptr<spdlog::sinks::ostream_sink_mt> sink_;
-};
 
 TEST_CASE("Outputs.RegularFileReplacedWithoutTemporaries", "[robustness]") {
   testing::TempDir dir;
@@ -171,7 +156,7 @@ TEST_CASE("Outputs.StaleTemporariesOfDeadProcessesRemoved", "[robustness]") {
   const std::string busy = dir.File("out.json.tmp." + std::to_string(alive));
   const std::string other = dir.File("other.json.tmp." + std::to_string(dead));
   for (const std::string& p : {stale, busy, other}) WriteBytes(p, "partial");
-  WarningCapture warnings;
+  testing::LogCapture warnings;
   WriteFileAtomic(dir.File("out.json"), "{}");
   CHECK_FALSE(fs::exists(stale));
   CHECK(fs::exists(busy));   // its process runs: perhaps a writer of its own

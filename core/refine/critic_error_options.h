@@ -1,0 +1,36 @@
+// The options of the learned objective (critic.* in configs/eval/*.yaml), apart from the critic
+// itself (core/refine/critic_error.h) so that configs can be read and checked without torch.
+#pragma once
+
+#include <string>
+
+namespace ppc {
+
+// How a trained critic is run. What it is fed (zoom, sizes, supersampling) is its checkpoint's
+// contract (core/geometry/patch_geometry.h), not an option here.
+struct CriticErrorOptions {
+  // > 0: render at this side instead of the checkpoint's render size (an experiment that breaks the
+  // critic's contract; a `warning:` line says so). 0: the checkpoint's.
+  int render_size = 0;
+  int max_batch = 64;       // candidates per forward pass (larger batches are split)
+  std::string device = "auto";  // "cpu", "cuda" or "auto" (CUDA when available)
+  // Overlap patch making (warps + rendering) with the critic: the candidates of one EvaluateMany
+  // call are cut into chunks of at least `pipeline_min_chunk`, and the patches of chunk c+1 are made
+  // on a second thread while the critic runs on chunk c. Same estimates up to the float rounding
+  // of a different batch split.
+  bool pipeline = true;
+  int pipeline_min_chunk = 7;
+  int intra_op_threads = 1;  // torch CPU threads (0: torch's default); 1 leaves a core to the renderer
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("render_size", render_size);
+    v("max_batch", max_batch);
+    v("device", device);
+    v("pipeline", pipeline);
+    v("pipeline_min_chunk", pipeline_min_chunk);
+    v("intra_op_threads", intra_op_threads);
+  }
+};
+
+}  // namespace ppc
