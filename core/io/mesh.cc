@@ -105,7 +105,8 @@ void CheckPlyComplete(const std::string& path) {
   for (int line_no = 1; pos < file.size() && !ended; ++line_no) {
     const size_t eol = file.find('\n', pos);
     if (eol == std::string::npos) break;
-    std::istringstream words(file.substr(pos, eol - pos));
+    const std::string text = file.substr(pos, eol - pos);
+    std::istringstream words(text);
     pos = eol + 1;
     std::string key, a, b, c;
     words >> key >> a >> b >> c;
@@ -113,6 +114,10 @@ void CheckPlyComplete(const std::string& path) {
       binary = a != "ascii";
       big_endian = a == "binary_big_endian";
     } else if (key == "element") {
+      // assimp allocated without end on "element vertex uchar" (fuzz/ply_mesh): a count is digits.
+      if (b.empty() || b.size() > 12 || b.find_first_not_of("0123456789") != std::string::npos) {
+        fail("PLY header line " + std::to_string(line_no) + ": an element count that is not a non-negative integer");
+      }
       elements.push_back({std::atoll(b.c_str()), {}});
     } else if (key == "property") {
       const bool list = a == "list";
@@ -128,6 +133,10 @@ void CheckPlyComplete(const std::string& path) {
       property.count_signed = list && b[0] != 'u';
       elements.back().properties.push_back(property);
     } else if (key == "end_header") {
+      // Exactly "end_header": assimp reads past one followed by other bytes.
+      if (text != "end_header" && text != "end_header\r") {
+        fail("PLY header line " + std::to_string(line_no) + ": bytes after end_header on its line");
+      }
       ended = true;
     } else if (line_no > 1 && key != "comment" && key != "obj_info" && !key.empty()) {
       // assimp takes some misspelt lines for others and then leaks or misreads (fuzz/ply_mesh).
