@@ -12,8 +12,8 @@
 #include <assimp/Importer.hpp>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/util/errors.h"
 #include "core/util/fs.h"
@@ -59,11 +59,37 @@ int PlyTypeBytes(const std::string& type) {
   return 0;
 }
 
+bool IsPlyIntegerType(const std::string& type) {
+  return PlyTypeBytes(type) > 0 && type.find("float") == std::string::npos && type != "double";
+}
+
+struct PlyProperty {
+  int bytes = 0;        // scalar: its size; list: the size of one item
+  int count_bytes = 0;  // list: the size of its count (> 0); scalar: 0
+  bool count_signed = false;
+};
+struct PlyElement {
+  long long count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+// The list count stored at `p` (`bytes` bytes, the file's byte order); -1 if negative.
+long long ReadPlyCount(const char* p, int bytes, bool big_endian, bool is_signed) {
+  unsigned long long v = 0;
+  for (int i = 0; i < bytes; ++i) {
+    const auto byte = static_cast<unsigned char>(p[big_endian ? i : bytes - 1 - i]);
+    v = (v << 8) | byte;
+  }
+  if (is_signed && bytes < 8 && (v >> (8 * bytes - 1)) != 0) return -1;
+  return static_cast<long long>(v);
+}
+
 [[noreturn]] void PlyHeaderError(const std::string& path, int line_no, const std::string& problem) {
   throw IoError("mesh " + path + ": PLY header line " + std::to_string(line_no) + ": " + problem);
 }
 
-// The count of "element NAME COUNT": a non-negative integer up to kMaxPlyElements.
+// The count of "element NAME COUNT": a non-negative integer up to kMaxPlyElements. (assimp allocated
+// without end on "element vertex uchar", found by fuzz/ply_mesh.)
 long long PlyElementCount(const std::string& path, int line_no, const std::string& name, const std::string& text) {
   if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos)
     PlyHeaderError(path, line_no, "element '" + name + "' has count '" + text + "'; expected a non-negative integer");
@@ -75,58 +101,114 @@ long long PlyElementCount(const std::string& path, int line_no, const std::strin
   return count;
 }
 
-// Assimp loops forever, crashes or allocates what a header claims on some malformed PLY files, so
-// a PLY's header must be well formed (known format and types, counts that are non-negative
-// integers up to kMaxPlyElements) and its body at least as long as the header's fixed-size part
-// (lists counted as empty) before assimp sees it. Non-PLY files pass through.
+// Assimp loops forever, aborts, reads out of bounds or allocates what a header claims on some
+// truncated or malformed PLY files (several found by fuzz/ply_mesh), so before assimp sees a PLY:
+// the header must be complete and well formed (known format, keywords and property types, counts
+// that are non-negative integers up to kMaxPlyElements), a binary body must hold every element and
+// list it declares, and an ASCII body at least one character and a separator per declared value.
+// A .ply file that does not start with the line "ply" is refused. Non-PLY files pass through.
 void CheckPlyComplete(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!std::getline(in, line)) return;
-  std::string magic = line.substr(0, 3), ext = std::filesystem::path(path).extension().string();
-  for (std::string* t : {&magic, &ext})
-    for (char& ch : *t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::string file = ReadFile(path);
+  const auto fail = [&path](const std::string& what) { throw IoError("mesh " + path + ": " + what); };
   // assimp takes a .ply file, or one starting with "ply" in any case, for a PLY, and loops forever on
-  // a header such as "plY" with no end_header (found by fuzz/ply_mesh): such a file is refused.
+  // a header such as "plY" with no end_header (fuzz/ply_mesh).
+  std::string ext = std::filesystem::path(path).extension().string(), magic = file.substr(0, 3);
+  for (std::string* s : {&ext, &magic}) {
+    std::transform(s->begin(), s->end(), s->begin(), [](unsigned char ch) { return std::tolower(ch); });
+  }
   if (ext != ".ply" && magic != "ply") return;
-  if (line != "ply") throw IoError("mesh " + path + ": not a PLY file: the first line is not 'ply'");
-  bool binary = false, ended = false, elements = false;
-  long long min_body = 0, values = 0, count = 0;
-  for (int line_no = 2; !ended && std::getline(in, line); ++line_no) {
-    if (in.eof()) break;  // a last line without its newline: the header was cut
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
+  if (file.rfind("ply\n", 0) != 0 && file.rfind("ply\r\n", 0) != 0) fail("not a PLY file: the first line is not 'ply'");
+  bool binary = false, big_endian = false, ended = false;
+  std::vector<PlyElement> elements;
+  size_t pos = 0;
+  for (int line_no = 1; pos < file.size() && !ended; ++line_no) {
+    const size_t eol = file.find('\n', pos);
+    if (eol == std::string::npos) break;
+    std::string text = file.substr(pos, eol - pos);
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    std::istringstream words(text);
+    pos = eol + 1;
     std::string key, a, b, c;
     words >> key >> a >> b >> c;
     if (key == "format") {
       if (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian")
         PlyHeaderError(path, line_no, "unknown format '" + a + "' (ascii, binary_little_endian or binary_big_endian)");
       binary = a != "ascii";
+      big_endian = a == "binary_big_endian";
     } else if (key == "element") {
-      count = PlyElementCount(path, line_no, a, b);
-      elements = true;
+      elements.push_back({PlyElementCount(path, line_no, a, b), {}});
     } else if (key == "property") {
-      if (!elements) PlyHeaderError(path, line_no, "a property before any element");
-      const std::string type = a == "list" ? c : a;
-      if (PlyTypeBytes(type) == 0 || (a == "list" && PlyTypeBytes(b) == 0))
-        PlyHeaderError(path, line_no, "unknown property type in '" + line + "'");
-      min_body += count * (a == "list" ? PlyTypeBytes(b) : PlyTypeBytes(a));
-      values += count;
+      const bool list = a == "list";
+      if (elements.empty()) PlyHeaderError(path, line_no, "a property before any element");
+      if (list ? !IsPlyIntegerType(b) || PlyTypeBytes(c) == 0 : PlyTypeBytes(a) == 0) {
+        PlyHeaderError(path, line_no,
+                       "unknown property type in '" + text +
+                           "' (known: [u]char, [u]short, [u]int, float, double, [u]int8..32, float32/64; list "
+                           "counts are integers)");
+      }
+      PlyProperty property;
+      property.bytes = PlyTypeBytes(list ? c : a);
+      property.count_bytes = list ? PlyTypeBytes(b) : 0;
+      property.count_signed = list && b[0] != 'u';
+      elements.back().properties.push_back(property);
     } else if (key == "end_header") {
+      // Exactly "end_header": assimp reads past one followed by other bytes.
+      if (text != "end_header") PlyHeaderError(path, line_no, "bytes after end_header on its line");
       ended = true;
-    } else if (key != "comment" && key != "obj_info" && !key.empty()) {
-      PlyHeaderError(path, line_no, "unknown keyword '" + key + "'");
+    } else if (line_no > 1 && key != "comment" && key != "obj_info" && !key.empty()) {
+      // assimp takes some misspelt lines for others and then leaks or misreads (fuzz/ply_mesh).
+      PlyHeaderError(path, line_no, "unknown keyword '" + key +
+                                        "' (expected format, element, property, comment, obj_info or end_header)");
     }
-    if (line_no > 10000) break;
   }
-  if (!ended) throw IoError("mesh " + path + ": truncated PLY header (no end_header)");
-  const long long header = static_cast<long long>(in.tellg());
-  const long long size = static_cast<long long>(std::filesystem::file_size(path));
-  if (!binary) min_body = std::max(0LL, 2 * values - 1);  // each value a character and a separator
-  if (size - header < min_body) {
-    throw IoError("mesh " + path + ": truncated PLY (" + std::to_string(size - header) +
-                  " body bytes, the header needs at least " + std::to_string(min_body) + ")");
+  if (!ended) fail("truncated PLY header (no end_header)");
+  if (!binary) {
+    long long values = 0;  // a list counted as its length alone
+    for (const PlyElement& element : elements) values += element.count * static_cast<long long>(element.properties.size());
+    const long long body = static_cast<long long>(file.size() - pos), min_body = std::max(0LL, 2 * values - 1);
+    if (body < min_body) {
+      fail("truncated PLY (" + std::to_string(body) + " body bytes, the header's " + std::to_string(values) +
+           " values need at least " + std::to_string(min_body) + ")");
+    }
+    return;
+  }
+  // Walks the body: fixed-size elements at once, elements with lists instance by instance (each
+  // instance takes at least one byte, so the walk ends within the file).
+  const long long size = static_cast<long long>(file.size());
+  long long at = static_cast<long long>(pos);
+  const auto truncated = [&](size_t e) {
+    fail("truncated PLY (" + std::to_string(size - static_cast<long long>(pos)) + " body bytes; element " +
+         std::to_string(e) + " of the header does not fit)");
+  };
+  for (size_t e = 0; e < elements.size(); ++e) {
+    const PlyElement& element = elements[e];
+    if (element.count < 0) fail("PLY element " + std::to_string(e) + " has a negative count");
+    bool has_list = false;
+    long long stride = 0;
+    for (const PlyProperty& p : element.properties) {
+      has_list = has_list || p.count_bytes > 0;
+      stride += p.count_bytes > 0 ? p.count_bytes : p.bytes;
+    }
+    if (!has_list) {
+      if (stride > 0 && element.count > (size - at) / stride) truncated(e);
+      at += stride * element.count;
+      continue;
+    }
+    for (long long i = 0; i < element.count; ++i) {
+      for (const PlyProperty& p : element.properties) {
+        if (p.count_bytes == 0) {
+          if (size - at < p.bytes) truncated(e);
+          at += p.bytes;
+          continue;
+        }
+        if (size - at < p.count_bytes) truncated(e);
+        const long long n = ReadPlyCount(file.data() + at, p.count_bytes, big_endian, p.count_signed);
+        if (n < 0) fail("PLY element " + std::to_string(e) + ", instance " + std::to_string(i) + ": a negative list length");
+        at += p.count_bytes;
+        if (n > (size - at) / p.bytes) truncated(e);
+        at += n * p.bytes;
+      }
+    }
   }
 }
 
@@ -140,11 +222,25 @@ Mesh LoadMesh(const std::string& path, float scale) {
   CheckPlyComplete(path);
   Assimp::Importer importer;
   // No JoinIdenticalVertices: BOP's PLY vertices are kept one-to-one so model points are exact.
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (!scene || !scene->mRootNode || scene->mNumMeshes == 0) {
     throw IoError("cannot read mesh " + path + ": " + importer.GetErrorString() +
                   "; is it a complete PLY/OBJ file?");
+  }
+  // Assimp's triangulation aborts the process (an ai_assert) on a face without indices, as a PLY
+  // face line "0" or an ASCII PLY that ends before its faces gives (found by fuzz/): refuse those
+  // first, then triangulate.
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces; ++f) {
+      if (scene->mMeshes[m]->mFaces[f].mNumIndices == 0) {
+        throw IoError("mesh " + path + ": face " + std::to_string(f) +
+                      " has no vertex indices (a truncated or malformed face list?)");
+      }
+    }
+  }
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
+  if (!scene || scene->mNumMeshes == 0) {
+    throw IoError("cannot read mesh " + path + ": " + importer.GetErrorString());
   }
   Mesh mesh;
   size_t nv = 0, nf = 0;

@@ -141,7 +141,7 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   bad_type.replace(bad_type.find("uchar blue"), 5, "uchax");  // assimp read out of bounds
   WriteFileAtomic(dir.File("bad_type.ply"), bad_type);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("bad_type.ply")),
-                      Contains("bad_type.ply") && Contains("header line 12") && Contains("unknown type"));
+                      Contains("bad_type.ply") && Contains("header line 12") && Contains("unknown property type"));
   std::string bad_word = bytes;
   bad_word.replace(bad_word.find("property float y"), 8, "propxrty");
   WriteFileAtomic(dir.File("bad_word.ply"), bad_word);
