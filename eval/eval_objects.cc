@@ -24,9 +24,10 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
   std::map<int, EvalObject> objects;
   for (const int id : obj_ids) {
     EvalObject& o = objects[id];
+    ObjectBundle bundle = LoadObjectBundle(dataset, id);
     o.obj_id = id;
-    o.model = MakeObjectModel(dataset.object_info(id));
-    o.mesh = LoadMesh(dataset.ModelPath(id));
+    o.model = MakeObjectModel(bundle.info);
+    o.mesh = std::move(bundle.mesh);
     o.points = o.mesh.vertices.cast<double>();
     if (critics_dir != "oracle") {
       const std::string dir = critics_dir + "/obj_" + SixDigits(id);

@@ -8,6 +8,7 @@
 
 #include "core/io/bop/dataset.h"
 #include "core/io/mesh.h"
+#include "core/io/object_bundle.h"
 #include "core/refine/critic_error.h"
 #include "core/refine/refiner.h"
 #include "eval/eval_config.h"
@@ -16,7 +17,7 @@ namespace ppc {
 
 struct EvalObject {
   int obj_id = 0;
-  Mesh mesh;
+  Mesh mesh;                                // the bundle's (core/io/object_bundle.h)
   Eigen::Matrix3Xd points;                  // mesh vertices, mm (oracle)
   ObjectModel model;                        // diameter + symmetric twin
   std::unique_ptr<CriticBackend> critic;    // null in oracle mode

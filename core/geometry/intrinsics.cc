@@ -22,10 +22,6 @@ Intrinsics Intrinsics::FromMatrix(const Eigen::Matrix3d& k) {
   return {k(0, 0), k(1, 1), k(0, 2), k(1, 2)};
 }
 
-Intrinsics Intrinsics::Scaled(double scale) const {
-  return {fx * scale, fy * scale, scale * (cx + 0.5) - 0.5, scale * (cy + 0.5) - 0.5};
-}
-
 Eigen::Matrix2Xd ProjectPoints(const Intrinsics& k, const Eigen::Matrix3Xd& points_in_cam) {
   Eigen::Matrix2Xd uv(2, points_in_cam.cols());
   for (Eigen::Index i = 0; i < points_in_cam.cols(); ++i) uv.col(i) = k.Project(points_in_cam.col(i));

@@ -21,9 +21,6 @@ struct Intrinsics {
   Eigen::Vector3d Backproject(const Eigen::Vector2d& uv, double z) const {
     return {(uv.x() - cx) / fx * z, (uv.y() - cy) / fy * z, z};
   }
-  // Intrinsics of the same camera with the image resized by `scale` (pixel-centre aligned,
-  // as cv::resize does): u' = scale (u + 0.5) - 0.5.
-  Intrinsics Scaled(double scale) const;
 };
 
 // Projects the 3 x N camera-frame points into a 2 x N pixel matrix.

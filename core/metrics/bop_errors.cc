@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/geometry/so3.h"
+#include "core/geometry/symmetry.h"
 #include "core/util/check.h"
 
 namespace ppc {
@@ -18,8 +20,7 @@ std::vector<Rigid3d> BopSymmetryTransforms(const ObjectInfo& info, double max_sy
     const int n = static_cast<int>(std::ceil(M_PI / max_sym_disc_step));
     const double step = 2.0 * M_PI / n;
     for (int i = 0; i < n; ++i) {
-      const Eigen::Matrix3d r = Eigen::AngleAxisd(i * step, c.axis.normalized()).toRotationMatrix();
-      continuous.emplace_back(r, c.offset_mm - r * c.offset_mm);
+      continuous.push_back(RotationAboutAxis(c.axis, c.offset_mm, RadToDeg(i * step)));
     }
   }
   if (continuous.empty()) return discrete;

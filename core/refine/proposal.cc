@@ -37,12 +37,6 @@ RefineStatus CheckProposal(const Rigid3d& cam_from_model,
   return overlaps ? RefineStatus::kOk : RefineStatus::kOutsideImage;
 }
 
-Rigid3d RotationAboutAxis(const Eigen::Vector3d& axis, const Eigen::Vector3d& offset_mm, double angle_deg) {
-  PPC_CHECK_GT(axis.norm(), 0.0);
-  const Eigen::Matrix3d r = ExpSO3(axis.normalized() * DegToRad(angle_deg));
-  return {r, offset_mm - r * offset_mm};
-}
-
 std::optional<Rigid3d> SymmetricTwin(const std::vector<Rigid3d>& discrete,
                                      const std::vector<Eigen::Vector3d>& continuous_axes,
                                      const std::vector<Eigen::Vector3d>& continuous_offsets_mm) {

@@ -9,6 +9,7 @@
 
 #include "core/geometry/intrinsics.h"
 #include "core/geometry/rigid3.h"
+#include "core/geometry/symmetry.h"
 
 namespace ppc {
 
@@ -35,8 +36,6 @@ RefineStatus CheckProposal(const Rigid3d& cam_from_model,
                            double diameter_mm,
                            double zoom_scale);
 
-// A model_from_model rotation by `angle_deg` about the line through `offset_mm` along `axis`.
-Rigid3d RotationAboutAxis(const Eigen::Vector3d& axis, const Eigen::Vector3d& offset_mm, double angle_deg);
 
 // The twin used for a symmetric object: the first discrete symmetry if there is one, else
 // 180 degrees about the first continuous axis; nullopt for an asymmetric object.

@@ -18,6 +18,15 @@ Eigen::Matrix3Xd SubsampleVertices(const Eigen::Matrix3Xf& vertices, int max_poi
   return out;
 }
 
+SampleObject MakeSampleObject(const ObjectBundle& bundle, const SampleOptions& options, int mesh_id) {
+  SampleObject o;
+  o.points_in_model = SubsampleVertices(bundle.mesh.vertices, options.model_points);
+  o.diameter_mm = bundle.diameter_mm;
+  o.mesh_id = mesh_id;
+  if (options.symmetric_target && bundle.symmetric()) o.symmetries = bundle.symmetries;
+  return o;
+}
+
 cv::Mat SilhouetteMismatch(Renderer& renderer,
                            const SampleObject& object,
                            const Intrinsics& k,

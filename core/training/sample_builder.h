@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/geometry/zoom_in.h"
+#include "core/io/object_bundle.h"
 #include "core/model/critic_options.h"
 #include "core/refine/patches.h"
 #include "core/render/renderer.h"
@@ -39,6 +40,10 @@ struct SampleObject {
   // over gt * S for S in these (just the identity: the plain error).
   std::vector<Rigid3d> symmetries{Rigid3d()};
 };
+
+// The sample object of `bundle` uploaded as `mesh_id`: options.model_points evenly subsampled
+// vertices, the diameter, and with options.symmetric_target the bundle's symmetries.
+SampleObject MakeSampleObject(const ObjectBundle& bundle, const SampleOptions& options, int mesh_id);
 
 // Evenly subsampled mesh vertices (at most `max_points`), as a 3 x M matrix in mm.
 Eigen::Matrix3Xd SubsampleVertices(const Eigen::Matrix3Xf& vertices, int max_points);

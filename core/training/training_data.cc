@@ -27,13 +27,9 @@ std::string OnlineConfigPath(const DataOptions& data, const std::string& shards)
 
 TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths) : options_(options) {
   dataset_ = std::make_unique<BopDataset>(paths.dataset);
-  mesh_ = LoadMesh(dataset_->ModelPath(paths.obj_id));
-  object_.diameter_mm = dataset_->object_info(paths.obj_id).diameter_mm;
-  object_.points_in_model = SubsampleVertices(mesh_.vertices, options.sample.model_points);
-  object_.mesh_id = 0;
-  const ObjectInfo& info = dataset_->object_info(paths.obj_id);
-  if (options.sample.symmetric_target && info.IsSymmetric()) {
-    object_.symmetries = info.SymmetryTransforms(options.sample.symmetry_step_deg);
+  bundle_ = LoadObjectBundle(*dataset_, paths.obj_id, options.sample.symmetry_step_deg);
+  object_ = MakeSampleObject(bundle_, options.sample, 0);
+  if (object_.symmetries.size() > 1) {
     PPC_LOG_INFO("object {}: symmetry-aware targets over {} equivalent poses", paths.obj_id, object_.symmetries.size());
   }
   const double split = 1.0 - options.data.val_fraction;
@@ -74,7 +70,7 @@ std::unique_ptr<Renderer> TrainingData::MakeRenderer() const {
   ro.software_threads = options_.data.render_threads;  // before the process's first context opens
   ro.atlas_max_pixels = std::max(ro.atlas_max_pixels, ro.max_width * ro.max_height);
   auto renderer = std::make_unique<Renderer>(ro);
-  renderer->AddMesh(mesh_);
+  renderer->AddMesh(bundle_.mesh);
   return renderer;
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/io/bop/dataset.h"
 #include "core/io/mesh.h"
+#include "core/io/object_bundle.h"
 #include "core/render/renderer.h"
 #include "core/io/backgrounds.h"
 #include "core/synth/datagen_options.h"
@@ -49,7 +50,7 @@ class TrainingData {
 
   TrainOptions options_;
   std::unique_ptr<BopDataset> dataset_;
-  Mesh mesh_;
+  ObjectBundle bundle_;  // the object the samples are of
   SampleObject object_;
   std::unique_ptr<ObservationSource> train_, val_, real_;
   int obj_id_ = 0;

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "core/geometry/symmetry.h"
 #include "core/io/bop/bop_json.h"
 #include "core/util/check.h"
 #include "core/util/errors.h"
@@ -14,9 +15,7 @@ using bop_internal::GetNumbers;
 using bop_internal::ThrowFieldError;
 
 Rigid3d ContinuousSymmetryTransform(const ContinuousSymmetry& symmetry, double angle_deg) {
-  const double angle = angle_deg * M_PI / 180.0;
-  const Eigen::Matrix3d r = Eigen::AngleAxisd(angle, symmetry.axis.normalized()).toRotationMatrix();
-  return {r, symmetry.offset_mm - r * symmetry.offset_mm};
+  return RotationAboutAxis(symmetry.axis, symmetry.offset_mm, angle_deg);
 }
 
 std::vector<Rigid3d> ObjectInfo::SymmetryTransforms(double continuous_step_deg) const {
@@ -48,8 +47,7 @@ Rigid3d ParseDiscrete(const nlohmann::json& sym, const std::string& file, const 
     s.translation(r) = m[4 * r + 3];
   }
   const bool last_row_ok = m[12] == 0 && m[13] == 0 && m[14] == 0 && std::abs(m[15] - 1) < 1e-9;
-  const double ortho = (s.rotation * s.rotation.transpose() - Eigen::Matrix3d::Identity()).norm();
-  if (!last_row_ok || ortho > 1e-4 || s.rotation.determinant() < 0) {
+  if (!last_row_ok || !IsRotation(s.rotation)) {
     ThrowFieldError(file, record, "symmetries_discrete",
                     "not a rigid 4x4 transform (rotation part must be orthonormal with det +1, "
                     "last row 0 0 0 1)");

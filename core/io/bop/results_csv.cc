@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "core/geometry/symmetry.h"
 #include "core/util/errors.h"
 #include "core/util/fs.h"
 
@@ -92,8 +93,8 @@ PoseEstimate ParseLine(const std::string& path, int line_no, const std::string& 
   for (int i = 0; i < 9; ++i) e.cam_from_model.rotation(i / 3, i % 3) = r[i];
   e.cam_from_model.translation = Eigen::Vector3d(t[0], t[1], t[2]);
   const Eigen::Matrix3d& rot = e.cam_from_model.rotation;
-  const double ortho = (rot * rot.transpose() - Eigen::Matrix3d::Identity()).norm();
-  if (ortho > 1e-3 || rot.determinant() < 0) {
+  double ortho = 0;
+  if (!IsRotation(rot, &ortho)) {
     p.Fail("R", fmt::format("not a rotation matrix (|R R^T - I| = {:.3g}, det = {:.3g})", ortho, rot.determinant()));
   }
   return e;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/geometry/symmetry.h"
 #include "core/io/bop/bop_json.h"
 #include "core/util/errors.h"
 
@@ -36,8 +37,8 @@ Rigid3d ParsePose(const nlohmann::json& e, const std::string& path, const std::s
   Rigid3d pose;
   for (int i = 0; i < 9; ++i) pose.rotation(i / 3, i % 3) = r[i];
   pose.translation = Eigen::Vector3d(t[0], t[1], t[2]);
-  const double ortho = (pose.rotation * pose.rotation.transpose() - Eigen::Matrix3d::Identity()).norm();
-  if (ortho > 1e-3 || pose.rotation.determinant() < 0) {
+  double ortho = 0;
+  if (!IsRotation(pose.rotation, &ortho)) {
     ThrowFieldError(path, record, "cam_R_m2c", "not a rotation matrix (|R R^T - I| = " + std::to_string(ortho) + ")");
   }
   return pose;

@@ -1,5 +1,5 @@
 # LM-O critic trained on synthetic shards only (paper profile, GPU); no real split.
-# ppc_train --config configs/train/lmo_synthetic.yaml --dataset DATA/lmo --obj 1 --shards SHARDS/lmo_synthetic --out OUT/obj_000001
+# ppc_train --config configs/train/lmo_synth.yaml --dataset DATA/lmo --obj 1 --shards SHARDS/lmo_synth --out OUT/obj_000001
 model: {backbone: flownets, input_size: 512, width: 1.0, fc_hidden: 1024, dropout: 0.3}
 proposals: {rotation_share: 0.3, lateral_share: 0.3, rotation_sigma_deg: 45, lateral_sigma_diam: 0.1, depth_log_sigma: 0.05}
 sample: {zoom_scale: 1.2, reference_patch: 512, target_saturation_px: 50, model_points: 1000}
