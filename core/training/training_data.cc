@@ -31,16 +31,10 @@ std::string OnlineConfigPath(const DataOptions& data, const std::string& shards)
 }  // namespace
 
 void TrainingData::LoadObject(int obj_id) {
-  const ObjectInfo& info = dataset_->object_info(obj_id);
-  const Mesh& mesh = meshes_[obj_id] = LoadMesh(dataset_->ModelPath(obj_id));
-  SampleObject o;
-  o.diameter_mm = info.diameter_mm;
-  o.points_in_model = SubsampleVertices(mesh.vertices, options_.sample.model_points);
-  o.mesh_id = static_cast<int>(objects_.size());
-  if (options_.sample.symmetric_target && info.IsSymmetric())
-    o.symmetries = info.SymmetryTransforms(options_.sample.symmetry_step_deg);
-  objects_.push_back(std::move(o));
+  ObjectBundle bundle = LoadObjectBundle(*dataset_, obj_id, options_.sample.symmetry_step_deg);
+  objects_.push_back(MakeSampleObject(bundle, options_.sample, static_cast<int>(objects_.size())));
   object_ids_.push_back(obj_id);
+  meshes_[obj_id] = std::move(bundle.mesh);
 }
 
 TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths) : options_(options) {

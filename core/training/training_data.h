@@ -11,6 +11,7 @@
 
 #include "core/io/bop/dataset.h"
 #include "core/io/mesh.h"
+#include "core/io/object_bundle.h"
 #include "core/render/renderer.h"
 #include "core/io/backgrounds.h"
 #include "core/synth/datagen_options.h"
