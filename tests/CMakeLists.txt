@@ -7,7 +7,7 @@ target_link_libraries(ppc_test_main PUBLIC Catch2::Catch2 ppc_util Eigen3::Eigen
 
 add_subdirectory(util)
 add_subdirectory(geometry)
-foreach(dir io render objects model metrics refine datagen train eval cli e2e photoreal tools robustness)
+foreach(dir io render objects model metrics refine synth datagen train eval cli e2e photoreal tools robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

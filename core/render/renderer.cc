@@ -126,7 +126,8 @@ struct Renderer::Impl {
   EglContext context;  // declared first: destroyed last, after the GL objects below
   gl::Object program;
   GLint loc_cam_from_model = -1, loc_clip_from_cam = -1, loc_phong = -1, loc_weights = -1,
-        loc_shininess = -1, loc_light = -1, loc_instance = -1;
+        loc_shininess = -1, loc_light = -1, loc_instance = -1, loc_extended = -1, loc_light_colour = -1,
+        loc_ambient_colour = -1, loc_num_extra = -1, loc_extra_position = -1, loc_extra_colour = -1;
   std::vector<GpuMesh> meshes;
   gl::Object fbo, rb_rgb, rb_z, rb_instance, rb_depth;
   int fbo_width = 0, fbo_height = 0;
@@ -175,6 +176,12 @@ void Renderer::Impl::Setup() {
   loc_shininess = glGetUniformLocation(p, "u_shininess");
   loc_light = glGetUniformLocation(p, "u_light_in_cam");
   loc_instance = glGetUniformLocation(p, "u_instance");
+  loc_extended = glGetUniformLocation(p, "u_extended");
+  loc_light_colour = glGetUniformLocation(p, "u_light_colour");
+  loc_ambient_colour = glGetUniformLocation(p, "u_ambient_colour");
+  loc_num_extra = glGetUniformLocation(p, "u_num_extra");
+  loc_extra_position = glGetUniformLocation(p, "u_extra_position");
+  loc_extra_colour = glGetUniformLocation(p, "u_extra_colour");
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_renderbuffer_size);
   PPC_CHECK_LE(std::max(options.max_width, options.max_height), max_renderbuffer_size);
   fbo = gl::MakeFramebuffer();
@@ -223,6 +230,7 @@ void Renderer::Impl::ValidateRequest(const RenderRequest& r) const {
   PPC_CHECK_LE(r.height, options.max_height);
   PPC_CHECK_GT(r.near_mm, 0.f);
   PPC_CHECK_GT(r.far_mm, r.near_mm);
+  PPC_CHECK_LE(static_cast<int>(r.phong.extra_lights.size()), kMaxExtraLights);
   for (const RenderItem& item : r.items) {
     PPC_CHECK_GE(item.mesh_id, 0);
     PPC_CHECK_LT(item.mesh_id, static_cast<int>(meshes.size()));
@@ -242,6 +250,22 @@ void Renderer::Impl::DrawRequest(const RenderRequest& r, const Placement& place)
   glUniform4f(loc_weights, ph.ambient, ph.diffuse, ph.specular, ph.specular_whiteness);
   glUniform1f(loc_shininess, ph.shininess);
   glUniform3f(loc_light, ph.light_in_cam.x(), ph.light_in_cam.y(), ph.light_in_cam.z());
+  const bool extended = r.shading == Shading::kPhong && ph.Extended();
+  glUniform1i(loc_extended, extended ? 1 : 0);
+  if (extended) {
+    glUniform3fv(loc_light_colour, 1, ph.light_colour.data());
+    glUniform3fv(loc_ambient_colour, 1, ph.ambient_colour.data());
+    const int n = static_cast<int>(ph.extra_lights.size());
+    glUniform1i(loc_num_extra, n);
+    std::vector<float> position(3 * kMaxExtraLights, 0.f), colour(3 * kMaxExtraLights, 0.f);
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) {
+        position[3 * i + c] = ph.extra_lights[i].position_in_cam[c];
+        colour[3 * i + c] = ph.extra_lights[i].colour[c];
+      }
+    glUniform3fv(loc_extra_position, kMaxExtraLights, position.data());
+    glUniform3fv(loc_extra_colour, kMaxExtraLights, colour.data());
+  }
   for (const RenderItem& item : r.items) {
     const GpuMesh& mesh = meshes[item.mesh_id];
     const Eigen::Matrix4f cam_from_model = PoseMatrix(item.cam_from_model);

@@ -27,8 +27,19 @@ namespace ppc {
 
 enum class Shading { kLambertian, kPhong };
 
+// A further point light of the Phong shading: its diffuse and specular terms, times `colour`, add to
+// the primary light's.
+struct PointLight {
+  Eigen::Vector3f position_in_cam = Eigen::Vector3f::Zero();  // mm, OpenCV camera frame
+  Eigen::Vector3f colour = Eigen::Vector3f::Ones();           // RGB intensity (1: the primary's)
+};
+inline constexpr int kMaxExtraLights = 7;
+
 // The synthetic-observation shading (paper appendix); weights are used as given (the caller decides
-// whether ambient + diffuse sums to one).
+// whether ambient + diffuse sums to one). The paper's shading is one white light and a white
+// ambient; the wider randomisation (issue 12) tints them and adds up to kMaxExtraLights lights:
+// colour = ambient * ambient_colour * albedo + sum over lights of colour_l * (diffuse * albedo
+// * max(0, n.l_l) + specular * spec_colour * max(0, r_l.v)^shininess).
 struct PhongParams {
   float ambient = 0.75f;             // weight of the ambient term (times albedo)
   float diffuse = 0.25f;             // weight of the diffuse term (times albedo * max(0, n.l))
@@ -36,6 +47,13 @@ struct PhongParams {
   float specular_whiteness = 0.2f;   // 0: specular colour = albedo, 1: white
   float shininess = 8.0f;            // Phong exponent
   Eigen::Vector3f light_in_cam = Eigen::Vector3f::Zero();  // light position, mm, OpenCV camera frame
+  Eigen::Vector3f light_colour = Eigen::Vector3f::Ones();    // the primary light's RGB intensity
+  Eigen::Vector3f ambient_colour = Eigen::Vector3f::Ones();  // tint of the ambient term
+  std::vector<PointLight> extra_lights;                      // at most kMaxExtraLights
+  // True when anything beyond the paper's one white light is set (the shader's extended path).
+  bool Extended() const {
+    return !extra_lights.empty() || light_colour != Eigen::Vector3f::Ones() || ambient_colour != Eigen::Vector3f::Ones();
+  }
 };
 
 // One mesh instance: the mesh (an id from Renderer::AddMesh) under pose `cam_from_model` (mm).

@@ -32,10 +32,23 @@ uniform int u_phong;            // 0: Lambertian, light at the camera centre; 1:
 uniform vec4 u_phong_weights;   // ambient, diffuse, specular, specular whiteness
 uniform float u_shininess;
 uniform vec3 u_light_in_cam;    // mm
+uniform int u_extended;         // 1: tinted lights and ambient, extra lights (PhongParams::Extended)
+uniform vec3 u_light_colour;
+uniform vec3 u_ambient_colour;
+uniform int u_num_extra;
+uniform vec3 u_extra_position[7];  // kMaxExtraLights
+uniform vec3 u_extra_colour[7];
 uniform uint u_instance;
 layout(location = 0) out vec4 out_rgb;
 layout(location = 1) out float out_z_mm;
 layout(location = 2) out uint out_instance;
+// Diffuse and specular terms of one light at `light` (mm).
+vec3 Direct(vec3 light, vec3 n, vec3 to_camera, vec3 spec_colour) {
+  vec3 to_light = normalize(light - v_point_in_cam);
+  float n_dot_l = dot(n, to_light);
+  float spec = n_dot_l > 0.0 ? pow(max(0.0, dot(reflect(-to_light, n), to_camera)), u_shininess) : 0.0;
+  return v_albedo * (u_phong_weights.y * max(0.0, n_dot_l)) + u_phong_weights.z * spec * spec_colour;
+}
 void main() {
   vec3 to_camera = normalize(-v_point_in_cam);
   vec3 n = normalize(v_normal_in_cam);
@@ -43,7 +56,13 @@ void main() {
   vec3 colour;
   if (u_phong == 0) {
     colour = v_albedo * max(0.0, dot(n, to_camera));
-  } else {
+  } else if (u_extended == 1) {
+    vec3 spec_colour = mix(v_albedo, vec3(1.0), u_phong_weights.w);
+    colour = v_albedo * u_phong_weights.x * u_ambient_colour +
+             u_light_colour * Direct(u_light_in_cam, n, to_camera, spec_colour);
+    for (int i = 0; i < u_num_extra; ++i)
+      colour += u_extra_colour[i] * Direct(u_extra_position[i], n, to_camera, spec_colour);
+  } else {  // the paper's one white light, kept as it was computed (same bytes)
     vec3 to_light = normalize(u_light_in_cam - v_point_in_cam);
     float n_dot_l = dot(n, to_light);
     float spec = n_dot_l > 0.0 ? pow(max(0.0, dot(reflect(-to_light, n), to_camera)), u_shininess) : 0.0;

@@ -30,6 +30,13 @@ void ShadingOptions::Check() const {
   PPC_CHECK(0.0 <= whiteness_min && whiteness_min <= whiteness_max && whiteness_max <= 1.0);
   PPC_CHECK(0.0 < shininess_min && shininess_min <= shininess_max);
   PPC_CHECK_GE(light_offset_mm, 0.0);
+  PPC_CHECK_MSG(0 <= extra_lights_max && extra_lights_max <= (soft_light_mm > 0 ? kMaxExtraLights - 3 : kMaxExtraLights),
+                "shading.extra_lights_max: 0..7, 0..4 with shading.soft_light_mm > 0");
+  PPC_CHECK_MSG(0.0 <= extra_light_min && extra_light_min <= extra_light_max && extra_light_max <= 4.0,
+                "shading.extra_light_min / extra_light_max: 0 <= min <= max <= 4");
+  PPC_CHECK_MSG(soft_light_mm >= 0.0, "shading.soft_light_mm: >= 0");
+  PPC_CHECK_MSG(0.0 <= light_colour_sigma && light_colour_sigma <= 1.0, "shading.light_colour_sigma: 0..1");
+  PPC_CHECK_MSG(0.0 <= ambient_background_max && ambient_background_max <= 1.0, "shading.ambient_background_max: 0..1");
 }
 
 void OcclusionOptions::Check() const {
@@ -75,6 +82,7 @@ void DatagenOptions::Check() const {
   occlusion.Check();
   blur.Check();
   hsv_noise.Check();
+  sensor.Check();
   output.Check();
   renderer.Check();
   PPC_CHECK_LE(camera.width, renderer.max_width);

@@ -6,6 +6,7 @@
 
 #include "core/geometry/intrinsics.h"
 #include "core/render/renderer.h"
+#include "core/synth/sensor.h"
 
 namespace ppc {
 
@@ -61,6 +62,19 @@ struct ShadingOptions {
   double whiteness_min = 0.0, whiteness_max = 0.5;
   double shininess_min = 1.0, shininess_max = 32.0;
   double light_offset_mm = 1000.0;  // half side of the light box centred on the camera, mm
+  // The wider lighting (issue 12 part 3; all off by default, the paper's one white light):
+  // U{0..extra_lights_max} further lights in the same box, each of intensity U(extra_light_min,
+  // extra_light_max) times the primary's; with soft_light_mm > 0 the primary is an area-like light
+  // of four quarter-intensity points jittered U(-s/2, s/2) per axis around its position (three of
+  // the kMaxExtraLights = 7 slots, so at most 4 further lights then); every light's colour gets
+  // per-channel gains exp(N(0, light_colour_sigma)) normalised to a mean of one; the ambient colour
+  // is white mixed with the background's mean colour (normalised likewise) by U(0,
+  // ambient_background_max), the environment's light.
+  int extra_lights_max = 0;
+  double extra_light_min = 0.2, extra_light_max = 0.6;
+  double soft_light_mm = 0.0;
+  double light_colour_sigma = 0.0;
+  double ambient_background_max = 0.0;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -73,6 +87,12 @@ struct ShadingOptions {
     v("shininess_min", shininess_min);
     v("shininess_max", shininess_max);
     v("light_offset_mm", light_offset_mm);
+    v("extra_lights_max", extra_lights_max);
+    v("extra_light_min", extra_light_min);
+    v("extra_light_max", extra_light_max);
+    v("soft_light_mm", soft_light_mm);
+    v("light_colour_sigma", light_colour_sigma);
+    v("ambient_background_max", ambient_background_max);
   }
 };
 
@@ -168,6 +188,7 @@ struct DatagenOptions {
   OcclusionOptions occlusion;
   BlurOptions blur;
   HsvNoiseOptions hsv_noise;
+  SensorOptions sensor;
   OutputOptions output;
   RendererOptions renderer;
   void Check() const;
@@ -179,6 +200,7 @@ struct DatagenOptions {
     v("occlusion", occlusion);
     v("blur", blur);
     v("hsv_noise", hsv_noise);
+    v("sensor", sensor);
     v("output", output);
     v("renderer", renderer);
   }

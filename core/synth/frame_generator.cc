@@ -1,6 +1,7 @@
 #include "core/synth/frame_generator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@
 #include "core/util/errors.h"
 #include "core/util/logging.h"
 #include "core/synth/compositor.h"
+#include "core/synth/sensor.h"
 
 namespace ppc {
 
@@ -17,7 +19,18 @@ namespace {
 
 cv::Mat InstanceMask(const cv::Mat& instance, int id) { return instance == id; }
 
-PhongParams SamplePhong(const ShadingOptions& s, Rng& rng) {
+// Per-channel gains exp(N(0, sigma)) normalised to a mean of one (a light's or camera's colour cast).
+Eigen::Vector3f ColourGains(Rng& rng, double sigma) {
+  const double r = std::exp(Normal(rng, 0.0, sigma));  // drawn in this order: R, G, B
+  const double g = std::exp(Normal(rng, 0.0, sigma));
+  const double b = std::exp(Normal(rng, 0.0, sigma));
+  const double mean = (r + g + b) / 3;
+  return Eigen::Vector3f(static_cast<float>(r / mean), static_cast<float>(g / mean), static_cast<float>(b / mean));
+}
+
+// The Phong parameters of a frame; `background` (CV_8UC3) gives the environment's colour for
+// shading.ambient_background_max. The rng is drawn from only for the knobs that are on.
+PhongParams SamplePhong(const ShadingOptions& s, const cv::Mat& background, Rng& rng) {
   PhongParams p;
   p.ambient = static_cast<float>(Uniform(rng, s.ambient_min, s.ambient_max));
   p.diffuse = 1.0f - p.ambient;
@@ -26,6 +39,34 @@ PhongParams SamplePhong(const ShadingOptions& s, Rng& rng) {
   p.shininess = static_cast<float>(Uniform(rng, s.shininess_min, s.shininess_max));
   const double l = s.light_offset_mm;
   p.light_in_cam = Eigen::Vector3d(Uniform(rng, -l, l), Uniform(rng, -l, l), Uniform(rng, -l, l)).cast<float>();
+  // A point U(-h, h) per axis, drawn x, y, z in this order.
+  const auto around = [&rng](double h) {
+    Eigen::Vector3f v = Eigen::Vector3f::Zero();
+    for (int c = 0; c < 3; ++c) v[c] = static_cast<float>(Uniform(rng, -h, h));
+    return v;
+  };
+  if (s.light_colour_sigma > 0) p.light_colour = ColourGains(rng, s.light_colour_sigma);
+  if (s.soft_light_mm > 0) {
+    const double h = s.soft_light_mm / 2;
+    const Eigen::Vector3f centre = p.light_in_cam, colour = p.light_colour / 4;
+    p.light_in_cam = centre + around(h);
+    p.light_colour = colour;
+    for (int i = 0; i < 3; ++i) p.extra_lights.push_back({centre + around(h), colour});
+  }
+  const int extra = s.extra_lights_max > 0 ? UniformInt(rng, 0, s.extra_lights_max) : 0;
+  for (int i = 0; i < extra; ++i) {
+    PointLight light;
+    light.position_in_cam = around(l);
+    light.colour.setConstant(static_cast<float>(Uniform(rng, s.extra_light_min, s.extra_light_max)));
+    if (s.light_colour_sigma > 0) light.colour = light.colour.cwiseProduct(ColourGains(rng, s.light_colour_sigma));
+    p.extra_lights.push_back(light);
+  }
+  if (s.ambient_background_max > 0) {
+    const cv::Scalar m = cv::mean(background);  // RGB order
+    const double mean = (m[0] + m[1] + m[2]) / 3 + 1;  // + 1: a black photo gives a grey, not a NaN
+    const double mix = Uniform(rng, 0.0, s.ambient_background_max);
+    for (int c = 0; c < 3; ++c) p.ambient_colour[c] = static_cast<float>(1 - mix + mix * (m[c] + 1) / mean);
+  }
   return p;
 }
 
@@ -259,6 +300,7 @@ void FrameGenerator::Finish(const cv::Mat& render,
                               (std::max(box[2], box[3]) + 1) / options_.blur.object_reference_px;
   frame->rgb = CompositeOverBackground(render, layer, background, object_sigma, options_.blur.border_sigma_px);
   ApplyHsvNoise(options_.hsv_noise, rng, &frame->rgb);
+  ApplySensor(options_.sensor, rng, &frame->rgb);
 }
 
 Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
@@ -270,7 +312,7 @@ Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
   frame.k = options_.camera.K();
   frame.num_targets = static_cast<int>(targets.size());
   const cv::Mat background = backgrounds_.Sample(rng, options_.camera.width, options_.camera.height);
-  phong_ = SamplePhong(options_.shading, rng);
+  phong_ = SamplePhong(options_.shading, background, rng);
   const bool can_occlude = options_.occlusion.count > 0 && all_ids_.size() > targets.size();
   frame.occluded = Bernoulli(rng, options_.occlusion.share) && can_occlude;
   frame.transparent_occluders = frame.occluded && !annotate_occluders_ &&
@@ -305,7 +347,7 @@ Frame FrameGenerator::GenerateFor(const FrameSpec& spec, uint64_t seed) {
   frame.k = spec.k;
   frame.num_targets = static_cast<int>(spec.instances.size());
   const cv::Mat background = backgrounds_.Sample(rng, spec.width, spec.height);
-  phong_ = SamplePhong(options_.shading, rng);
+  phong_ = SamplePhong(options_.shading, background, rng);
   std::vector<RenderItem> items;
   std::vector<RenderRequest> solo;
   for (const GtInstance& gt : spec.instances) {

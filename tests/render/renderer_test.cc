@@ -162,6 +162,48 @@ TEST_CASE("Renderer.LambertianSphereCentreShowsAlbedo", "[render]") {
   for (int c = 0; c < 3; ++c) CHECK(std::abs(shiny[c] - std::min(255.0, 255.0 * (0.8 * albedo[c] + 0.5))) <= 1.0);
 }
 
+// The wider lighting (PhongParams::Extended): at the centre of a sphere facing the camera, with the
+// lights at the camera, every term is known in closed form.
+TEST_CASE("Renderer.TintedAndExtraLightsAddUp", "[render]") {
+  Renderer& renderer = SharedRenderer();
+  const Eigen::Vector3f albedo(0.5f, 0.4f, 0.3f);
+  const int id = renderer.AddMesh(MakeGeodesicSphere(16, 50.0, albedo));
+  RenderRequest request = MakeRequest({{id, Rigid3d(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 500)), 1}},
+                                      129, 129);
+  request.k = Intrinsics{600, 600, 64, 64};
+  request.shading = Shading::kPhong;
+  request.phong.ambient = 0.4f;
+  request.phong.diffuse = 0.3f;
+  request.phong.specular = 0.0f;
+  const auto centre = [&] { return renderer.Render(request).rgb.at<cv::Vec3b>(64, 64); };
+  const cv::Vec3b plain = centre();
+  // White tints and no extra light: the extended path gives the paper's colours.
+  request.phong.ambient_colour = Eigen::Vector3f(1, 1, 1.000001f);
+  REQUIRE(request.phong.Extended());
+  const cv::Vec3b same = centre();
+  for (int c = 0; c < 3; ++c) CHECK(std::abs(same[c] - plain[c]) <= 1);
+  // Ambient tinted red only, the light green only: R = ambient, G = diffuse, B = nothing.
+  request.phong.ambient_colour = Eigen::Vector3f(1, 0, 0);
+  request.phong.light_colour = Eigen::Vector3f(0, 1, 0);
+  const cv::Vec3b tinted = centre();
+  CHECK(std::abs(tinted[0] - 255.0 * 0.4 * albedo[0]) <= 1.0);
+  CHECK(std::abs(tinted[1] - 255.0 * 0.3 * albedo[1]) <= 1.0);
+  CHECK(tinted[2] == 0);
+  // Two further lights at the camera of intensities 0.5 and 1 (blue): their diffuse terms add.
+  request.phong.extra_lights = {{Eigen::Vector3f::Zero(), Eigen::Vector3f(0.5f, 0.5f, 0.5f)},
+                                {Eigen::Vector3f::Zero(), Eigen::Vector3f(0, 0, 1)}};
+  const cv::Vec3b more = centre();
+  CHECK(std::abs(more[0] - 255.0 * (0.4 + 0.5 * 0.3) * albedo[0]) <= 1.0);
+  CHECK(std::abs(more[1] - 255.0 * (0.3 + 0.5 * 0.3) * albedo[1]) <= 1.0);
+  CHECK(std::abs(more[2] - 255.0 * (0.5 * 0.3 + 0.3) * albedo[2]) <= 1.0);
+  // A light behind the object adds nothing to the side facing the camera.
+  request.phong.extra_lights = {{Eigen::Vector3f(0, 0, 5000), Eigen::Vector3f::Ones()}};
+  const cv::Vec3b behind = centre();
+  for (int c = 0; c < 3; ++c) CHECK(behind[c] == tinted[c]);
+  request.phong.extra_lights.assign(kMaxExtraLights + 1, PointLight());
+  CHECK_THROWS(renderer.Render(request));
+}
+
 TEST_CASE("Renderer.Deterministic", "[render]") {
   Renderer& renderer = SharedRenderer();
   const int id = renderer.AddMesh(MakeGeodesicSphere(20, 70.0, Eigen::Vector3f(-1, -1, -1)));
