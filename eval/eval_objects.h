@@ -26,12 +26,21 @@ struct EvalObject {
 // The symmetric twin of an object for the refiner (SymmetricTwin of its models_info symmetries).
 ObjectModel MakeObjectModel(const ObjectInfo& info);
 
-// Loads the objects `obj_ids` of `dataset`; with `critics_dir` != "oracle" also their critics from
-// critics_dir/obj_XXXXXX/ (FindCriticCheckpoint), meshes uploaded to `renderer`.
+// The checkpoint of object `obj_id`'s critic for ppc_eval's --critics CRITICS [--fallback FALLBACK]:
+//   - CRITICS "generic" (the shipped object-agnostic critic) or a checkpoint file: that one critic
+//     for every object;
+//   - else a folder of obj_XXXXXX/ ppc_train outputs: the object's (FindCriticCheckpoint); where it
+//     has none, FALLBACK ("generic", a checkpoint or a run folder) with an info line naming the
+//     object, or without FALLBACK an IoError naming the object and the folder.
+std::string CriticCheckpointFor(const std::string& critics, const std::string& fallback, int obj_id);
+
+// Loads the objects `obj_ids` of `dataset`; with `critics` != "oracle" also their critics
+// (CriticCheckpointFor), meshes uploaded to `renderer`.
 std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
                                           const std::vector<int>& obj_ids,
-                                          const std::string& critics_dir,
+                                          const std::string& critics,
                                           const EvalConfig& config,
-                                          Renderer* renderer);
+                                          Renderer* renderer,
+                                          const std::string& fallback = "");
 
 }  // namespace ppc

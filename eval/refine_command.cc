@@ -205,6 +205,7 @@ void RefineRun::WriteSummary(double wall_s) const {
   }
   j["frames"] = totals_.frames;
   j["critics"] = args_.critics;
+  if (!args_.fallback.empty()) j["fallback"] = args_.fallback;
   j["status"] = totals_.status;
   j["iterations"] = totals_.iterations;
   j["wall_s"] = wall_s;
@@ -247,8 +248,9 @@ ShardManifest RefineRun::ExpectedManifest(const std::string& proposals_bytes) co
   m.proposals = args_.proposals;
   m.proposals_hash = ContentHash(proposals_bytes);
   m.proposals_rows = proposals_.size();
-  m.run_hash = ContentHash(fmt::format("{}|critics={}|split={}|batch_frames={}|time={}", OptionsHash(config_),
-                                       args_.critics, args_.split, args_.batch_frames,
+  m.run_hash = ContentHash(fmt::format("{}|critics={}{}|split={}|batch_frames={}|time={}", OptionsHash(config_),
+                                       args_.critics, args_.fallback.empty() ? "" : "|fallback=" + args_.fallback,
+                                       args_.split, args_.batch_frames,
                                        args_.time_mode == RefineTimeMode::kRefine ? "refine" : "total"));
   m.rows = rows_;
   return m;
@@ -321,7 +323,8 @@ int RefineRun::Run() {
   std::set<int> ids;
   for (const size_t i : rows_) ids.insert(proposals_[i].obj_id);
   Renderer* r = args_.critics == "oracle" ? nullptr : renderer();
-  objects_ = LoadEvalObjects(dataset_, std::vector<int>(ids.begin(), ids.end()), args_.critics, config_, r);
+  objects_ = LoadEvalObjects(dataset_, std::vector<int>(ids.begin(), ids.end()), args_.critics, config_, r,
+                             args_.fallback);
   if (!args_.montage_dir.empty()) EnsureDirectory(args_.montage_dir);
   Progress progress("refine frames", static_cast<int64_t>(frames.size()));
   for (size_t b = 0; b < frames.size(); b += args_.batch_frames) {
@@ -343,7 +346,8 @@ void RefineCommandOptions::Check() const {
   PPC_CHECK_MSG(!out.empty(), "--out is required");
   PPC_CHECK_MSG(!IsStdout(out), "--out -: refine writes OUT.summary.json and resolved_config.yaml beside its CSV, "
                                 "so it needs a file name");
-  PPC_CHECK_MSG(!critics.empty(), "--critics is required (a folder or 'oracle')");
+  PPC_CHECK_MSG(!critics.empty(), "--critics is required (a folder, 'generic', a checkpoint or 'oracle')");
+  PPC_CHECK_MSG(fallback.empty() || critics != "oracle", "--fallback needs --critics DIR: the oracle needs no critic");
   PPC_CHECK_GE(montage_count, 0);
   PPC_CHECK_GE(batch_frames, 1);
   PPC_CHECK_GE(num_shards, 0);
@@ -367,7 +371,13 @@ void SetupRefine(CLI::App& app) {
   sub->add_option("--dataset", opt->dataset, "BOP dataset root")->required();
   sub->add_option("--split", opt->split, "split folder, e.g. test");
   sub->add_option("--proposals", opt->proposals, "proposals, BOP results CSV")->required();
-  sub->add_option("--critics", opt->critics, "folder of obj_XXXXXX/ ppc_train outputs, or 'oracle'")->required();
+  sub->add_option("--critics", opt->critics,
+                  "folder of obj_XXXXXX/ ppc_train outputs, 'generic' (the shipped object-agnostic critic for every "
+                  "object), a checkpoint file (for every object), or 'oracle'")
+      ->required();
+  sub->add_option("--fallback", opt->fallback,
+                  "critic of the objects the --critics folder has no obj_XXXXXX/ for: 'generic', a checkpoint or a "
+                  "run folder (without it such an object is an error)");
   sub->add_option("--out", opt->out, "refined poses, BOP results CSV")->required();
   sub->add_option("--montage-dir", opt->montage_dir, "write iterate montages (PNG) here");
   sub->add_option("--montage-count", opt->montage_count, "number of montages")->check(IntInRange(0, 100000));

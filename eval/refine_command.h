@@ -1,5 +1,5 @@
-// `ppc_eval refine --config FILE --dataset DIR --split NAME --proposals FILE --critics DIR|oracle
-// --out FILE` (ARCHITECTURE.md): refines every row of a BOP results CSV and writes one row per
+// `ppc_eval refine --config FILE --dataset DIR --split NAME --proposals FILE --critics
+// DIR|generic|CHECKPOINT|oracle [--fallback generic] --out FILE` (ARCHITECTURE.md): refines every row of a BOP results CSV and writes one row per
 // input row, in the same order. `time` is per image, as BOP defines it for the whole method: the
 // proposal's time of the row's frame plus the refinement seconds of that frame (`--time refine`
 // keeps the refinement's alone; proposals with time -1 give the refinement's alone and a warning). All instances of a frame are refined jointly (one render batch
@@ -31,7 +31,8 @@ struct RefineCommandOptions {
   std::string dataset;                 // BOP root
   std::string split = "test";
   std::string proposals;               // BOP results CSV
-  std::string critics = "oracle";      // DIR of obj_XXXXXX/ critic folders, or "oracle"
+  std::string critics = "oracle";      // DIR of obj_XXXXXX/ critic folders, "generic", a checkpoint, or "oracle"
+  std::string fallback;                // critic of the objects DIR has none for ("generic", a checkpoint, a run)
   std::string out;                     // refined BOP results CSV
   std::string montage_dir;             // empty: no montages
   int montage_count = 4;

@@ -156,7 +156,8 @@ void SetupSweep(CLI::App& app) {
   sub->add_option("--set", opt->overrides, "config override key.path=value (repeatable)");
   sub->add_option("--dataset", opt->dataset, "BOP dataset root")->required();
   sub->add_option("--split", opt->split, "split folder");
-  sub->add_option("--critics", opt->critics, "folder of obj_XXXXXX/ critics, or 'oracle'");
+  sub->add_option("--critics", opt->critics,
+                  "folder of obj_XXXXXX/ critics, 'generic' (the shipped critic), a checkpoint file, or 'oracle'");
   sub->add_option("--frames", opt->frames, "scene:im:obj (repeatable / comma separated)")->required()->delimiter(',');
   sub->add_option("--axis", opt->axis, "camera axis x, y or z of the rotation, or depth (along the ray)");
   sub->add_option("--range-deg", opt->range_deg, "half range, degrees (depth: percent)");

@@ -42,12 +42,21 @@ int main(int argc, char** argv) {
   std::string validate;
   app.add_option("--validate", validate,
                  "score this critic.pt on the config's validation samples (writes OUT/validation.json) instead of training");
+  std::string init;
+  app.add_option("--init", init,
+                 "start from a ppc critic: 'generic' (the shipped object-agnostic critic), a checkpoint or a run "
+                 "folder (sets train.init)");
   app.add_option("--set", overrides, "config override key.path=value (repeatable)");
   return ppc::RunApp(app, "ppc_train", argc, argv, [&] {
     if ((paths.obj_id > 0) == !paths.objects.empty())
       throw ppc::UsageError("give --obj ID (a per-object critic) or --objects SPEC (a pool), not both or neither");
     if (paths.obj_id > 0 && paths.shards.empty()) throw ppc::UsageError("--obj needs --shards DIR");
     if (paths.resume_changed_config && !paths.resume) throw ppc::UsageError("--resume-changed-config needs --resume");
+    if (!init.empty()) {  // recorded in resolved_config.yaml; quoted, so any path stays a string
+      std::string quoted;
+      for (char c : init) quoted += c == '\'' ? std::string("''") : std::string(1, c);
+      overrides.push_back("train.init='" + quoted + "'");
+    }
     const ppc::TrainOptions options = ppc::LoadOptions<ppc::TrainOptions>(config, overrides);
     if (!validate.empty()) {
       const ppc::ValMetrics m = ppc::ValidateCritic(options, paths, validate);

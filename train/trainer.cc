@@ -84,7 +84,8 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   EnsureDirectory(paths.out);
   const std::string config_yaml = YAML::Dump(OptionsToYaml(options));
   const bool resume = paths.resume && CheckResume(RunFiles(paths.out).LastCheckpoint(), config_yaml,
-                                                  paths.resume_changed_config);  // before anything is written
+                                                  paths.resume_changed_config,  // before anything is written
+                                                  YAML::Dump(OptionsToYaml(TrainOptions())));
   WriteFileAtomic(paths.out + "/resolved_config.yaml", config_yaml + "\n");
   TrainModel model(options, device);
   RunFiles files(paths.out);

@@ -111,6 +111,20 @@ PatchGeometry ReadPatch(torch::serialize::InputArchive& root,
   return patch;
 }
 
+// Loads one module's weights; Module::load adopts the stored shapes silently, so they are compared
+// to the critic's own.
+void LoadModule(torch::serialize::InputArchive& archive, const std::string& path, Critic& critic) {
+  std::vector<std::vector<int64_t>> shapes;
+  for (const auto& p : critic->named_parameters()) shapes.push_back(p.value().sizes().vec());
+  critic->load(archive);
+  size_t i = 0;
+  for (const auto& p : critic->named_parameters()) {
+    if (p.value().sizes().vec() != shapes[i++])
+      throw IoError(path + ": checkpoint parameter " + p.key() +
+                    " has another shape than this critic's; was it trained with other model options?");
+  }
+}
+
 // Loads weights (and optionally the average and the optimiser) from the opened archive.
 CheckpointState LoadState(torch::serialize::InputArchive& root,
                           const std::string& path,
@@ -120,16 +134,7 @@ CheckpointState LoadState(torch::serialize::InputArchive& root,
   try {
     torch::serialize::InputArchive model_archive;
     root.read("model", model_archive);
-    // Module::load adopts the stored shapes silently; compare them to the critic's own.
-    std::vector<std::vector<int64_t>> shapes;
-    for (const auto& p : critic->named_parameters()) shapes.push_back(p.value().sizes().vec());
-    critic->load(model_archive);
-    size_t i = 0;
-    for (const auto& p : critic->named_parameters()) {
-      if (p.value().sizes().vec() != shapes[i++])
-        throw IoError(path + ": checkpoint parameter " + p.key() +
-                      " has another shape than this critic's; was it trained with other model options?");
-    }
+    LoadModule(model_archive, path, critic);
     if (averaged) {
       torch::serialize::InputArchive averaged_archive;
       if (!root.try_read("model_average", averaged_archive))
@@ -219,13 +224,38 @@ CriticContract ReadCriticContract(const std::string& path) {
   return contract;
 }
 
+namespace {
+
+// The weights a checkpoint is used with (the moving average if it has one) into `critic`.
+void LoadUsedWeights(torch::serialize::InputArchive& root, const std::string& path, Critic& critic) {
+  try {
+    torch::serialize::InputArchive weights;
+    if (!root.try_read("model_average", weights)) root.read("model", weights);
+    LoadModule(weights, path, critic);
+  } catch (const c10::Error& e) {
+    throw IoError(path + ": checkpoint does not fit this critic (" + e.what_without_backtrace() +
+                  "); was it trained with other model options?");
+  }
+}
+
+}  // namespace
+
+CriticContract LoadCriticWeights(const std::string& path, Critic& critic) {
+  torch::serialize::InputArchive root = OpenArchive(path);
+  CriticContract contract;
+  contract.model = ReadModelOptions(root, path);
+  contract.patch = ReadPatch(root, path, contract.model);
+  LoadUsedWeights(root, path, critic);
+  return contract;
+}
+
 Critic LoadCriticForInference(const std::string& path, CriticContract* contract_out) {
   torch::serialize::InputArchive root = OpenArchive(path);
   CriticContract contract;
   contract.model = ReadModelOptions(root, path);
   contract.patch = ReadPatch(root, path, contract.model);
   Critic critic(contract.model);
-  LoadState(root, path, critic, nullptr, nullptr);
+  LoadUsedWeights(root, path, critic);
   critic->eval();
   if (contract_out) *contract_out = contract;
   return critic;

@@ -59,8 +59,15 @@ std::string ReadCheckpointConfig(const std::string& path);
 // if it is no ppc checkpoint, or if it is an old one whose config does not give the geometry.
 CriticContract ReadCriticContract(const std::string& path);
 
-// Builds the critic a checkpoint was trained with (its stored CriticOptions), loads the weights,
-// and returns it in eval() mode on the CPU; `contract_out` (optional) receives its contract.
+// The weights a checkpoint is used with, loaded into `critic` (built with the checkpoint's model
+// options; torch's generator is left alone): its moving average when it holds one (what validation
+// scored: a last.pt of a run stopped before its end, such as the generic pretraining between
+// sessions), else its weights. Returns the checkpoint's contract. IoError as LoadCheckpoint.
+CriticContract LoadCriticWeights(const std::string& path, Critic& critic);
+
+// Builds the critic a checkpoint was trained with (its stored CriticOptions), loads the weights it
+// is used with (LoadCriticWeights), and returns it in eval() mode on the CPU; `contract_out`
+// (optional) receives its contract.
 Critic LoadCriticForInference(const std::string& path, CriticContract* contract_out = nullptr);
 
 // Rewrites the weights-only checkpoint `in` (a critic.pt) to `out` with the patch geometry record:

@@ -17,22 +17,6 @@
 namespace ppc {
 namespace fs = std::filesystem;
 
-std::string FindCriticCheckpoint(const std::string& dir) {
-  if (!fs::is_directory(dir)) throw IoError("no critic folder " + dir + "; is --critics the folder of obj_XXXXXX/ ppc_train outputs?");
-  for (const char* name : {"critic.pt", "final.pt", "last.pt"}) {
-    if (fs::is_regular_file(fs::path(dir) / name)) return (fs::path(dir) / name).string();
-  }
-  for (const fs::path& sub : {fs::path(dir) / "checkpoints", fs::path(dir)}) {
-    if (!fs::is_directory(sub)) continue;
-    std::vector<std::string> found;
-    for (const auto& e : fs::directory_iterator(sub)) {
-      if (e.is_regular_file() && e.path().extension() == ".pt") found.push_back(e.path().string());
-    }
-    if (!found.empty()) return *std::max_element(found.begin(), found.end());
-  }
-  throw IoError("no critic checkpoint (*.pt) in " + dir + " or " + dir + "/checkpoints; did ppc_train finish?");
-}
-
 struct CriticBackend::Impl {
   Critic critic{nullptr};
   torch::Device device{torch::kCPU};

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/model/critic_files.h"  // FindCriticCheckpoint
 #include "core/refine/critic_error_options.h"
 #include "core/refine/error_function.h"
 #include "core/refine/patches.h"
@@ -26,10 +27,6 @@ struct CriticTiming {
   long long poses = 0;      // candidates evaluated
   long long forwards = 0;   // forward passes
 };
-
-// The checkpoint file of a ppc_train --out folder: DIR/critic.pt, DIR/final.pt or DIR/last.pt if
-// present, else the name-wise last *.pt in DIR/checkpoints/ or DIR. IoError naming DIR otherwise.
-std::string FindCriticCheckpoint(const std::string& dir);
 
 class CriticErrorFunction;
 

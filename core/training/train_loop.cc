@@ -5,13 +5,40 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/model/checkpoint.h"
+#include "core/model/critic_files.h"
 #include "core/model/tensors.h"
 #include "core/model/weights.h"
+#include "core/util/config.h"
+#include "core/util/errors.h"
 #include "core/util/logging.h"
 #include "core/util/rng.h"
 
 namespace ppc {
 namespace {
+
+// train.init: the weights of a ppc critic whose contract is this run's (dropout aside).
+void InitFromCritic(const TrainOptions& options, Critic& critic) {
+  const std::string& init = options.train.init;
+  const std::string path = ResolveCriticCheckpoint(init);
+  const CriticContract theirs = ReadCriticContract(path);
+  CriticOptions model = theirs.model;
+  model.dropout = options.model.dropout;  // only training uses it
+  const std::string changes = YamlChanges(OptionsToYaml(model), OptionsToYaml(options.model));
+  if (!changes.empty()) {
+    throw ConfigError(fmt::format("train.init {} ({}): its model options differ from this config's (critic -> "
+                                  "config):{}\nset model.* to the critic's (the generic critic: configs/train/generic.yaml)",
+                                  init, path, changes));
+  }
+  const std::string patch = YamlChanges(OptionsToYaml(theirs.patch), OptionsToYaml(options.Patches()));
+  if (!patch.empty()) {
+    throw ConfigError(fmt::format("train.init {} ({}): its patch geometry differs from this config's (critic -> "
+                                  "config):{}\nset sample.zoom_scale / sample.reference_patch to the critic's",
+                                  init, path, patch));
+  }
+  LoadCriticWeights(path, critic);
+  PPC_LOG_INFO("initialised the critic from {} ({})", init, path);
+}
 
 // averaged = decay * averaged + (1 - decay) * critic, over parameters and floating-point buffers
 // (BatchNorm running statistics); other buffers (batch counters) are copied.
@@ -77,6 +104,7 @@ TrainModel::TrainModel(const TrainOptions& options, const torch::Device& device_
     const WeightImportStats st = ImportFlowNet2SWeights(sch.pretrained, critic);
     PPC_LOG_INFO("loaded {} FlowNet2-S tensors from {} ({} unused)", st.loaded, sch.pretrained, st.ignored.size());
   }
+  if (!sch.init.empty()) InitFromCritic(options, critic);
   critic->to(device);
   if (sch.weight_average > 0) {  // the moving average starts at the initial weights
     averaged = Critic(options.model);

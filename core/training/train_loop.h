@@ -40,7 +40,8 @@ CriticLoss ComputeLoss(const CriticOutput& out, const Batch& batch, const Schedu
 // What training updates: the critic, with train.weight_average > 0 the moving average of its
 // weights (and BatchNorm statistics), the Adam optimiser and the step count.
 struct TrainModel {
-  // Seeds torch by (train.seed, 1), builds the critic (FlowNet2-S weights if train.pretrained) and
+  // Seeds torch by (train.seed, 1), builds the critic (FlowNet2-S weights if train.pretrained, a ppc
+  // critic's if train.init: ConfigError if its model options or patch geometry are not this run's) and
   // its average on `device`, and the optimiser (train.lr, train.weight_decay).
   TrainModel(const TrainOptions& options, const torch::Device& device);
   Critic critic;

@@ -46,6 +46,8 @@ void DataOptions::Check() const {
 }
 
 void ScheduleOptions::Check() const {
+  PPC_CHECK_MSG(pretrained.empty() || init.empty(),
+                "train.pretrained (FlowNet2-S weights) and train.init (a ppc critic) exclude each other");
   PPC_CHECK_GE(epochs, 1);
   PPC_CHECK_LE(epochs, 1000000);
   PPC_CHECK_GE(batches_per_epoch, 1);

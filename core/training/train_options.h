@@ -123,6 +123,11 @@ struct ScheduleOptions {
   double mismatch_weight = 0.0;
   uint64_t seed = 1;            // every random choice derives from it
   std::string pretrained;       // PPCW file of FlowNet2-S weights ("" = random init)
+  // A ppc critic to start from (ppc_train --init): "generic" (the shipped object-agnostic critic,
+  // configs/critics/generic/), a checkpoint file or a ppc_train output folder; its weights (its
+  // moving average when it has one) replace the random init. Its model options (dropout aside)
+  // and patch geometry must be this run's. "" = none. Excludes `pretrained`.
+  std::string init;
   std::string device = "auto";  // auto (CUDA when available) | cpu | cuda
   int intra_op_threads = 0;     // torch CPU threads (0 = torch's default)
   int stop_after_epochs = 0;    // > 0: stop (as if killed) after this many epochs; for tests
@@ -147,6 +152,7 @@ struct ScheduleOptions {
     v("mismatch_weight", mismatch_weight);
     v("seed", seed);
     v("pretrained", pretrained);
+    v("init", init);
     v("device", device);
     v("intra_op_threads", intra_op_threads);
     v("stop_after_epochs", stop_after_epochs);

@@ -15,7 +15,10 @@
 #include "core/render/renderer.h"
 #include "core/util/fs.h"
 #include "tests/support/temp_dir.h"
+#include "core/util/config.h"
+#include "train/resume_check.h"
 #include "train/trainer.h"
+#include "core/training/train_loop.h"
 #include "core/training/training_data.h"
 #include "core/training/val_metrics.h"
 
@@ -207,6 +210,69 @@ TEST_CASE("TrainPipeline.OnlineFramesFromAnOldResolvedConfigWithARunRecord", "[t
   REQUIRE_THROWS_WITH(TrainingData(o, paths), Catch::Contains("bad.yaml") && Catch::Contains("runs"));
 }
 
+// ppc_train --init: a critic starts from a ppc critic's used weights (its average), whose model
+// options (dropout aside) and patch geometry must be the run's.
+TEST_CASE("TrainPipeline.InitStartsFromAPpcCritic", "[train]") {
+  testing::TempDir dir;
+  TrainPaths paths = TinyRun(dir, 8, 1);
+  paths.out = dir.File("base");
+  TrainOptions base = TinyOptions();
+  base.train.weight_average = 0.9;
+  REQUIRE(RunTraining(base, paths).completed);
+  const auto same = [](Critic& a, Critic& b) {
+    const auto pb = b->named_parameters();
+    bool equal = true;
+    for (const auto& item : a->named_parameters()) equal = equal && torch::equal(item.value(), pb[item.key()]);
+    return equal;
+  };
+  TrainOptions fine = TinyOptions();
+  fine.train.init = paths.out;  // a run folder: its critic.pt
+  fine.model.dropout = 0.1;     // training-only, may differ
+  TrainModel m(fine, torch::Device(torch::kCPU));
+  Critic used = LoadCriticForInference(paths.out + "/critic.pt");
+  CHECK(same(m.critic, used));
+  TrainModel scratch(TinyOptions(), torch::Device(torch::kCPU));
+  CHECK_FALSE(same(scratch.critic, used));
+  // The init critic's contract must be the run's.
+  TrainOptions wide = fine;
+  wide.model.fc_hidden = 32;
+  REQUIRE_THROWS_WITH(TrainModel(wide, torch::Device(torch::kCPU)),
+                      Catch::Contains("train.init") && Catch::Contains("fc_hidden: 16 -> 32"));
+  TrainOptions zoom = fine;
+  zoom.sample.zoom_scale = 1.5;
+  REQUIRE_THROWS_WITH(TrainModel(zoom, torch::Device(torch::kCPU)),
+                      Catch::Contains("patch geometry") && Catch::Contains("zoom_scale: 1.2 -> 1.5"));
+  TrainOptions both = fine;
+  both.train.pretrained = "flownet2s.ppcw";
+  CHECK_THROWS_WITH(both.Check(), Catch::Contains("exclude each other"));
+  // A fine-tune runs and records where it started.
+  TrainPaths tuned = paths;
+  tuned.out = dir.File("tuned");
+  REQUIRE(RunTraining(fine, tuned).completed);
+  CHECK(ReadFile(tuned.out + "/resolved_config.yaml").find("init: " + paths.out) != std::string::npos);
+}
+
+// --resume across a ppc upgrade: a key the checkpoint's config lacks is no change when its value is
+// its default (ppc gained it since, and its default does what ppc did before); at another value it is.
+TEST_CASE("TrainPipeline.ResumeAcceptsKeysAddedSinceAtTheirDefault", "[train]") {
+  testing::TempDir dir;
+  TrainOptions o = TinyOptions();
+  const YAML::Node now = OptionsToYaml(o);
+  YAML::Node old = YAML::Clone(now);
+  old["train"].remove("init");
+  Critic critic(o.model);
+  CheckpointState state;
+  state.config_yaml = YAML::Dump(old);
+  state.patch = o.Patches();
+  SaveCheckpoint(dir.File("last.pt"), critic, nullptr, state);
+  const std::string defaults = YAML::Dump(OptionsToYaml(TrainOptions()));
+  CHECK(CheckResume(dir.File("last.pt"), YAML::Dump(now), false, defaults));
+  CHECK_THROWS_WITH(CheckResume(dir.File("last.pt"), YAML::Dump(now), false), Catch::Contains("train.init: (absent)"));
+  o.train.init = "generic";
+  CHECK_THROWS_WITH(CheckResume(dir.File("last.pt"), YAML::Dump(OptionsToYaml(o)), false, defaults),
+                    Catch::Contains("train.init: (absent) -> generic"));
+}
+
 TEST_CASE("TrainPipeline.OnlineFramesWeightAverageResume", "[train]") {
   testing::TempDir dir;
   TrainPaths paths = TinyRun(dir, 8, 1);
@@ -214,11 +280,17 @@ TEST_CASE("TrainPipeline.OnlineFramesWeightAverageResume", "[train]") {
   REQUIRE(RunTraining(OnlineOptions(), paths).completed);
   // critic.pt holds the average, which differs from the last weights.
   Critic averaged = LoadCriticForInference(paths.out + "/critic.pt");
-  Critic last = LoadCriticForInference(paths.out + "/checkpoints/last.pt");
+  const std::string last_pt = paths.out + "/checkpoints/last.pt";
+  Critic last(ReadCriticContract(last_pt).model);
+  LoadCheckpoint(last_pt, last, nullptr);  // the last weights themselves
   bool differs = false;
   const auto pl = last->named_parameters();
   for (const auto& item : averaged->named_parameters()) differs = differs || !torch::equal(item.value(), pl[item.key()]);
   CHECK(differs);
+  // A last.pt is used with its average (LoadCriticWeights): what critic.pt holds.
+  Critic used = LoadCriticForInference(last_pt);
+  const auto pu = used->named_parameters();
+  for (const auto& item : averaged->named_parameters()) CHECK(torch::equal(item.value(), pu[item.key()]));
 
   TrainOptions first = OnlineOptions();
   first.train.stop_after_epochs = 2;
