@@ -122,6 +122,22 @@ void ProcessGroup::AverageGradients(const std::vector<torch::Tensor>& params) {
   }
 }
 
+void ProcessGroup::AverageTensors(const std::vector<torch::Tensor>& tensors) {
+  if (!impl_ || tensors.empty()) return;
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> flat;
+  for (const torch::Tensor& t : tensors) flat.push_back(t.detach().to(torch::kCPU).to(torch::kFloat64).reshape({-1}));
+  std::vector<torch::Tensor> buffer{torch::cat(flat)};
+  impl_->group->allreduce(buffer)->wait();
+  buffer[0].div_(env_.world_size);
+  int64_t offset = 0;
+  for (const torch::Tensor& t : tensors) {
+    const int64_t n = t.numel();
+    t.detach().copy_(buffer[0].slice(0, offset, offset + n).view(t.sizes()));
+    offset += n;
+  }
+}
+
 void ProcessGroup::Broadcast(const std::vector<torch::Tensor>& tensors) {
   if (!impl_) return;
   torch::NoGradGuard no_grad;
@@ -156,6 +172,7 @@ ProcessGroup::ProcessGroup(const DistributedEnv& env, std::chrono::milliseconds)
                                   env_.source, env_.world_size));
 }
 void ProcessGroup::AverageGradients(const std::vector<torch::Tensor>&) {}
+void ProcessGroup::AverageTensors(const std::vector<torch::Tensor>&) {}
 void ProcessGroup::Broadcast(const std::vector<torch::Tensor>&) {}
 double ProcessGroup::Average(double value) { return value; }
 void ProcessGroup::Barrier() {}

@@ -54,6 +54,8 @@ class ProcessGroup {
   // Replaces each defined gradient of `params` by the mean over the ranks (one flattened
   // all-reduce per call).
   void AverageGradients(const std::vector<torch::Tensor>& params);
+  // Replaces each of `tensors` by its mean over the ranks, in place (BatchNorm's running statistics).
+  void AverageTensors(const std::vector<torch::Tensor>& tensors);
   // Copies rank 0's values of `tensors` into every rank's (in place).
   void Broadcast(const std::vector<torch::Tensor>& tensors);
   // The mean of `value` over the ranks.

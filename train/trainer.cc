@@ -21,6 +21,7 @@
 #include "core/util/progress.h"
 #include "core/training/batch_loader.h"
 #include "train/curves.h"
+#include "train/distributed.h"
 #include "train/run_files.h"
 #include "core/training/train_loop.h"
 #include "core/training/training_data.h"
@@ -41,13 +42,18 @@ void WriteValidationFiles(const std::string& out, const std::vector<ValPredictio
 // Restores model and schedule position from OUT/checkpoints/last.pt (--resume) or starts the logs
 // afresh; returns the epochs already done.
 // `resume`: CheckResume said the run continues from files.LastCheckpoint().
-int StartOrResume(TrainModel& model, RunFiles& files, const TrainOptions& options, bool resume) {
+// `root`: this process writes the run's files (rank 0); the other ranks only read the checkpoint.
+int StartOrResume(TrainModel& model, RunFiles& files, const TrainOptions& options, bool resume, bool root) {
   if (!resume) {
-    files.Reset();
+    if (root) files.Reset();
     return 0;
   }
   const CheckpointState st = LoadCheckpoint(files.LastCheckpoint(), model.critic, model.adam.get(),
                                             model.averaged_or_null());
+  if (!root) {
+    model.step = st.step;
+    return static_cast<int>(st.epoch);
+  }
   if (st.patch != options.Patches()) {
     throw ConfigError(files.LastCheckpoint() + ": --resume with another patch geometry than the checkpoint's (" +
                       YAML::Dump(OptionsToYaml(st.patch)) + "); keep model and sample options as they were");
@@ -73,11 +79,34 @@ void FillSummary(TrainSummary* summary, const RunFiles& files, const ScheduleOpt
   summary->data_wait_share = seconds > 0 ? wait_seconds / seconds : 0;
 }
 
+// Data parallelism (train/distributed.h): every rank builds its share of each global batch, the
+// gradients, BatchNorm statistics and logged losses are averaged over the ranks, rank 0 scores,
+// logs and writes; the stop decision is rank 0's.
+void JoinProcessGroup(ProcessGroup& group, TrainModel& model) {
+  if (group.world_size() == 1) return;
+  model.rank = group.rank();
+  model.average_gradients = [&group](const std::vector<torch::Tensor>& p) { group.AverageGradients(p); };
+  model.average_tensors = [&group](const std::vector<torch::Tensor>& t) { group.AverageTensors(t); };
+  model.average_value = [&group](double v) { return group.Average(v); };
+  std::vector<torch::Tensor> state = model.critic->parameters();  // rank 0's start (the same by seed)
+  for (const torch::Tensor& b : model.critic->buffers()) state.push_back(b);
+  if (model.averaged) {
+    for (const torch::Tensor& p : model.averaged->parameters()) state.push_back(p);
+    for (const torch::Tensor& b : model.averaged->buffers()) state.push_back(b);
+  }
+  group.Broadcast(state);
+  PPC_LOG_INFO("rank {} of {}: data-parallel training, gradients averaged over the ranks", group.rank(),
+               group.world_size());
+}
+
 }  // namespace
 
 TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   options.Check();
   const ScheduleOptions& sch = options.train;
+  const DistributedEnv env = DistributedEnvFromEnvironment();
+  const auto [share_begin, share_end] = BatchShare(sch.batch_size, env.rank, env.world_size);
+  const bool root = env.rank == 0;
   if (sch.intra_op_threads > 0) torch::set_num_threads(sch.intra_op_threads);
   const torch::Device device = PickDevice(sch.device, "train.device");
   TrainingData data(options, paths);
@@ -86,20 +115,25 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   const bool resume = paths.resume && CheckResume(RunFiles(paths.out).LastCheckpoint(), config_yaml,
                                                   paths.resume_changed_config,  // before anything is written
                                                   YAML::Dump(OptionsToYaml(TrainOptions())));
-  WriteFileAtomic(paths.out + "/resolved_config.yaml", config_yaml + "\n");
+  ProcessGroup group(env);  // rendezvous with the other ranks (none in a single process)
+  if (root) WriteFileAtomic(paths.out + "/resolved_config.yaml", config_yaml + "\n");
   TrainModel model(options, device);
   RunFiles files(paths.out);
-  const int start_epoch = StartOrResume(model, files, options, resume);
+  const int start_epoch = StartOrResume(model, files, options, resume, root);
+  JoinProcessGroup(group, model);
 
-  std::vector<Batch> val;
-  for (const auto& samples : data.ValidationBatches(sch.batch_size)) val.push_back(ToBatch(samples, device));
+  std::vector<Batch> val;  // scored by rank 0
+  if (root)
+    for (const auto& samples : data.ValidationBatches(sch.batch_size)) val.push_back(ToBatch(samples, device));
   const int end_epoch = sch.stop_after_epochs > 0 ? std::min(sch.epochs, sch.stop_after_epochs) : sch.epochs;
   const int64_t first_seq = static_cast<int64_t>(start_epoch) * sch.batches_per_epoch;
   const int64_t count = std::max<int64_t>(static_cast<int64_t>(end_epoch) * sch.batches_per_epoch - first_seq, 0);
+  const int begin = env.IsDistributed() ? share_begin : 0, end = env.IsDistributed() ? share_end : -1;
   BatchLoader loader(count, options.data.workers, options.data.prefetch_batches, [&data] { return data.MakeWorker(); },
-                     [&data, &sch, first_seq](SampleWorker& w, int64_t seq) {
+                     [&data, &sch, first_seq, begin, end](SampleWorker& w, int64_t seq) {
                        const int64_t global = first_seq + seq;
-                       return data.TrainBatch(w, global / sch.batches_per_epoch, global % sch.batches_per_epoch);
+                       return data.TrainBatch(w, global / sch.batches_per_epoch, global % sch.batches_per_epoch,
+                                              begin, end);
                      });
   Progress progress("train batches", count);
   const double t0 = NowSeconds();
@@ -107,20 +141,25 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   summary.device = device.str();
   for (int epoch = start_epoch; epoch < end_epoch; ++epoch) {
     const double loss = TrainEpoch(model, loader, sch, epoch, [&](int b, double lr, const StepLosses& l) {
-      files.AppendStep(model.step, epoch + 1, b, lr, l.loss, l.l1, l.bce);
+      if (root) files.AppendStep(model.step, epoch + 1, b, lr, l.loss, l.l1, l.bce);
       progress.Add();
     });
-    std::vector<ValPrediction> predictions;
-    const ValMetrics m = Evaluate(model.Scored(), val, &predictions);
-    WriteValidationFiles(paths.out, predictions, m, fmt::format("epoch {}", epoch + 1));
-    files.AppendEpoch({epoch + 1, EpochLr(sch, epoch), loss, m.mae_px, m.spearman, m.spearman_near});
-    SaveCheckpoint(files.LastCheckpoint(), model.critic, model.adam.get(),
-                   {epoch + 1, model.step, "", config_yaml, options.Patches()}, model.averaged_or_null());
-    WriteTrainingCurves(files.epochs(), paths.out + "/training_curves.png");
-    PPC_LOG_INFO("epoch {}/{}: loss {:.4f}, val MAE {:.2f} px, Spearman {:.3f}, near {:.3f} ({} samples < 10 px)",
-                 epoch + 1, sch.epochs, loss, m.mae_px, m.spearman, m.spearman_near, m.count_near);
     summary.epochs_done = epoch + 1;
-    if (paths.stop_after_minutes > 0 && epoch + 1 < end_epoch && NowSeconds() - t0 >= 60.0 * paths.stop_after_minutes) {
+    bool stop = paths.stop_after_minutes > 0 && epoch + 1 < end_epoch &&
+                NowSeconds() - t0 >= 60.0 * paths.stop_after_minutes;
+    if (root) {
+      std::vector<ValPrediction> predictions;
+      const ValMetrics m = Evaluate(model.Scored(), val, &predictions);
+      WriteValidationFiles(paths.out, predictions, m, fmt::format("epoch {}", epoch + 1));
+      files.AppendEpoch({epoch + 1, EpochLr(sch, epoch), loss, m.mae_px, m.spearman, m.spearman_near});
+      SaveCheckpoint(files.LastCheckpoint(), model.critic, model.adam.get(),
+                     {epoch + 1, model.step, "", config_yaml, options.Patches()}, model.averaged_or_null());
+      WriteTrainingCurves(files.epochs(), paths.out + "/training_curves.png");
+      PPC_LOG_INFO("epoch {}/{}: loss {:.4f}, val MAE {:.2f} px, Spearman {:.3f}, near {:.3f} ({} samples < 10 px)",
+                   epoch + 1, sch.epochs, loss, m.mae_px, m.spearman, m.spearman_near, m.count_near);
+    }
+    if (env.IsDistributed()) stop = group.Average(root && stop ? 1.0 : 0.0) > 0;  // rank 0's clock decides
+    if (stop) {
       PPC_LOG_INFO("stopping after epoch {} of {}: --stop-after-minutes {} reached; continue with --resume", epoch + 1,
                    sch.epochs, paths.stop_after_minutes);
       break;
@@ -129,6 +168,7 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   progress.Finish();
   summary.steps_done = model.step;
   FillSummary(&summary, files, sch, start_epoch, model.step - first_seq, NowSeconds() - t0, loader.wait_seconds());
+  if (!root) return summary;
   if (summary.completed) {  // critic.pt: the weights validation scored (the average when there is one)
     SaveCheckpoint(paths.out + "/critic.pt", model.Scored(), nullptr,
                    {sch.epochs, model.step, "", config_yaml, options.Patches()});

@@ -116,20 +116,29 @@ TrainModel::TrainModel(const TrainOptions& options, const torch::Device& device_
 }
 
 StepLosses TrainStep(TrainModel& m, const Batch& batch, const ScheduleOptions& sch, int epoch, int batch_index) {
-  torch::manual_seed(DeriveSeed(sch.seed, 2, static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch_index)));
+  const uint64_t seed = DeriveSeed(sch.seed, 2, static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch_index));
+  torch::manual_seed(m.rank == 0 ? seed : DeriveSeed(seed, 3, static_cast<uint64_t>(m.rank)));  // dropout
   const CriticOutput out = m.critic->forward(batch.obs, batch.rend);
   const CriticLoss loss = ComputeLoss(out, batch, sch);
+  const auto mean = [&m](double v) { return m.average_value ? m.average_value(v) : v; };
   StepLosses r;
-  r.loss = loss.total.item<double>();
+  r.loss = mean(loss.total.item<double>());  // the global batch's: every rank stops alike
   if (!std::isfinite(r.loss))
     throw std::runtime_error(fmt::format("non-finite loss at epoch {} batch {}; lower train.lr", epoch + 1, batch_index));
   m.adam->zero_grad();
   loss.total.backward();
+  if (m.average_gradients) m.average_gradients(m.critic->parameters());
   m.adam->step();
+  if (m.average_tensors) {
+    std::vector<torch::Tensor> statistics;
+    for (const torch::Tensor& b : m.critic->buffers())
+      if (b.is_floating_point()) statistics.push_back(b);
+    m.average_tensors(statistics);
+  }
   ++m.step;
   if (m.averaged) UpdateAverage(m.averaged, m.critic, std::min(sch.weight_average, (1.0 + m.step) / (10.0 + m.step)));
-  r.l1 = loss.l1.item<double>();
-  r.bce = loss.bce.item<double>();
+  r.l1 = mean(loss.l1.item<double>());
+  r.bce = mean(loss.bce.item<double>());
   return r;
 }
 

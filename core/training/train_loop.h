@@ -49,6 +49,13 @@ struct TrainModel {
   std::unique_ptr<torch::optim::Adam> adam;
   torch::Device device;
   int64_t step = 0;
+  // Data-parallel training (train/distributed.h sets these; unset in a single process): this
+  // process's rank (its dropout draws differ from the other ranks'), the mean over the ranks of the
+  // gradients after backward, of BatchNorm's running statistics after each step, and of a value
+  // (the logged losses).
+  int rank = 0;
+  std::function<void(const std::vector<torch::Tensor>&)> average_gradients, average_tensors;
+  std::function<double(double)> average_value;
   // The weights validation scores and critic.pt holds: the average when there is one.
   Critic& Scored() { return averaged ? averaged : critic; }
   Critic* averaged_or_null() { return averaged ? &averaged : nullptr; }

@@ -1,9 +1,11 @@
 // The whole ppc_train pipeline on tiny data: a shard of Phong renders of a demo object, a few steps,
 // resume equality, and the output files.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "core/geometry/so3.h"
 #include "core/geometry/zoom_in.h"
@@ -16,6 +18,7 @@
 #include "core/util/fs.h"
 #include "tests/support/temp_dir.h"
 #include "core/util/config.h"
+#include "train/distributed.h"
 #include "train/resume_check.h"
 #include "train/trainer.h"
 #include "core/training/train_loop.h"
@@ -271,6 +274,66 @@ TEST_CASE("TrainPipeline.ResumeAcceptsKeysAddedSinceAtTheirDefault", "[train]") 
   o.train.init = "generic";
   CHECK_THROWS_WITH(CheckResume(dir.File("last.pt"), YAML::Dump(OptionsToYaml(o)), false, defaults),
                     Catch::Contains("train.init: (absent) -> generic"));
+}
+
+// Data parallelism (issue 17): ppc_train as 2 processes on loopback (RANK/WORLD_SIZE) learns the
+// weights of 1 process at the same global batch, within float tolerance (no BatchNorm, no dropout:
+// those draw per rank).
+TEST_CASE("TrainPipeline.TwoProcessesTrainAsOne", "[train]") {
+  if (!DistributedAvailable()) {
+    WARN("built without Gloo (libgloo-dev): the 2-process training is not tested");
+    return;
+  }
+  testing::TempDir dir;
+  TrainPaths paths = TinyRun(dir, 12, 1);
+  TrainOptions o = TinyOptions();
+  o.model.dropout = 0;
+  o.train.batch_size = 4;
+  o.data.workers = 1;
+  WriteYamlFile(OptionsToYaml(o), dir.File("tiny.yaml"));
+  const char* bin = std::getenv("PPC_BINARY_DIR");
+  const std::string exe = std::string(bin ? bin : ".") + "/train/ppc_train";
+  const std::string common = exe + " --config " + dir.File("tiny.yaml") + " --dataset " + DemoRoot() +
+                             " --obj 1 --shards " + paths.shards;
+  REQUIRE(std::system((common + " --out " + dir.File("single") + " > " + dir.File("single.log") + " 2>&1").c_str()) == 0);
+  const std::string world = "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" + std::to_string(20000 + getpid() % 20000);
+  const auto rank = [&](int r) {
+    return "RANK=" + std::to_string(r) + " " + world + " " + common + " --out " + dir.File("multi") + " > " +
+           dir.File("rank" + std::to_string(r) + ".log") + " 2>&1";
+  };
+  const std::string both = "bash -c '" + rank(0) + " & p=$!; " + rank(1) + "; b=$?; wait $p; exit $(( $? | b ))'";
+  const int rc = std::system(both.c_str());
+  INFO(ReadFile(dir.File("rank0.log")) + ReadFile(dir.File("rank1.log")));
+  REQUIRE(rc == 0);
+  CHECK(ReadFile(dir.File("rank0.log")).find("rank 0 of 2") != std::string::npos);
+  Critic one = LoadCriticForInference(dir.File("single/critic.pt"));
+  Critic two = LoadCriticForInference(dir.File("multi/critic.pt"));
+  const auto p2 = two->named_parameters();
+  double worst = 0;
+  for (const auto& item : one->named_parameters())
+    worst = std::max(worst, (item.value() - p2[item.key()]).abs().max().item<double>());
+  CHECK(worst < 1e-4);
+  CHECK(ReadFile(dir.File("rank1.log")).find("rank 1 of 2") != std::string::npos);
+  // The losses rank 0 logged are the global batch's: epoch by epoch those of the single process.
+  const auto losses = [](const std::string& csv) {
+    std::vector<double> out;
+    std::istringstream in(ReadFile(csv));
+    std::string line;
+    std::getline(in, line);  // header: epoch,lr,train_loss,...
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string epoch, lr, loss;
+      std::getline(fields, epoch, ',');
+      std::getline(fields, lr, ',');
+      std::getline(fields, loss, ',');
+      out.push_back(std::stod(loss));
+    }
+    return out;
+  };
+  const std::vector<double> single = losses(dir.File("single/epochs.csv")), multi = losses(dir.File("multi/epochs.csv"));
+  REQUIRE(single.size() == 3);
+  REQUIRE(multi.size() == 3);
+  for (int e = 0; e < 3; ++e) CHECK(multi[e] == Approx(single[e]).epsilon(1e-4));
 }
 
 TEST_CASE("TrainPipeline.OnlineFramesWeightAverageResume", "[train]") {
