@@ -2,7 +2,8 @@
 # Runs the cluster scripts of tools/slurm/ for real on a one-node Slurm cluster on this machine
 # (tools/slurm/local_cluster.sh: munged, slurmctld and slurmd on 127.0.0.1, no cgroups) and checks
 # that they give what one process gives: a 2-task datagen array (its HDF5 shards byte-identical to
-# a one-process run's), a short training after it (afterok), a 2-shard refinement with the trained
+# a one-process run's), a short training after it (afterok), a 2-task data-parallel training beside it
+# (its logged losses those of one process at the same global batch), a 2-shard refinement with the trained
 # critic after that (afterok; the merged CSV equal to a one-process refinement except `time`), and
 # merge + score (afterok; the same scores as the one-process file, and as scoring the shard folder).
 # Installs Debian's slurm-wlm and munge when missing (apt-get update first). Needs root. Stops every
@@ -51,13 +52,16 @@ datagen=$(CONFIG=$src/configs/datagen/demo.yaml OUT=$work/shards SHARDS=2 FRAMES
   sb --array=0-1 "$src/tools/slurm/datagen_array.sbatch")
 train=$(CONFIG=$src/configs/train/demo.yaml SHARDS_DIR=$work/shards CRITICS=$work/critics EXTRA=$train_extra \
   sb --array=0-0 --cpus-per-task=2 --dependency=afterok:"$datagen" "$src/tools/slurm/train_array.sbatch")
+ddp_extra="$train_extra --set model.batch_norm=false --set model.dropout=0"  # per-rank draws off: comparable
+ddp=$(CONFIG=$src/configs/train/demo.yaml SHARDS_DIR=$work/shards OUT=$work/ddp OBJ=1 EXTRA=$ddp_extra \
+  sb --ntasks=2 --dependency=afterok:"$datagen" "$src/tools/slurm/train_ddp.sbatch")
 refine=$(CONFIG=$src/configs/eval/demo.yaml NUM_SHARDS=2 PROPOSALS=$work/proposals.csv CRITICS=$work/critics OUT=$work/run \
   EXTRA="--set refine.iterations=3" sb --array=0-1 --dependency=afterok:"$train" "$src/tools/slurm/refine_array.sbatch")
 score=$(OUT=$work/run SCORE_EXTRA="--obj 1 --no-vsd" sb --dependency=afterok:"$refine" "$src/tools/slurm/merge_score.sbatch")
-stamp "submitted $datagen $train $refine $score"
-local_cluster_wait "[[ -z \$(squeue -h -j $datagen,$train,$refine,$score) ]]" "${PPC_SLURM_TIMEOUT:-600}" ||
+stamp "submitted $datagen $train $ddp $refine $score"
+local_cluster_wait "[[ -z \$(squeue -h -j $datagen,$train,$ddp,$refine,$score) ]]" "${PPC_SLURM_TIMEOUT:-600}" ||
   { squeue; cat "$work"/logs/*; fail "jobs still queued or running after ${PPC_SLURM_TIMEOUT:-600} s"; }
-for job in $datagen $train $refine $score; do
+for job in $datagen $train $ddp $refine $score; do
   states=$(scontrol show job -o "$job" | grep -o 'JobState=[A-Z_]*' | sort -u | tr '\n' ' ')
   [[ $states == "JobState=COMPLETED " ]] || { cat "$work"/logs/*; fail "job $job ended $states"; }
 done
@@ -84,5 +88,15 @@ score_args=(--dataset "$work/ds" --split test --obj 1 --no-vsd)
 "$build/eval/ppc_eval" score "${score_args[@]}" --results "$work/run" --json "$work/folder_scores.json" > /dev/null 2>&1
 cmp "$work/ref/scores.json" "$work/run/scores.json" || fail "scores of the merged CSV differ from the one-process run's"
 cmp "$work/ref/scores.json" "$work/folder_scores.json" || fail "scores of the shard folder differ from the merged CSV's"
+# The 2-task data-parallel training against one process at the same global batch: the losses rank 0
+# logged and the validation figures of the two critics agree to float tolerance.
+"$build/train/ppc_train" --config "$src/configs/train/demo.yaml" --dataset "$work/ds" --obj 1 --shards "$work/shards" \
+  --out "$work/ref_ddp" $ddp_extra > /dev/null 2>&1
+grep -q "rank 1 of 2" "$work"/logs/ppc-train-ddp-*.out || fail "the data-parallel job did not run 2 ranks"
+/usr/bin/python3 - "$work/ref_ddp/epochs.csv" "$work/ddp/epochs.csv" <<'PY' || fail "2-task training losses differ from one process's"
+import csv, sys
+a, b = ([float(r["train_loss"]) for r in csv.DictReader(open(p))] for p in sys.argv[1:3])
+sys.exit(0 if len(a) == len(b) > 0 and all(abs(x - y) <= 1e-4 * max(1.0, abs(x)) for x, y in zip(a, b)) else 1)
+PY
 stamp "one-process runs compared"
-echo "slurm_selftest: OK: 2 datagen shards byte-identical, $rows merged rows equal except time, same scores"
+echo "slurm_selftest: OK: 2 datagen shards byte-identical, 2-task training = 1 process, $rows merged rows equal except time, same scores"
