@@ -15,6 +15,7 @@ void EvalConfig::Check() const {
   critic.Check();
   renderer.Check();
   oracle.Check();
+  edge_check.Check();
   PPC_CHECK_GT(montage_patch_size, 0);
   PPC_CHECK_LE(montage_patch_size, 4096);
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/refine/critic_error_options.h"
+#include "core/refine/edge_check_options.h"
 #include "core/refine/refine_options.h"
 #include "core/render/renderer.h"
 
@@ -25,6 +26,7 @@ struct EvalConfig {
   CriticErrorOptions critic;
   RendererOptions renderer;
   OracleConfig oracle;
+  EdgeCheckOptions edge_check;   // keep a refined pose only if its contour fits the image's edges
   int montage_patch_size = 256;  // patch side of montages in oracle mode (critic mode: its input)
   void Check() const;
   template <class V>
@@ -33,6 +35,7 @@ struct EvalConfig {
     v("critic", critic);
     v("renderer", renderer);
     v("oracle", oracle);
+    v("edge_check", edge_check);
     v("montage_patch_size", montage_patch_size);
   }
 };

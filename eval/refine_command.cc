@@ -14,6 +14,7 @@
 #include "core/io/bop/frame_images.h"
 #include "core/io/bop/results_csv.h"
 #include "core/io/image.h"
+#include "core/refine/edge_check.h"
 #include "core/refine/oracle_error.h"
 #include "core/util/check.h"
 #include "core/util/config.h"
@@ -56,6 +57,7 @@ struct RunTotals {
   int frames_without_proposal_time = 0, frames_with_differing_times = 0;
   std::vector<double> frame_times, initial_errors, final_errors;
   int iterations = 0, frames = 0, twins = 0, depth_corrected = 0;
+  int edge_checked = 0, edge_reverted = 0;  // edge_check: refined poses checked / given back to the proposal
   double error_time = 0.0, refine_time = 0.0;
 };
 
@@ -83,6 +85,9 @@ class RefineRun {
   void WarnAboutTimes() const;
   void WriteOutputs(ShardManifest manifest, double t0) const;
   void MaybeWriteMontage(const FrameData& f, size_t row, const RefineResult& r);
+  // config.edge_check: gives `refined` the proposal's pose back when its contour lies farther from
+  // the frame's edges than the proposal's (core/refine/edge_check.h).
+  void EdgeCheck(const FrameData& f, size_t row, PoseEstimate* refined);
   void WriteSummary(double wall_s) const;
   Renderer* renderer() {
     if (!renderer_) renderer_ = std::make_unique<Renderer>(config_.renderer);
@@ -102,6 +107,21 @@ class RefineRun {
   RunTotals totals_;
   int montages_written_ = 0;
 };
+
+void RefineRun::EdgeCheck(const FrameData& f, size_t row, PoseEstimate* refined) {
+  const PoseEstimate& p = proposals_[row];
+  const EvalObject& o = objects_.at(p.obj_id);
+  if (!montage_mesh_.count(p.obj_id)) montage_mesh_[p.obj_id] = renderer()->AddMesh(o.mesh);
+  const int mesh = montage_mesh_[p.obj_id];
+  const double before = ContourEdgeDistance(*renderer(), mesh, f.rgb, f.camera.k, o.model.diameter_mm,
+                                            p.cam_from_model, p.cam_from_model, config_.edge_check);
+  const double after = ContourEdgeDistance(*renderer(), mesh, f.rgb, f.camera.k, o.model.diameter_mm,
+                                           p.cam_from_model, refined->cam_from_model, config_.edge_check);
+  ++totals_.edge_checked;
+  if (after <= before + config_.edge_check.tolerance_px) return;
+  refined->cam_from_model = p.cam_from_model;  // the critic walked away from the image's edges
+  ++totals_.edge_reverted;
+}
 
 void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineResult& r) {
   if (args_.montage_dir.empty() || montages_written_ >= args_.montage_count) return;
@@ -190,6 +210,7 @@ void RefineRun::RefineFrames(std::vector<FrameData>& frames) {
     totals_.depth_corrected += r.stats.depth_corrected;
     totals_.initial_errors.push_back(r.stats.initial_error);
     totals_.final_errors.push_back(r.stats.final_error);
+    if (config_.edge_check.enabled) EdgeCheck(frames[where[i].first], where[i].second, &out);
     MaybeWriteMontage(frames[where[i].first], where[i].second, r);
   }
   if (!results.empty()) totals_.error_time += results.front().stats.error_time_s;
@@ -215,6 +236,10 @@ void RefineRun::WriteSummary(double wall_s) const {
   j["share_in_error_function"] = totals_.refine_time > 0 ? totals_.error_time / totals_.refine_time : 0.0;
   j["symmetric_twin_kept"] = totals_.twins;
   j["depth_corrected"] = totals_.depth_corrected;
+  if (config_.edge_check.enabled) {
+    j["edge_checked"] = totals_.edge_checked;
+    j["edge_reverted"] = totals_.edge_reverted;
+  }
   j["mean_initial_estimated_error_px"] = Mean(totals_.initial_errors);
   j["mean_final_estimated_error_px"] = Mean(totals_.final_errors);
   const std::string path = (fs::path(args_.out).replace_extension("").string()) + ".summary.json";

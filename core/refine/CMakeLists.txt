@@ -5,8 +5,9 @@ ppc_add_library(ppc_refine
        refine_options.cc refiner.cc
   PUBLIC_LINK_LIBS ppc_geometry ppc_util)
 
-# ppc_refine_critic: patches (zoom-in + Lambertian render) and the learned critic's J(theta).
+# ppc_refine_critic: patches (zoom-in + Lambertian render), the learned critic's J(theta) and the
+# edge check of refined poses (edge_check.h).
 ppc_add_library(ppc_refine_critic
-  SRCS patches.cc critic_error.cc
+  SRCS patches.cc critic_error.cc edge_check.cc
   PUBLIC_LINK_LIBS ppc_refine ppc_render ppc_io
   PRIVATE_LINK_LIBS ppc_model)

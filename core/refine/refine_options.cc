@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/refine/critic_error_options.h"
+#include "core/refine/edge_check_options.h"
 #include "core/util/check.h"
 
 namespace ppc {
@@ -89,6 +90,14 @@ void CriticErrorOptions::Check() const {
   PPC_CHECK_GT(pipeline_min_chunk, 0);
   PPC_CHECK_GE(intra_op_threads, 0);
   CheckDeviceName(device, "critic.device");
+}
+
+void EdgeCheckOptions::Check() const {
+  PPC_CHECK_MSG(tolerance_px >= 0, "edge_check.tolerance_px: >= 0");
+  PPC_CHECK_MSG(32 <= patch_size && patch_size <= 2048, "edge_check.patch_size: 32..2048");
+  PPC_CHECK_MSG(zoom_scale > 0 && zoom_scale <= 10, "edge_check.zoom_scale: (0, 10]");
+  PPC_CHECK_MSG(0 < canny_low && canny_low <= canny_high, "edge_check.canny_low / canny_high: 0 < low <= high");
+  PPC_CHECK_MSG(max_distance_px > 0, "edge_check.max_distance_px: > 0");
 }
 
 }  // namespace ppc

@@ -1,0 +1,31 @@
+// A check of a refinement that does not ask the critic (issue 12 part 4). A critic fooled by images
+// its training renderer did not make lowers its own estimate while it walks a good proposal away,
+// so its estimate cannot say when that happens. Image edges can: under the right pose the object's
+// silhouette contour lies on edges of the observed image, whatever renderer or camera made it. The
+// refined pose is kept unless its contour lies farther from the image's edges than the proposal's.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "core/geometry/intrinsics.h"
+#include "core/geometry/rigid3.h"
+#include "core/refine/edge_check_options.h"
+#include "core/render/renderer.h"
+
+namespace ppc {
+
+// Mean distance, in patch pixels, from the silhouette contour of mesh `mesh_id` (uploaded to
+// `renderer`) under `pose` to the nearest Canny edge of the observed frame `rgb` (CV_8UC3, camera
+// `k`), both in the zoom window of `window_pose` (so that two poses are compared in the same window);
+// each contour pixel's distance is capped at options.max_distance_px. Infinity when the silhouette
+// is empty in the window.
+double ContourEdgeDistance(Renderer& renderer,
+                           int mesh_id,
+                           const cv::Mat& rgb,
+                           const Intrinsics& k,
+                           double diameter_mm,
+                           const Rigid3d& window_pose,
+                           const Rigid3d& pose,
+                           const EdgeCheckOptions& options);
+
+}  // namespace ppc

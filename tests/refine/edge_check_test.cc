@@ -1,0 +1,58 @@
+// The edge check of refined poses (core/refine/edge_check.h): under the true pose the silhouette
+// contour of a real object lies on the edges of a Phong observation of it over a textured
+// background, and a pose a few degrees or millimetres off lies farther from them.
+#include "core/refine/edge_check.h"
+
+#include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/geometry/so3.h"
+#include "core/io/mesh.h"
+#include "tests/support/temp_dir.h"
+
+namespace ppc {
+namespace {
+
+TEST_CASE("EdgeCheck.ContourFitsTheEdgesAtTheTruePose", "[refine]") {
+  Renderer renderer;
+  const Mesh mesh = LoadMesh(testing::SourceDir() + "/tools/demo_assets/models/obj_000001.ply");
+  const int id = renderer.AddMesh(mesh);
+  const double diameter = mesh.ComputeDiameter();
+  const Intrinsics k{572.4, 573.6, 320, 240};
+  Rng rng = testing::SeededRng("EdgeCheck.ContourFitsTheEdgesAtTheTruePose");
+  const Rigid3d truth(RandomRotation(rng), Eigen::Vector3d(10, -5, 700));
+  // The observation: Phong render pasted over a smooth background with a few soft blobs.
+  RenderRequest r;
+  r.items = {{id, truth, 1}};
+  r.k = k;
+  r.width = 640;
+  r.height = 480;
+  r.shading = Shading::kPhong;
+  r.phong.light_in_cam = Eigen::Vector3f(300, -300, 0);
+  r.want_instance = true;
+  const RenderOutput out = renderer.Render(r);
+  cv::Mat observed(480, 640, CV_8UC3);
+  for (int y = 0; y < 480; ++y)
+    for (int x = 0; x < 640; ++x)
+      observed.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(90 + x / 16), static_cast<uchar>(110 + y / 12), 100);
+  cv::GaussianBlur(observed, observed, cv::Size(0, 0), 3);
+  out.rgb.copyTo(observed, out.instance > 0);
+  EdgeCheckOptions o;
+  const double at_truth = ContourEdgeDistance(renderer, id, observed, k, diameter, truth, truth, o);
+  CHECK(at_truth < 1.5);
+  for (const Rigid3d& off : {Rigid3d(ExpSO3(Eigen::Vector3d(0.1, 0, 0)) * truth.rotation, truth.translation),
+                             Rigid3d(truth.rotation, truth.translation + Eigen::Vector3d(8, 0, 0)),
+                             Rigid3d(truth.rotation, truth.translation * 1.06)}) {
+    const double d = ContourEdgeDistance(renderer, id, observed, k, diameter, truth, off, o);
+    INFO("truth " << at_truth << " off " << d);
+    CHECK(d > at_truth + o.tolerance_px);
+  }
+  // A pose whose silhouette leaves the window entirely has no contour there.
+  const Rigid3d away(truth.rotation, truth.translation + Eigen::Vector3d(2000, 0, 0));
+  CHECK(std::isinf(ContourEdgeDistance(renderer, id, observed, k, diameter, truth, away, o)));
+  o.canny_low = 0;
+  CHECK_THROWS_WITH(o.Check(), Catch::Contains("edge_check.canny_low"));
+}
+
+}  // namespace
+}  // namespace ppc
