@@ -1,0 +1,59 @@
+model:
+  backbone: flownets
+  input_size: 128
+  width: 0.25
+  fc_hidden: 256
+  dropout: 0.29999999999999999
+  batch_norm: true
+  render_size: 0
+  render_supersample: 1
+  mismatch_head: false
+  head_level: 6
+proposals:
+  rotation_share: 0.29999999999999999
+  lateral_share: 0.29999999999999999
+  rotation_sigma_deg: 45
+  lateral_sigma_diam: 0.10000000000000001
+  depth_log_sigma: 0.050000000000000003
+  joint_share: 0.5
+  joint_rotation_sigma_deg: 10
+  joint_lateral_sigma_diam: 0.040000000000000001
+  joint_depth_log_sigma: 0.059999999999999998
+  joint_log_min: 0
+sample:
+  zoom_scale: 1.2
+  reference_patch: 512
+  target_saturation_px: 50
+  model_points: 500
+  symmetric_target: true
+  symmetry_step_deg: 5
+data:
+  real_share: 0
+  val_fraction: 0.10000000000000001
+  val_samples: 1200
+  workers: 1
+  prefetch_batches: 4
+  cache_frames: true
+  render_threads: 1
+  online_share: 1
+  online_frames_per_batch: 4
+  online_datagen_config: configs/datagen/generic.yaml
+  online_backgrounds: ""
+train:
+  epochs: 250
+  batches_per_epoch: 250
+  batch_size: 16
+  lr: 0.001
+  lr_gamma: 0.29999999999999999
+  lr_step_epochs: 100
+  weight_decay: 0.00050000000000000001
+  reproj_weight: 0.01
+  reproj_log_offset_px: 0
+  seg_weight: 0.29999999999999999
+  mismatch_weight: 0
+  seed: 1
+  pretrained: ""
+  device: auto
+  intra_op_threads: 1
+  stop_after_epochs: 0
+  weight_average: 0.999
