@@ -93,6 +93,12 @@ class RefineRun {
     if (!renderer_) renderer_ = std::make_unique<Renderer>(config_.renderer);
     return renderer_.get();
   }
+  // The mesh id of object `obj_id` in renderer() for montages and the edge check (uploaded once).
+  int RendererMesh(int obj_id) {
+    const auto it = overlay_mesh_.find(obj_id);
+    if (it != overlay_mesh_.end()) return it->second;
+    return overlay_mesh_[obj_id] = renderer()->AddMesh(objects_.at(obj_id).mesh);
+  }
 
   const RefineCommandOptions& args_;
   const EvalConfig& config_;
@@ -101,7 +107,7 @@ class RefineRun {
   std::unique_ptr<Renderer> renderer_;
   std::optional<cv::Size> image_size_;  // <dataset>/camera.json's, when it gives one
   std::map<int, EvalObject> objects_;
-  std::map<int, int> montage_mesh_;
+  std::map<int, int> overlay_mesh_;  // RendererMesh's
   std::vector<PoseEstimate> proposals_, refined_;
   std::vector<size_t> rows_;  // the proposals rows this run refines and writes (all, or the shard's)
   RunTotals totals_;
@@ -111,14 +117,11 @@ class RefineRun {
 void RefineRun::EdgeCheck(const FrameData& f, size_t row, PoseEstimate* refined) {
   const PoseEstimate& p = proposals_[row];
   const EvalObject& o = objects_.at(p.obj_id);
-  if (!montage_mesh_.count(p.obj_id)) montage_mesh_[p.obj_id] = renderer()->AddMesh(o.mesh);
-  const int mesh = montage_mesh_[p.obj_id];
-  const double before = ContourEdgeDistance(*renderer(), mesh, f.rgb, f.camera.k, o.model.diameter_mm,
-                                            p.cam_from_model, p.cam_from_model, config_.edge_check);
-  const double after = ContourEdgeDistance(*renderer(), mesh, f.rgb, f.camera.k, o.model.diameter_mm,
-                                           p.cam_from_model, refined->cam_from_model, config_.edge_check);
+  const std::vector<double> d =
+      ContourEdgeDistances(*renderer(), RendererMesh(p.obj_id), f.rgb, f.camera.k, o.model.diameter_mm,
+                           p.cam_from_model, {p.cam_from_model, refined->cam_from_model}, config_.edge_check);
   ++totals_.edge_checked;
-  if (after <= before + config_.edge_check.tolerance_px) return;
+  if (d[1] <= d[0] + config_.edge_check.tolerance_px) return;
   refined->cam_from_model = p.cam_from_model;  // the critic walked away from the image's edges
   ++totals_.edge_reverted;
 }
@@ -128,7 +131,6 @@ void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineRe
   if (r.stats.status != RefineStatus::kOk || r.stats.iterates.empty()) return;
   const PoseEstimate& p = proposals_[row];
   const EvalObject& o = objects_.at(p.obj_id);
-  if (!montage_mesh_.count(p.obj_id)) montage_mesh_[p.obj_id] = renderer()->AddMesh(o.mesh);
   // The patches the critic saw (its contract); the oracle sees none: the refiner's zoom at
   // montage_patch_size.
   PatchGeometry po;
@@ -142,7 +144,7 @@ void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineRe
   }
   const std::string path = fmt::format("{}/montage_{:06d}_{:06d}_{:06d}_{}.png", args_.montage_dir, p.scene_id,
                                        p.im_id, p.obj_id, row);
-  WriteRefineMontage(*renderer(), montage_mesh_[p.obj_id], o.model.diameter_mm, f.rgb, f.camera.k, r.stats, po, path);
+  WriteRefineMontage(*renderer(), RendererMesh(p.obj_id), o.model.diameter_mm, f.rgb, f.camera.k, r.stats, po, path);
   ++montages_written_;
 }
 

@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-#include <map>
 #include <set>
 
 #include "core/model/checkpoint.h"
@@ -19,21 +18,6 @@ bool IsRunOnlyKey(const std::string& key_path) {
   return kRunOnly.count(key_path) > 0;
 }
 
-namespace {
-
-// Every scalar or sequence of `node` by its dotted key path.
-void Flatten(const YAML::Node& node, const std::string& prefix, std::map<std::string, std::string>* out) {
-  if (node.IsMap()) {
-    for (const auto& kv : node) Flatten(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(), out);
-  } else {
-    YAML::Emitter e;
-    e << YAML::Flow << node;
-    (*out)[prefix] = e.c_str();
-  }
-}
-
-}  // namespace
-
 bool CheckResume(const std::string& checkpoint, const std::string& config_yaml, bool allow_changes,
                  const std::string& defaults_yaml) {
   if (!std::filesystem::exists(checkpoint)) {
@@ -42,19 +26,9 @@ bool CheckResume(const std::string& checkpoint, const std::string& config_yaml, 
                  checkpoint);
     return false;
   }
-  const YAML::Node before = YAML::Load(ReadCheckpointConfig(checkpoint)), now = YAML::Load(config_yaml);
-  std::map<std::string, std::string> old_keys, new_keys, default_keys;
-  Flatten(before, "", &old_keys);
-  Flatten(now, "", &new_keys);
-  if (!defaults_yaml.empty()) Flatten(YAML::Load(defaults_yaml), "", &default_keys);
-  std::set<std::string> new_at_default;  // keys ppc gained since the checkpoint, at their default
-  for (const auto& [key, value] : new_keys) {
-    const auto d = default_keys.find(key);
-    if (!old_keys.count(key) && d != default_keys.end() && d->second == value) new_at_default.insert(key);
-  }
-  const std::string changes = YamlChanges(before, now, [&new_at_default](const std::string& key) {
-    return IsRunOnlyKey(key) || new_at_default.count(key) > 0;
-  });
+  const YAML::Node defaults = defaults_yaml.empty() ? YAML::Node() : YAML::Load(defaults_yaml);
+  const std::string changes = YamlChanges(YAML::Load(ReadCheckpointConfig(checkpoint)), YAML::Load(config_yaml),
+                                          IsRunOnlyKey, defaults_yaml.empty() ? nullptr : &defaults);
   if (changes.empty()) return true;
   if (!allow_changes) {
     throw ConfigError("--resume: the configuration differs from the one " + checkpoint +

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "core/geometry/intrinsics.h"
 #include "core/geometry/rigid3.h"
@@ -14,18 +15,18 @@
 
 namespace ppc {
 
-// Mean distance, in patch pixels, from the silhouette contour of mesh `mesh_id` (uploaded to
-// `renderer`) under `pose` to the nearest Canny edge of the observed frame `rgb` (CV_8UC3, camera
-// `k`), both in the zoom window of `window_pose` (so that two poses are compared in the same window);
-// each contour pixel's distance is capped at options.max_distance_px. Infinity when the silhouette
-// is empty in the window.
-double ContourEdgeDistance(Renderer& renderer,
-                           int mesh_id,
-                           const cv::Mat& rgb,
-                           const Intrinsics& k,
-                           double diameter_mm,
-                           const Rigid3d& window_pose,
-                           const Rigid3d& pose,
-                           const EdgeCheckOptions& options);
+// For each of `poses`: the mean distance, in patch pixels, from the silhouette contour of mesh
+// `mesh_id` (uploaded to `renderer`) to the nearest Canny edge of the observed frame `rgb`
+// (CV_8UC3, camera `k`), all in the zoom window of `window_pose`, so that the poses are compared in
+// one window (its edges found once, the silhouettes rendered in one batch); each contour pixel's
+// distance is capped at options.max_distance_px. Infinity for a silhouette empty in the window.
+std::vector<double> ContourEdgeDistances(Renderer& renderer,
+                                         int mesh_id,
+                                         const cv::Mat& rgb,
+                                         const Intrinsics& k,
+                                         double diameter_mm,
+                                         const Rigid3d& window_pose,
+                                         const std::vector<Rigid3d>& poses,
+                                         const EdgeCheckOptions& options);
 
 }  // namespace ppc

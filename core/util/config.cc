@@ -54,10 +54,16 @@ void Flatten(const YAML::Node& node, const std::string& prefix, std::map<std::st
 
 std::string YamlChanges(const YAML::Node& before,
                         const YAML::Node& now,
-                        const std::function<bool(const std::string&)>& ignore) {
-  std::map<std::string, std::string> a, b;
+                        const std::function<bool(const std::string&)>& ignore,
+                        const YAML::Node* defaults) {
+  std::map<std::string, std::string> a, b, d;
   Flatten(before, "", &a);
   Flatten(now, "", &b);
+  if (defaults) Flatten(*defaults, "", &d);
+  for (const auto& [key, value] : d) {
+    const auto it = b.find(key);
+    if (!a.count(key) && it != b.end() && it->second == value) a.emplace(key, value);  // added since, at its default
+  }
   for (const auto& [key, value] : a) b.emplace(key, "(absent)");
   for (const auto& [key, value] : b) a.emplace(key, "(absent)");
   std::string changes;

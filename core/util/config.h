@@ -32,10 +32,13 @@ YAML::Node LoadConfigYaml(const std::string& path, const std::vector<std::string
 
 // The keys whose values differ between two configurations, one "\n  key.path: OLD -> NEW" line each
 // (values as flow YAML, "(absent)" for a key only one has), in key order; keys for which `ignore`
-// returns true are left out. Empty if they agree.
+// returns true are left out, and so is a key only `now` has whose value equals its value in
+// `defaults` (when given: a key added since `before` was written, at the default that does what the
+// code did before). Empty if they agree.
 std::string YamlChanges(const YAML::Node& before,
                         const YAML::Node& now,
-                        const std::function<bool(const std::string&)>& ignore = {});
+                        const std::function<bool(const std::string&)>& ignore = {},
+                        const YAML::Node* defaults = nullptr);
 
 // Writes `node` to `path` atomically (temporary name, then rename).
 void WriteYamlFile(const YAML::Node& node, const std::string& path);

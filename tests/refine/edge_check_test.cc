@@ -13,6 +13,11 @@
 namespace ppc {
 namespace {
 
+double Distance(Renderer& renderer, int id, const cv::Mat& rgb, const Intrinsics& k, double diameter,
+                const Rigid3d& window_pose, const Rigid3d& pose, const EdgeCheckOptions& o) {
+  return ContourEdgeDistances(renderer, id, rgb, k, diameter, window_pose, {pose}, o).at(0);
+}
+
 TEST_CASE("EdgeCheck.ContourFitsTheEdgesAtTheTruePose", "[refine]") {
   Renderer renderer;
   const Mesh mesh = LoadMesh(testing::SourceDir() + "/tools/demo_assets/models/obj_000001.ply");
@@ -38,18 +43,18 @@ TEST_CASE("EdgeCheck.ContourFitsTheEdgesAtTheTruePose", "[refine]") {
   cv::GaussianBlur(observed, observed, cv::Size(0, 0), 3);
   out.rgb.copyTo(observed, out.instance > 0);
   EdgeCheckOptions o;
-  const double at_truth = ContourEdgeDistance(renderer, id, observed, k, diameter, truth, truth, o);
+  const double at_truth = Distance(renderer, id, observed, k, diameter, truth, truth, o);
   CHECK(at_truth < 1.5);
   for (const Rigid3d& off : {Rigid3d(ExpSO3(Eigen::Vector3d(0.1, 0, 0)) * truth.rotation, truth.translation),
                              Rigid3d(truth.rotation, truth.translation + Eigen::Vector3d(8, 0, 0)),
                              Rigid3d(truth.rotation, truth.translation * 1.06)}) {
-    const double d = ContourEdgeDistance(renderer, id, observed, k, diameter, truth, off, o);
+    const double d = Distance(renderer, id, observed, k, diameter, truth, off, o);
     INFO("truth " << at_truth << " off " << d);
     CHECK(d > at_truth + o.tolerance_px);
   }
   // A pose whose silhouette leaves the window entirely has no contour there.
   const Rigid3d away(truth.rotation, truth.translation + Eigen::Vector3d(2000, 0, 0));
-  CHECK(std::isinf(ContourEdgeDistance(renderer, id, observed, k, diameter, truth, away, o)));
+  CHECK(std::isinf(Distance(renderer, id, observed, k, diameter, truth, away, o)));
   o.canny_low = 0;
   CHECK_THROWS_WITH(o.Check(), Catch::Contains("edge_check.canny_low"));
 }
