@@ -3,10 +3,14 @@
 # (tools/demo_assets), on a fresh Debian machine with 2 cores and no GPU.
 #   1. install missing Debian packages, build ppc_datagen / ppc_train / ppc_eval
 #   2. generate training shards and an occluded BOP test split (different seeds)
-#   3. train one critic per demo object with the CPU profile
+#   3. train one critic per demo object with the CPU profile, from scratch (PPC_DEMO_INIT=generic
+#      fine-tunes each from the shipped generic critic instead, configs/critics/generic: not the
+#      default while that critic is still being pretrained and fine-tunes to worse critics,
+#      docs/demo.md)
 #   4. make proposals by perturbing the test ground truth (8 deg, 3 % lateral, 6 % depth)
-#   5. refine them with the critics and with the oracle (the method's upper bound)
-#   6. score proposals vs refined vs oracle and print the table; write pictures
+#   5. refine them with the generic critic alone (zero-shot), with the per-object critics and with
+#      the oracle (the method's upper bound)
+#   6. score proposals vs zero-shot vs refined vs oracle and print the table; write pictures
 # Rerunning reuses what is already built, generated and trained (PPC_DEMO_FORCE=1 redoes the
 # refinement and scoring). Outputs: PPC_DEMO_OUT (default demo_out/).
 set -euo pipefail
@@ -15,6 +19,8 @@ out=${PPC_DEMO_OUT:-$root/demo_out}
 build=${PPC_BUILD_DIR:-$root/build}
 objects=${PPC_DEMO_OBJECTS:-1,2,3,4}
 test_frames=${PPC_DEMO_TEST_FRAMES:-40}
+init=${PPC_DEMO_INIT:-none}   # what each per-object critic starts from: none, generic, or a critic file
+case $init in none) init_flag=() want_init="" ;; *) init_flag=(--init "$init") want_init=$init ;; esac
 start=$(date +%s)
 
 step() { printf '\n== [%4ds] %s\n' $(( $(date +%s) - start )) "$*"; }
@@ -46,26 +52,50 @@ else
   echo "reusing $dataset/test"
 fi
 
+# train.init of a run folder as resolved_config.yaml records it ("" = from scratch, also for runs
+# older than the key)
+init_of() { sed -n "s/^  init: *//p" "$1/resolved_config.yaml" | sed "s/^'\(.*\)'\$/\1/; s/^\"\(.*\)\"\$/\1/"; }
 for id in ${objects//,/ }; do
   dir=$out/critics/$(printf 'obj_%06d' "$id")
-  step "critic for object $id -> $dir"
+  step "critic for object $id -> $dir (init: ${want_init:-none, from scratch})"
+  if [[ -f $dir/resolved_config.yaml && $(init_of "$dir") != "$want_init" ]]; then
+    old=$out/critics_replaced/$(basename "$dir").$(date +%s)
+    echo "note: $dir started from '$(init_of "$dir")', not '$want_init' (PPC_DEMO_INIT): moved to $old, training anew"
+    mkdir -p "$out/critics_replaced" && mv "$dir" "$old"
+  fi
   if [[ -f $dir/summary.json ]]; then
     echo "reusing $dir"
   elif [[ -f $dir/checkpoints/last.pt ]]; then
     "$train" --config "$root/configs/train/demo.yaml" --dataset "$dataset" --obj "$id" \
-      --shards "$out/shards" --out "$dir" --resume
+      --shards "$out/shards" --out "$dir" "${init_flag[@]}" --resume
   else
     "$train" --config "$root/configs/train/demo.yaml" --dataset "$dataset" --obj "$id" \
-      --shards "$out/shards" --out "$dir"
+      --shards "$out/shards" --out "$dir" "${init_flag[@]}"
   fi
 done
 
 step "proposals: perturbed ground truth (8 deg, 3 % lateral, 6 % depth)"
-"$eval" perturb --dataset "$dataset" --split test --out "$out/proposals.csv" --seed 3 \
+# written aside and kept only when it differs, so that a rerun reuses the refinements made from it
+"$eval" perturb --dataset "$dataset" --split test --out "$out/proposals.new.csv" --seed 3 \
   --obj "$objects"
+if cmp -s "$out/proposals.new.csv" "$out/proposals.csv"; then rm "$out/proposals.new.csv"
+else mv "$out/proposals.new.csv" "$out/proposals.csv"; fi
 
 critic_summaries=("$out"/critics/obj_*/summary.json)
-step "refine with the trained critics"
+generic_state=("$root"/configs/critics/generic/critic.pt "$root"/configs/critics/generic/checkpoints/last.pt)
+for f in "${generic_state[@]}"; do [[ -f $f ]] && { generic_file=$f; break; }; done
+step "refine with the generic critic alone (zero-shot: no training on these objects)"
+if [[ -z ${generic_file:-} ]]; then
+  echo "error: no shipped generic critic in $root/configs/critics/generic (critic.pt or checkpoints/last.pt)" >&2
+  exit 1
+elif [[ ${PPC_DEMO_FORCE:-0} != 1 ]] && newer "$out/zero_shot.csv" "$out/proposals.csv" "$generic_file"; then
+  echo "reusing $out/zero_shot.csv"
+else
+  "$eval" refine --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
+    --proposals "$out/proposals.csv" --critics generic --out "$out/zero_shot.csv" --batch-frames 8
+fi
+
+step "refine with the per-object critics"
 if [[ ${PPC_DEMO_FORCE:-0} != 1 ]] && newer "$out/refined.csv" "$out/proposals.csv" "${critic_summaries[@]}"; then
   echo "reusing $out/refined.csv"
 else
@@ -79,29 +109,33 @@ step "refine with the oracle critic (true eq. 1 error: the upper bound)"
   --proposals "$out/proposals.csv" --critics oracle --out "$out/refined_oracle.csv"
 
 step "error-function sweeps (paper fig. 1)"
-first_frames=$(python3 - "$dataset/test" <<'PY'
+first_frames=$(python3 - "$dataset/test" "$objects" <<'PY'
 import json, sys, glob, os
-rows = []
+objects = {int(o) for o in sys.argv[2].split(",")}
+rows = []  # the first three images of the first scene, each with its first instance of a demo object
 for path in sorted(glob.glob(os.path.join(sys.argv[1], "*", "scene_gt.json")))[:1]:
     scene = int(os.path.basename(os.path.dirname(path)))
     gt = json.load(open(path))
-    for im in sorted(gt, key=int)[:3]:
-        rows.append(f"{scene}:{int(im)}:{gt[im][0]['obj_id']}")
+    for im in sorted(gt, key=int):
+        ids = [g["obj_id"] for g in gt[im] if g["obj_id"] in objects]
+        if ids and len(rows) < 3:
+            rows.append(f"{scene}:{int(im)}:{ids[0]}")
 print(",".join(rows))
 PY
 )
 "$eval" sweep --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
   --critics "$out/critics" --frames "$first_frames" --out "$out/sweeps"
 
-step "scores: proposals vs refined vs oracle"
+step "scores: proposals vs zero-shot generic vs refined (per-object critics) vs oracle"
 "$eval" score --dataset "$dataset" --split test --results "$out/proposals.csv" \
-  --results "$out/refined.csv" --results "$out/refined_oracle.csv" --obj "$objects" \
-  --table md --out "$out/scores"
+  --results "$out/zero_shot.csv" --results "$out/refined.csv" --results "$out/refined_oracle.csv" \
+  --obj "$objects" --table md --out "$out/scores"
 
 cat <<TXT
 
 Demo finished in $(( $(date +%s) - start )) s. Outputs under $out:
-  scores/scores.{md,json,tex,csv}  the table above (proposals | refined | oracle)
+  scores/scores.{md,json,tex,csv}  the table above (proposals | zero_shot: the generic critic alone |
+                                   refined: per-object critics, init ${want_init:-none} | oracle)
   montages/                        observed vs rendered patches at start, iteration 10, end
   sweeps/                          estimated vs true error along a rotation (paper fig. 1)
   critics/obj_*/training_curves.png, summary.json   training curves and validation metrics

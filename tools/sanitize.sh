@@ -2,7 +2,7 @@
 # Builds ppc with AddressSanitizer + UndefinedBehaviorSanitizer (g++, -DPPC_SANITIZE=address,undefined)
 # in build-asan/ and runs the whole suite under it (docs/testing.md "Sanitizers").
 # Usage: tools/sanitize.sh [ctest args...]   (PPC_ASAN_BUILD_DIR overrides the build folder,
-#        PPC_JOBS the parallelism, PPC_SANITIZE the sanitizer list)
+#        PPC_JOBS the parallelism, PPC_SANITIZE the sanitizer list, PPC_ASAN_OPT the optimisation, -O1)
 # Any ASan report (overflow, use after free, leak) or UBSan report fails the test that hit it: the
 # runtime options below make both abort with a non-zero exit.
 set -euo pipefail
@@ -13,7 +13,10 @@ bash "$root/tools/install_deps.sh"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 start=$(date +%s)
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPPC_SANITIZE="${PPC_SANITIZE:-address,undefined}" \
+# -O1, as the ASan documentation advises: the instrumented -O3 build of the libtorch-including sources
+# took hours on a 2-core machine, and -O1 keeps the checks (and stacks) as good.
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="${PPC_ASAN_OPT:--O1} -DNDEBUG" \
+  -DCMAKE_C_FLAGS_RELEASE="${PPC_ASAN_OPT:--O1} -DNDEBUG" -DPPC_SANITIZE="${PPC_SANITIZE:-address,undefined}" \
   "${launcher[@]}" >/dev/null
 nice -n 10 cmake --build "$build" -j "$jobs"
 built=$(date +%s)
