@@ -84,7 +84,10 @@ else mv "$out/proposals.new.csv" "$out/proposals.csv"; fi
 critic_summaries=("$out"/critics/obj_*/summary.json)
 generic_state=("$root"/configs/critics/generic/critic.pt "$root"/configs/critics/generic/checkpoints/last.pt)
 for f in "${generic_state[@]}"; do [[ -f $f ]] && { generic_file=$f; break; }; done
-step "refine with the generic critic alone (zero-shot: no training on these objects)"
+# The two refinements run side by side (each is mostly one thread): the zero-shot one in the
+# background with its own log, printed when it is done.
+step "refine with the per-object critics, and beside it with the generic critic alone (zero-shot: no training on these objects)"
+zero_shot_pid=
 if [[ -z ${generic_file:-} ]]; then
   echo "error: no shipped generic critic in $root/configs/critics/generic (critic.pt or checkpoints/last.pt)" >&2
   exit 1
@@ -92,16 +95,24 @@ elif [[ ${PPC_DEMO_FORCE:-0} != 1 ]] && newer "$out/zero_shot.csv" "$out/proposa
   echo "reusing $out/zero_shot.csv"
 else
   "$eval" refine --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
-    --proposals "$out/proposals.csv" --critics generic --out "$out/zero_shot.csv" --batch-frames 8
+    --proposals "$out/proposals.csv" --critics generic --out "$out/zero_shot.csv" --batch-frames 8 \
+    > "$out/zero_shot.log" 2>&1 &
+  zero_shot_pid=$!
 fi
-
-step "refine with the per-object critics"
 if [[ ${PPC_DEMO_FORCE:-0} != 1 ]] && newer "$out/refined.csv" "$out/proposals.csv" "${critic_summaries[@]}"; then
   echo "reusing $out/refined.csv"
 else
   "$eval" refine --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
     --proposals "$out/proposals.csv" --critics "$out/critics" --out "$out/refined.csv" \
     --montage-dir "$out/montages" --montage-count 6 --batch-frames 8
+fi
+if [[ -n $zero_shot_pid ]]; then
+  if ! wait "$zero_shot_pid"; then
+    cat "$out/zero_shot.log" >&2
+    echo "error: the zero-shot refinement failed (log above: $out/zero_shot.log)" >&2
+    exit 1
+  fi
+  grep -v '^refine frames' "$out/zero_shot.log" | tail -n 2
 fi
 
 step "refine with the oracle critic (true eq. 1 error: the upper bound)"
