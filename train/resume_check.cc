@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/model/checkpoint.h"
+#include "core/synth/datagen_options.h"
 #include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
@@ -38,6 +39,25 @@ bool CheckResume(const std::string& checkpoint, const std::string& config_yaml, 
   PPC_LOG_WARN("--resume-changed-config: continuing {} with a changed configuration (checkpoint -> now):{}", checkpoint,
                changes);
   return true;
+}
+
+void CheckResumeOnlineFrames(const std::string& record, const std::string& now_yaml, bool allow_changes) {
+  if (!std::filesystem::exists(record)) {
+    PPC_LOG_WARN("--resume: no {} (a run of ppc from before it was recorded): the online frames' randomisation "
+                 "cannot be compared with the one this run started with; recording today's",
+                 record);
+    return;
+  }
+  const YAML::Node defaults = OptionsToYaml(DatagenOptions());
+  const std::string changes = YamlChanges(LoadConfigYaml(record), YAML::Load(now_yaml), nullptr, &defaults);
+  if (changes.empty()) return;
+  if (!allow_changes) {
+    throw ConfigError("--resume: the online frames' randomisation differs from the one this run was trained with (" +
+                      record + " -> now):" + changes +
+                      "\nrestore the datagen YAML, or pass --resume-changed-config to continue with the new values");
+  }
+  PPC_LOG_WARN("--resume-changed-config: continuing with a changed online-frame randomisation ({} -> now):{}", record,
+               changes);
 }
 
 }  // namespace ppc

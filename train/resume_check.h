@@ -23,4 +23,14 @@ bool IsRunOnlyKey(const std::string& key_path);
 bool CheckResume(const std::string& checkpoint, const std::string& config_yaml, bool allow_changes,
                  const std::string& defaults_yaml = "");
 
+// The online frames' randomisation on --resume: the datagen YAML behind data.online_datagen_config
+// (or the shards' resolved_config.yaml) can be edited between sessions while its path, all that the
+// training config holds, stays the same. `record` is the run folder's online_datagen_config.yaml,
+// written by the run being continued; `now_yaml` the randomisation resolved now.
+//   - no record (a run of ppc from before it was kept): a `warning:` line, the run goes on;
+//   - a difference: ConfigError naming each key with its old and new value, unless `allow_changes`
+//     (--resume-changed-config), then a `warning:` line per key. A key the record lacks at its
+//     default (DatagenOptions()) is no change.
+void CheckResumeOnlineFrames(const std::string& record, const std::string& now_yaml, bool allow_changes);
+
 }  // namespace ppc

@@ -1,6 +1,6 @@
 // The files a training run keeps in OUT/: train_log.csv (one row per optimiser step), epochs.csv
 // (one row per epoch, reloaded on --resume), val_predictions.csv (the latest epoch's validation
-// samples), checkpoints/last.pt and summary.json.
+// samples), checkpoints/last.pt, summary.json and, with online frames, online_datagen_config.yaml.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +16,9 @@ class RunFiles {
   explicit RunFiles(std::string out_dir);
 
   std::string LastCheckpoint() const { return out_ + "/checkpoints/last.pt"; }
+  // The online frames' randomisation as the run resolved it (every key of a datagen YAML), kept so
+  // that --resume can tell when the datagen YAML behind data.online_datagen_config was edited.
+  std::string OnlineDatagenRecord() const { return out_ + "/online_datagen_config.yaml"; }
   // A fresh run: empty logs with headers.
   void Reset();
   // On resume: keep the rows up to `epoch` / `step` (later ones belong to the interrupted part).

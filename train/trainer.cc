@@ -112,13 +112,19 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   TrainingData data(options, paths);
   EnsureDirectory(paths.out);
   const std::string config_yaml = YAML::Dump(OptionsToYaml(options));
-  const bool resume = paths.resume && CheckResume(RunFiles(paths.out).LastCheckpoint(), config_yaml,
+  RunFiles files(paths.out);
+  const bool resume = paths.resume && CheckResume(files.LastCheckpoint(), config_yaml,
                                                   paths.resume_changed_config,  // before anything is written
                                                   YAML::Dump(OptionsToYaml(TrainOptions())));
+  const std::string online_yaml = data.OnlineDatagenYaml();
+  if (resume && !online_yaml.empty())
+    CheckResumeOnlineFrames(files.OnlineDatagenRecord(), online_yaml, paths.resume_changed_config);
   ProcessGroup group(env);  // rendezvous with the other ranks (none in a single process)
-  if (root) WriteFileAtomic(paths.out + "/resolved_config.yaml", config_yaml + "\n");
+  if (root) {
+    WriteFileAtomic(paths.out + "/resolved_config.yaml", config_yaml + "\n");
+    if (!online_yaml.empty()) WriteFileAtomic(files.OnlineDatagenRecord(), online_yaml);
+  }
   TrainModel model(options, device);
-  RunFiles files(paths.out);
   const int start_epoch = StartOrResume(model, files, options, resume, root);
   JoinProcessGroup(group, model);
 

@@ -111,6 +111,10 @@ TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths)
   }
 }
 
+std::string TrainingData::OnlineDatagenYaml() const {
+  return online_options_ ? YAML::Dump(OptionsToYaml(*online_options_)) : std::string();
+}
+
 std::string TrainingData::Describe() const {
   if (!pool_) return fmt::format("object {}", object_ids_.front());
   return fmt::format("a pool of {} training objects (ids {}-{}), validation on {} others", train_index_.size(),

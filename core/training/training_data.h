@@ -57,6 +57,9 @@ class TrainingData {
   bool is_pool() const { return pool_; }
   // One line naming the objects: "object 5" or "a pool of 1150 objects (ids 1-1150), validation on 50".
   std::string Describe() const;
+  // The online frames' randomisation as resolved (every key, as a datagen YAML); "" when the run has
+  // no online frames (data.online_share 0).
+  std::string OnlineDatagenYaml() const;
 
  private:
   // A sample of a random observation of `source` / of `obs` (an observation of objects_[index]),

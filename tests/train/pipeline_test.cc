@@ -15,7 +15,9 @@
 #include "core/io/shards/shard_writer.h"
 #include "core/model/checkpoint.h"
 #include "core/render/renderer.h"
+#include "core/synth/datagen_options.h"
 #include "core/util/fs.h"
+#include "tests/support/log_capture.h"
 #include "tests/support/temp_dir.h"
 #include "core/util/config.h"
 #include "train/distributed.h"
@@ -370,6 +372,63 @@ TEST_CASE("TrainPipeline.OnlineFramesWeightAverageResume", "[train]") {
   }
   CHECK(ReadFile(paths.out + "/train_log.csv") == ReadFile(resumed.out + "/train_log.csv"));
   CHECK(ReadFile(paths.out + "/epochs.csv") == ReadFile(resumed.out + "/epochs.csv"));
+}
+
+// --resume compares the online frames' randomisation itself, not only the path of its YAML (all
+// that the training config holds): an edited datagen YAML under the same name is refused, naming
+// the key, before anything in the run folder is written.
+TEST_CASE("TrainPipeline.ResumeComparesTheOnlineRandomisation", "[train]") {
+  testing::TempDir dir;
+  TrainPaths paths = TinyRun(dir, 8, 1);
+  paths.out = dir.File("run");
+  const std::string yaml = dir.File("randomisation.yaml");
+  const std::string demo = ReadFile(testing::SourceDir() + "/configs/datagen/demo.yaml");
+  REQUIRE(demo.find("  share: 0.5\n") != std::string::npos);  // occlusion.share
+  WriteFileAtomic(yaml, demo);
+  TrainOptions o = OnlineOptions();
+  o.data.online_datagen_config = yaml;
+  o.train.stop_after_epochs = 1;
+  CHECK_FALSE(RunTraining(o, paths).completed);
+  const std::string record = paths.out + "/online_datagen_config.yaml";
+  REQUIRE(std::filesystem::exists(record));
+  DatagenOptions recorded;
+  ReadOptions(LoadConfigYaml(record), record + ":", &recorded);  // a datagen YAML ppc_datagen reads back
+  CHECK(recorded.occlusion.share == 0.5);
+  const std::string now = ReadFile(record);
+
+  // Edited under the same name: refused before anything is written.
+  std::string edited = demo;
+  edited.replace(edited.find("  share: 0.5\n"), 13, "  share: 0.25\n");
+  WriteFileAtomic(yaml, edited);
+  paths.resume = true;
+  const std::string epochs = ReadFile(paths.out + "/epochs.csv");
+  CHECK_THROWS_WITH(RunTraining(o, paths), Catch::Contains("online frames' randomisation differs") &&
+                                               Catch::Contains("occlusion.share: 0.5 -> 0.25") &&
+                                               Catch::Contains("--resume-changed-config"));
+  CHECK(ReadFile(record) == now);
+  CHECK(ReadFile(paths.out + "/epochs.csv") == epochs);
+  {
+    testing::LogCapture warnings;  // --resume-changed-config: goes on, a warning per key
+    CheckResumeOnlineFrames(record, YAML::Dump(LoadConfigYaml(yaml)), true);
+    CHECK_THAT(warnings.text(), Catch::Contains("warning") && Catch::Contains("occlusion.share: 0.5 -> 0.25"));
+  }
+  // A key the record lacks (ppc gained it since) is no change at its default, a change otherwise.
+  YAML::Node old = LoadConfigYaml(record);
+  old.remove("sensor");
+  WriteFileAtomic(record, YAML::Dump(old));
+  CHECK_NOTHROW(CheckResumeOnlineFrames(record, now, false));
+  DatagenOptions noisy = recorded;
+  noisy.sensor.read_noise_max = 2.5;
+  CHECK_THROWS_WITH(CheckResumeOnlineFrames(record, YAML::Dump(OptionsToYaml(noisy)), false),
+                    Catch::Contains("sensor.read_noise_max: (absent) -> 2.5"));
+  // No record (a run of an older ppc): a warning line, the run goes on and records it.
+  std::filesystem::remove(record);
+  WriteFileAtomic(yaml, demo);
+  testing::LogCapture warnings;
+  o.train.stop_after_epochs = 2;
+  CHECK_FALSE(RunTraining(o, paths).completed);
+  CHECK_THAT(warnings.text(), Catch::Contains("warning") && Catch::Contains("no " + record));
+  CHECK(ReadFile(record) == now);
 }
 
 TEST_CASE("TrainPipeline.OnlineFramesNeedARandomisation", "[train]") {
