@@ -129,15 +129,8 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
                      std::to_string(plan.num_shards) + " shards");
   }
   if (args.format == "bop") CheckSplitMadeAlike(args.out, options, Record(args, plan));
-  const std::string config_hash = WriteSynthRunFiles(options, Record(args, plan), args.out);
-
-  FrameGenerator generator(options, dataset, args.obj_ids, backgrounds, args.format == "bop");
-  PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, {} frames in {} shards{}", generator.gl_renderer(),
-               backgrounds.Describe(), plan.frames, plan.num_shards,
-               args.format == "hdf5" ? " per object" : "");
+  SynthRunRecord record = Record(args, plan);
   OutputContext context;
-  context.options = &options;
-  context.generator = &generator;
   context.obj_ids = args.obj_ids;
   context.plan = plan;
   for (int s = 0; s < plan.num_shards; ++s) {
@@ -145,7 +138,23 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
   }
   context.seed = args.seed;
   context.out = args.out;
-  context.config_hash = config_hash;
+  if (args.format == "hdf5") {
+    // Before the run files are replaced: which finished shards are this run's, and none that is not.
+    const ShardHashes earlier = AcceptedShardHashes(args.out, options, record);
+    record.earlier_shard_hashes.assign(earlier.accepted.begin() + 1, earlier.accepted.end());
+    context.config_hash = earlier.accepted.front();
+    context.accepted_hashes = earlier.accepted;
+    context.earlier_run_changes = earlier.changes;
+    CheckFinishedShards(context);
+  }
+  context.config_hash = WriteSynthRunFiles(options, record, args.out);
+
+  FrameGenerator generator(options, dataset, args.obj_ids, backgrounds, args.format == "bop");
+  PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, {} frames in {} shards{}", generator.gl_renderer(),
+               backgrounds.Describe(), plan.frames, plan.num_shards,
+               args.format == "hdf5" ? " per object" : "");
+  context.options = &options;
+  context.generator = &generator;
   int64_t total = 0;
   for (int s : context.shards) total += plan.End(s) - plan.Begin(s);
   if (args.format == "hdf5") total *= static_cast<int64_t>(args.obj_ids.size());

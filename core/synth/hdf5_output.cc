@@ -1,4 +1,5 @@
 // HDF5 output of ppc_datagen (see shard_plan.h).
+#include <algorithm>
 #include <filesystem>
 
 #include "core/io/shards/manifest.h"
@@ -36,15 +37,28 @@ ShardSample ToSample(const Frame& frame) {
 bool AlreadyFinished(const std::string& path, const OutputContext& c) {
   if (!IsCompleteShard(path)) return false;
   const ShardReader reader(path);
-  if (reader.header().config_hash != c.config_hash || reader.header().base_seed != c.seed) {
-    throw IoError("shard " + path + " was made with another configuration or seed (config_hash " +
-                  reader.header().config_hash + ", seed " + std::to_string(reader.header().base_seed) +
-                  "); finished shards are never rewritten: use another --out or delete it");
+  const std::string& hash = reader.header().config_hash;
+  const bool known = hash == c.config_hash ||
+                     std::find(c.accepted_hashes.begin(), c.accepted_hashes.end(), hash) != c.accepted_hashes.end();
+  if (!known || reader.header().base_seed != c.seed) {
+    throw IoError("shard " + path + " was made with another configuration or seed (config_hash " + hash + ", seed " +
+                  std::to_string(reader.header().base_seed) + "; this run: " + c.config_hash + ", seed " +
+                  std::to_string(c.seed) + "); finished shards are never rewritten: use another --out or delete it" +
+                  (c.earlier_run_changes.empty()
+                       ? std::string()
+                       : "\nthe run files of " + c.out + " said (then -> now):" + c.earlier_run_changes));
   }
   return true;
 }
 
 }  // namespace
+
+void CheckFinishedShards(const OutputContext& c) {
+  for (int obj_id : c.obj_ids) {
+    const std::string dir = ShardDirForObject(c.out, obj_id);
+    for (int shard : c.shards) AlreadyFinished(dir + "/" + ShardFileName(shard), c);
+  }
+}
 
 OutputStats WriteHdf5Shards(const OutputContext& c) {
   OutputStats stats;
@@ -53,8 +67,9 @@ OutputStats WriteHdf5Shards(const OutputContext& c) {
     for (int shard : c.shards) {
       const std::string path = dir + "/" + ShardFileName(shard);
       const int count = c.plan.End(shard) - c.plan.Begin(shard);
-      const ManifestEntry entry{ShardFileName(shard), shard, count, obj_id, c.config_hash, c.seed};
+      ManifestEntry entry{ShardFileName(shard), shard, count, obj_id, c.config_hash, c.seed};
       if (AlreadyFinished(path, c)) {
+        entry.config_hash = ShardReader(path).header().config_hash;  // what the shard says it was made with
         AddToManifest(dir, entry);  // in case a run died between rename and manifest update
         ++stats.shards_skipped;
         continue;

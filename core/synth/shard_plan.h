@@ -35,6 +35,10 @@ struct OutputContext {
   uint64_t seed = 0;         // --seed
   std::string out;           // --out
   std::string config_hash;
+  // Hashes of finished shards that are these shards (AcceptedShardHashes) and how OUT's earlier run
+  // differed from this one, for the error about any other.
+  std::vector<std::string> accepted_hashes;
+  std::string earlier_run_changes;
   Progress* progress = nullptr;
   std::function<void()> on_frame;  // called after each generated frame (test hook)
 };
@@ -48,5 +52,9 @@ struct OutputStats {
 
 // HDF5 shards: OUT/obj_XXXXXX/shard_XXXXX.h5 + manifest.json per target object.
 OutputStats WriteHdf5Shards(const OutputContext& context);
+// IoError naming the first finished shard of the context's objects and shards that is not one of
+// its own (a hash other than config_hash and accepted_hashes, or another seed): called before
+// anything is written, so that a refused run leaves the folder as it was.
+void CheckFinishedShards(const OutputContext& context);
 
 }  // namespace ppc

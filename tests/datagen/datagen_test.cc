@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
@@ -9,8 +10,11 @@
 #include "core/io/mesh.h"
 #include "core/io/shards/manifest.h"
 #include "core/io/shards/shard_reader.h"
+#include "core/io/shards/shard_writer.h"
 #include "core/synth/datagen_options.h"
+#include "core/synth/synth_run.h"
 #include "core/util/config.h"
+#include "core/util/fs.h"
 #include "datagen/datagen_run.h"
 #include "tests/datagen/datagen_test_support.h"
 #include "tests/support/temp_dir.h"
@@ -121,7 +125,8 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
   REQUIRE(multi.size() == 8);
   CHECK(multi[0].obj_id == 1);
   CHECK(multi[1].obj_id == 2);
-  const Scene& scene = BopDataset(dir.path()).LoadScene("multi", 0);
+  const BopDataset multi_dataset(dir.path());  // LoadScene's Scene lives in the dataset's cache
+  const Scene& scene = multi_dataset.LoadScene("multi", 0);
   for (const auto& [im_id, infos] : scene.gt_info) {
     REQUIRE(infos.size() == 2);
     for (const GtInfo& info : infos) CHECK(info.px_count_visib >= 200);
@@ -218,12 +223,105 @@ TEST_CASE("Datagen.DeterministicShardsAnyOrderAndAfterKill", "[datagen]") {
   // A rerun skips finished shards and changes nothing; another seed into the same folder is refused.
   REQUIRE(testing::RunDatagenExe(common + dir.File("d")) == 0);
   CHECK(a == testing::ReadTree(dir.File("d")));
+  // Fewer objects into the same folder: an object's shards do not depend on the others, so they are
+  // reused as they are (only run.yaml says the new list).
+  REQUIRE(testing::RunDatagenExe("--config " + config + " --dataset " + dir.path() + " --obj 3 --seed 9 --out " +
+                                 dir.File("d")) == 0);
+  const auto fewer = testing::ReadTree(dir.File("d"));
+  for (const auto& [name, bytes] : a) {
+    INFO(name);
+    if (name != "run.yaml") CHECK(fewer.at(name) == bytes);
+  }
   CHECK(testing::RunDatagenExe("--config " + config + " --dataset " + dir.path() + " --obj 1 --seed 10 --out " +
                                dir.File("d")) != 0);
+  CHECK(testing::ReadTree(dir.File("d")) == fewer);  // refused before anything was written
   // Another seed gives other frames.
   REQUIRE(testing::RunDatagenExe("--config " + config + " --dataset " + dir.path() + " --obj 1,3 --seed 10 --out " +
                                  dir.File("e")) == 0);
   CHECK(testing::ReadTree(dir.File("e")).at("obj_000001/shard_00000.h5") != a.at("obj_000001/shard_00000.h5"));
+}
+
+// A complete one-sample shard of object 1 whose header says it was made with `hash` (seed 9).
+void WriteShardWithHash(const std::string& path, const std::string& hash) {
+  ShardHeader header;
+  header.config_hash = hash;
+  header.base_seed = 9;
+  EnsureDirectory(std::filesystem::path(path).parent_path().string());
+  ShardWriter writer(path, header);
+  ShardSample s;
+  s.rgb = cv::Mat(24, 32, CV_8UC3, cv::Scalar(10, 20, 30));
+  s.mask = s.mask_visib = cv::Mat(24, 32, CV_8UC1, cv::Scalar(255));
+  s.k = Intrinsics{50, 50, 16, 12};
+  s.obj_id = 1;
+  writer.Add(s);
+  writer.Finish();
+}
+
+// Shards made by an earlier ppc carry the hash it gave them: of the whole run record (before the
+// target objects left the hash), of a configuration without the keys ppc gained since, or of the
+// record kept inside resolved_config.yaml (before run.yaml). Read from OUT's run files, they are
+// still this run's shards when that run is this one and a shard of OUT carries the hash; any real
+// difference is listed instead.
+TEST_CASE("Datagen.ShardsOfAnEarlierPpcAreRecognised", "[datagen]") {
+  testing::TempDir dir;
+  const DatagenOptions options = LoadOptions<DatagenOptions>(testing::WriteConfig(dir.File("c.yaml"), kSmallConfig));
+  SynthRunRecord record;
+  record.seed = 9;
+  record.num_shards = 3;
+  record.obj_ids = {1, 3};
+  const std::string out = dir.File("out"), shards = ShardDirForObject(out, 1);
+  CHECK(AcceptedShardHashes(out, options, record).accepted ==
+        std::vector<std::string>{ShardConfigHash(options, record)});  // a new folder: this run's hash only
+  const std::string hash = WriteSynthRunFiles(options, record, out);
+  CHECK(hash == ShardConfigHash(options, record));
+  SynthRunRecord other_objects = record;
+  other_objects.obj_ids = {3};
+  CHECK(ShardConfigHash(options, other_objects) == hash);
+  const auto with_run = [](YAML::Node config, const YAML::Node& run) {
+    config["run"] = run;
+    return YamlHash(config);
+  };
+  const auto accepts = [&](const std::string& h) {
+    const std::vector<std::string> a = AcceptedShardHashes(out, options, other_objects).accepted;
+    return std::find(a.begin(), a.end(), h) != a.end();
+  };
+  // Hashed with the whole record, as ppc before ShardConfigHash did: known once a shard carries it.
+  const std::string whole = with_run(OptionsToYaml(options), RecordToYaml(record));
+  CHECK_FALSE(accepts(whole));
+  WriteShardWithHash(shards + "/shard_00000.h5", whole);
+  CHECK(accepts(whole));
+  // Written by a ppc without the `sensor` key (at its default now).
+  YAML::Node old_config = OptionsToYaml(options);
+  old_config.remove("sensor");
+  WriteYamlFile(old_config, out + "/resolved_config.yaml");
+  const std::string without_sensor = with_run(YAML::Clone(old_config), RecordToYaml(record));
+  WriteShardWithHash(shards + "/shard_00001.h5", without_sensor);
+  CHECK(AcceptedShardHashes(out, options, other_objects).changes.empty());
+  CHECK(accepts(without_sensor));
+  // A run that recognised it writes it into run.yaml, so that the runs after it know it too.
+  SynthRunRecord carried = other_objects;
+  const std::vector<std::string> known = AcceptedShardHashes(out, options, other_objects).accepted;
+  carried.earlier_shard_hashes.assign(known.begin() + 1, known.end());
+  WriteSynthRunFiles(options, carried, out);
+  CHECK(ShardConfigHash(options, carried) == hash);
+  CHECK(LoadConfigYaml(out + "/run.yaml")["earlier_shard_hashes"].size() == 1);
+  CHECK(accepts(without_sensor));
+  // The record inside resolved_config.yaml, no run.yaml.
+  YAML::Node single = YAML::Clone(old_config);
+  single["run"] = RecordToYaml(record);
+  WriteYamlFile(single, out + "/resolved_config.yaml");
+  std::filesystem::remove(out + "/run.yaml");
+  WriteShardWithHash(shards + "/shard_00002.h5", YamlHash(single));
+  CHECK(accepts(YamlHash(single)));
+  // A real difference (another seed, another frame count): this run's hash only, and the keys.
+  WriteSynthRunFiles(options, record, out);
+  SynthRunRecord reseeded = record;
+  reseeded.seed = 10;
+  DatagenOptions more = options;
+  more.output.frames += 1;
+  const ShardHashes h = AcceptedShardHashes(out, more, reseeded);
+  CHECK(h.accepted == std::vector<std::string>{ShardConfigHash(more, reseeded)});
+  CHECK_THAT(h.changes, Catch::Contains("output.frames") && Catch::Contains("seed: 9 -> 10"));
 }
 
 TEST_CASE("Datagen.BadInputNamed", "[datagen]") {

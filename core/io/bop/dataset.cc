@@ -28,7 +28,7 @@ BopDataset::BopDataset(const std::string& root, const std::string& models_subdir
   models_info_ = ReadModelsInfo(models_dir_ + "/models_info.json");
 }
 
-const ObjectInfo& BopDataset::object_info(int obj_id) const {
+const ObjectInfo& BopDataset::object_info(int obj_id) const& {
   const auto it = models_info_.find(obj_id);
   if (it == models_info_.end()) {
     throw IoError(models_dir_ + "/models_info.json: no object " + std::to_string(obj_id) +
@@ -65,7 +65,7 @@ std::string BopDataset::SceneDir(const std::string& split, int scene_id) const {
   return root_ + "/" + split + "/" + SixDigits(scene_id);
 }
 
-const Scene& BopDataset::LoadScene(const std::string& split, int scene_id) const {
+const Scene& BopDataset::LoadScene(const std::string& split, int scene_id) const& {
   std::lock_guard<std::mutex> lock(mutex_);
   auto& slot = cache_[{split, scene_id}];
   if (slot) return *slot;

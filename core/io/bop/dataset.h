@@ -21,10 +21,15 @@ class BopDataset {
   // picks "models", else "models_eval". IoError if the root or models_info.json is missing.
   explicit BopDataset(const std::string& root, const std::string& models_subdir = "");
 
-  const std::string& root() const { return root_; }
-  const ModelsInfo& models_info() const { return models_info_; }
+  // The references below live as long as the dataset: on a temporary (`BopDataset(root).LoadScene(...)`)
+  // they would dangle, so those calls do not compile (the deleted && overloads; found by ASan).
+  const std::string& root() const& { return root_; }
+  const ModelsInfo& models_info() const& { return models_info_; }
   // Info of one object; IoError naming models_info.json if obj_id is not listed there.
-  const ObjectInfo& object_info(int obj_id) const;
+  const ObjectInfo& object_info(int obj_id) const&;
+  const std::string& root() const&& = delete;
+  const ModelsInfo& models_info() const&& = delete;
+  const ObjectInfo& object_info(int obj_id) const&& = delete;
   // <root>/<models>/obj_{obj_id:06d}.ply; IoError if obj_id has no entry in models_info.json.
   std::string ModelPath(int obj_id) const;
 
@@ -32,7 +37,8 @@ class BopDataset {
   std::vector<int> SceneIds(const std::string& split) const;
   // Reads (once; later calls return the cache) a scene. IoError as ReadScene, and for a GT obj_id
   // that models_info.json does not list. Thread-safe; the reference stays valid.
-  const Scene& LoadScene(const std::string& split, int scene_id) const;
+  const Scene& LoadScene(const std::string& split, int scene_id) const&;
+  const Scene& LoadScene(const std::string& split, int scene_id) const&& = delete;
 
   // <root>/<split>/<scene:06d>, no check.
   std::string SceneDir(const std::string& split, int scene_id) const;
