@@ -128,7 +128,7 @@ void CheckPlyComplete(const std::string& path) {
     if (!text.empty() && text.back() == '\r') text.pop_back();
     std::istringstream words(text);
     pos = eol + 1;
-    std::string key, a, b, c;
+    std::string key, a, b, c, d, extra;
     words >> key >> a >> b >> c;
     if (key == "format") {
       if (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian")
@@ -146,6 +146,16 @@ void CheckPlyComplete(const std::string& path) {
                            "' (known: [u]char, [u]short, [u]int, float, double, [u]int8..32, float32/64; list "
                            "counts are integers)");
       }
+      // "property TYPE NAME" or "property list COUNT TYPE NAME", a printable ASCII name, nothing
+      // after it: assimp misread the element of a property line with more words and bytes above 127
+      // (and allocated 3.5 GB for it; fuzz/ply_mesh).
+      const std::string& name = list ? (words >> d, d) : b;
+      const bool printable = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char ch) {
+        return ch > 32 && ch < 127;
+      });
+      if (!printable || (list ? !(words >> extra).fail() : !c.empty()))
+        PlyHeaderError(path, line_no, "a property line is 'property TYPE NAME' or 'property list COUNT TYPE NAME' "
+                                      "with a printable ASCII name, not '" + text + "'");
       PlyProperty property;
       property.bytes = PlyTypeBytes(list ? c : a);
       property.count_bytes = list ? PlyTypeBytes(b) : 0;
@@ -163,12 +173,40 @@ void CheckPlyComplete(const std::string& path) {
   }
   if (!ended) fail("truncated PLY header (no end_header)");
   if (!binary) {
-    long long values = 0;  // a list counted as its length alone
-    for (const PlyElement& element : elements) values += element.count * static_cast<long long>(element.properties.size());
-    const long long body = static_cast<long long>(file.size() - pos), min_body = std::max(0LL, 2 * values - 1);
-    if (body < min_body) {
-      fail("truncated PLY (" + std::to_string(body) + " body bytes, the header's " + std::to_string(values) +
-           " values need at least " + std::to_string(min_body) + ")");
+    // Walks the body word by word: every value the header declares must be there, and a list's
+    // length may not exceed the words left, since assimp reserves a list before reading it (a
+    // 150-byte file with the face line "3000000000 0 1 2" made it allocate 12 GB; fuzz/ply_mesh).
+    const auto is_space = [](char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\v' || ch == '\f'; };
+    long long left = 0;
+    for (size_t i = pos; i < file.size(); ++i) left += !is_space(file[i]) && (i == pos || is_space(file[i - 1]));
+    size_t at = pos;
+    const auto next_word = [&]() {
+      while (at < file.size() && is_space(file[at])) ++at;
+      const size_t begin = at;
+      while (at < file.size() && !is_space(file[at])) ++at;
+      --left;
+      return file.substr(begin, at - begin);
+    };
+    for (size_t e = 0; e < elements.size(); ++e) {
+      for (long long i = 0; i < elements[e].count; ++i) {
+        for (const PlyProperty& p : elements[e].properties) {
+          if (left <= 0) {
+            fail("truncated PLY (" + std::to_string(file.size() - pos) + " body bytes; element " + std::to_string(e) +
+                 ", instance " + std::to_string(i) + ": the body ends before the values the header declares)");
+          }
+          const std::string word = next_word();
+          if (p.count_bytes == 0) continue;
+          if (word.empty() || word.size() > 18 || !std::all_of(word.begin(), word.end(), ::isdigit))
+            fail("PLY element " + std::to_string(e) + ", instance " + std::to_string(i) + ": a list length '" +
+                 word.substr(0, 40) + "' that is not a count");
+          const long long n = std::stoll(word);
+          if (n > left) {
+            fail("truncated PLY (element " + std::to_string(e) + ", instance " + std::to_string(i) + ": a list of " +
+                 word + " values where " + std::to_string(left) + " words are left)");
+          }
+          for (long long k = 0; k < n; ++k) next_word();
+        }
+      }
     }
     return;
   }

@@ -134,6 +134,21 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("empty_face.ply")), Contains("face 0 has no vertex indices"));
   WriteFileAtomic(dir.File("ok.ply"), ascii_header + "3 0 1 2\n");
   CHECK(LoadMesh(dir.File("ok.ply")).NumFaces() == 1);
+  // assimp reserved a list's length before reading it: 12 GB for this 150-byte file.
+  WriteFileAtomic(dir.File("huge_list.ply"), ascii_header + "3000000000 0 1 2\n");
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("huge_list.ply")),
+                      Contains("huge_list.ply") && Contains("truncated PLY") && Contains("a list of 3000000000"));
+  WriteFileAtomic(dir.File("word_list.ply"), ascii_header + "three 0 1 2\n");
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("word_list.ply")), Contains("list length 'three'"));
+  // A property line with more words, bytes above 127 in the name: assimp misread it (3.5 GB).
+  std::string garbled = ascii_header + "3 0 1 2\n";
+  garbled.replace(garbled.find("property float x"), 16, "property float \x88\xf5operty float x");
+  WriteFileAtomic(dir.File("garbled.ply"), garbled);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("garbled.ply")), Contains("header line 4") && Contains("printable ASCII name"));
+  std::string extra = ascii_header + "3 0 1 2\n";
+  extra.replace(extra.find("vertex_indices"), 14, "vertex_indices more");
+  WriteFileAtomic(dir.File("extra.ply"), extra);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("extra.ply")), Contains("header line 8") && Contains("property list COUNT"));
 
   WritePly(Tetrahedron(), dir.File("full.ply"));
   const std::string bytes = ReadFile(dir.File("full.ply"));
