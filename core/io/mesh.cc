@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <assimp/Importer.hpp>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -173,39 +174,53 @@ void CheckPlyComplete(const std::string& path) {
   }
   if (!ended) fail("truncated PLY header (no end_header)");
   if (!binary) {
-    // Walks the body word by word: every value the header declares must be there, and a list's
-    // length may not exceed the words left, since assimp reserves a list before reading it (a
-    // 150-byte file with the face line "3000000000 0 1 2" made it allocate 12 GB; fuzz/ply_mesh).
-    const auto is_space = [](char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\v' || ch == '\f'; };
-    long long left = 0;
-    for (size_t i = pos; i < file.size(); ++i) left += !is_space(file[i]) && (i == pos || is_space(file[i - 1]));
-    size_t at = pos;
-    const auto next_word = [&]() {
-      while (at < file.size() && is_space(file[at])) ++at;
-      const size_t begin = at;
-      while (at < file.size() && !is_space(file[at])) ++at;
-      --left;
-      return file.substr(begin, at - begin);
+    // Walks the body line by line, as PLY writers lay it out and assimp reads it: one element
+    // instance per line, each scalar a number, each list a count and that
+    // many numbers, nothing more. assimp reserves a list before reading it (a 150-byte file with
+    // the face line "3000000000 0 1 2" made it allocate 12 GB) and reads a word such as "0/0" as
+    // two values, so that a later line's number became a list length (both found by fuzz/ply_mesh).
+    const auto is_number = [](const std::string& w) {
+      char* end = nullptr;
+      std::strtod(w.c_str(), &end);
+      return !w.empty() && end == w.c_str() + w.size();
     };
+    size_t at = pos;
+    int line_no = 0;
     for (size_t e = 0; e < elements.size(); ++e) {
       for (long long i = 0; i < elements[e].count; ++i) {
-        for (const PlyProperty& p : elements[e].properties) {
-          if (left <= 0) {
-            fail("truncated PLY (" + std::to_string(file.size() - pos) + " body bytes; element " + std::to_string(e) +
-                 ", instance " + std::to_string(i) + ": the body ends before the values the header declares)");
-          }
-          const std::string word = next_word();
-          if (p.count_bytes == 0) continue;
-          if (word.empty() || word.size() > 18 || !std::all_of(word.begin(), word.end(), ::isdigit))
-            fail("PLY element " + std::to_string(e) + ", instance " + std::to_string(i) + ": a list length '" +
-                 word.substr(0, 40) + "' that is not a count");
-          const long long n = std::stoll(word);
-          if (n > left) {
-            fail("truncated PLY (element " + std::to_string(e) + ", instance " + std::to_string(i) + ": a list of " +
-                 word + " values where " + std::to_string(left) + " words are left)");
-          }
-          for (long long k = 0; k < n; ++k) next_word();
+        if (at >= file.size()) {
+          fail("truncated PLY (" + std::to_string(file.size() - pos) + " body bytes; element " + std::to_string(e) +
+               ", instance " + std::to_string(i) + ": the body ends before the values the header declares)");
         }
+        std::vector<std::string> words;  // a blank line is an instance without values, as assimp reads it
+        const size_t eol = std::min(file.find('\n', at), file.size());
+        std::istringstream line(file.substr(at, eol - at));
+        for (std::string w; line >> w;) words.push_back(w);
+        at = eol + 1;
+        ++line_no;
+        const auto bad = [&](const std::string& what) {
+          fail("PLY body line " + std::to_string(line_no) + " (element " + std::to_string(e) + ", instance " +
+               std::to_string(i) + "): " + what);
+        };
+        size_t w = 0;
+        for (const PlyProperty& p : elements[e].properties) {
+          if (w >= words.size()) bad("fewer values than the header declares");
+          if (p.count_bytes == 0) {
+            if (!is_number(words[w])) bad("'" + words[w].substr(0, 40) + "' is not a number");
+            ++w;
+            continue;
+          }
+          const std::string& count = words[w++];
+          if (count.empty() || count.size() > 18 || !std::all_of(count.begin(), count.end(), ::isdigit))
+            bad("a list length '" + count.substr(0, 40) + "' that is not a count");
+          const long long n = std::stoll(count);
+          if (n > static_cast<long long>(words.size() - w))
+            bad("truncated PLY list: a list of " + count + " values where the line has " +
+                std::to_string(words.size() - w));
+          for (long long k = 0; k < n; ++k, ++w)
+            if (!is_number(words[w])) bad("'" + words[w].substr(0, 40) + "' is not a number");
+        }
+        if (w < words.size()) bad("more values than the header declares");
       }
     }
     return;

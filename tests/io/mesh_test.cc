@@ -139,7 +139,16 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("huge_list.ply")),
                       Contains("huge_list.ply") && Contains("truncated PLY") && Contains("a list of 3000000000"));
   WriteFileAtomic(dir.File("word_list.ply"), ascii_header + "three 0 1 2\n");
-  REQUIRE_THROWS_WITH(LoadMesh(dir.File("word_list.ply")), Contains("list length 'three'"));
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("word_list.ply")), Contains("body line 4") && Contains("list length 'three'"));
+  // "0/0" was two values to assimp and one word here: the next line's number became a list length.
+  std::string slash = ascii_header + "3 0 1 2\n";
+  slash.replace(slash.find("1 0 0\n"), 6, "1 0 0/0 1 0\n");
+  WriteFileAtomic(dir.File("slash.ply"), slash);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("slash.ply")), Contains("body line 2") && Contains("'0/0' is not a number"));
+  WriteFileAtomic(dir.File("more.ply"), ascii_header + "3 0 1 2 0\n");
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("more.ply")), Contains("more values than the header declares"));
+  WriteFileAtomic(dir.File("blank_line.ply"), ascii_header + "\n3 0 1 2\n");  // assimp reads a face there
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("blank_line.ply")), Contains("body line 4") && Contains("fewer values"));
   // A property line with more words, bytes above 127 in the name: assimp misread it (3.5 GB).
   std::string garbled = ascii_header + "3 0 1 2\n";
   garbled.replace(garbled.find("property float x"), 16, "property float \x88\xf5operty float x");
