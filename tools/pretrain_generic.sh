@@ -44,7 +44,7 @@ last_epoch=$(tail -n +2 "$run/epochs.csv" | wc -l)
 
 mkdir -p "$state/checkpoints"
 cp "$run/checkpoints/last.pt" "$state/checkpoints/last.pt.tmp" && mv "$state/checkpoints/last.pt.tmp" "$state/checkpoints/last.pt"
-for f in epochs.csv train_log.csv resolved_config.yaml summary.json training_curves.png val_scatter.png critic.pt; do
+for f in epochs.csv train_log.csv resolved_config.yaml online_datagen_config.yaml summary.json training_curves.png val_scatter.png critic.pt; do
   [[ -f $run/$f ]] && cp "$run/$f" "$state/$f"
 done
 [[ -f $state/runs.csv ]] || echo "date,host_cpus,cpu_model,first_epoch,last_epoch,seconds,samples_per_s" > "$state/runs.csv"
