@@ -53,6 +53,7 @@ train:
   mismatch_weight: 0
   seed: 1
   pretrained: ""
+  init: ""
   device: auto
   intra_op_threads: 1
   stop_after_epochs: 0
