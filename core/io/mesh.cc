@@ -134,9 +134,16 @@ void CheckPlyComplete(const std::string& path) {
     if (key == "format") {
       if (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian")
         PlyHeaderError(path, line_no, "unknown format '" + a + "' (ascii, binary_little_endian or binary_big_endian)");
+      if (b != "1.0" || !c.empty()) PlyHeaderError(path, line_no, "the format line is 'format TYPE 1.0'");
       binary = a != "ascii";
       big_endian = a == "binary_big_endian";
     } else if (key == "element") {
+      // "element NAME COUNT", a printable ASCII name, nothing after: assimp corrupted its heap on
+      // element lines with control bytes in the name and more words (fuzz/ply_mesh).
+      const bool printable = !a.empty() && std::all_of(a.begin(), a.end(), [](unsigned char ch) { return ch > 32 && ch < 127; });
+      if (!printable || !c.empty())
+        PlyHeaderError(path, line_no, "an element line is 'element NAME COUNT' with a printable ASCII name, not '" +
+                                          text + "'");
       elements.push_back({PlyElementCount(path, line_no, a, b), {}});
     } else if (key == "property") {
       const bool list = a == "list";

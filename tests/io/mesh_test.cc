@@ -154,6 +154,15 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   garbled.replace(garbled.find("property float x"), 16, "property float \x88\xf5operty float x");
   WriteFileAtomic(dir.File("garbled.ply"), garbled);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("garbled.ply")), Contains("header line 4") && Contains("printable ASCII name"));
+  // Element lines with control bytes and more words: assimp corrupted its heap.
+  std::string element = ascii_header + "3 0 1 2\n";
+  element.replace(element.find("element vertex 3"), 16, std::string("element ver\x01x\0\0 3 int", 22));
+  WriteFileAtomic(dir.File("element.ply"), element);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("element.ply")), Contains("header line 3") && Contains("element NAME COUNT"));
+  std::string format = ascii_header + "3 0 1 2\n";
+  format.replace(format.find("ascii 1.0"), 9, "ascii \x01d#.0");
+  WriteFileAtomic(dir.File("format.ply"), format);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("format.ply")), Contains("header line 2") && Contains("format TYPE 1.0"));
   std::string extra = ascii_header + "3 0 1 2\n";
   extra.replace(extra.find("vertex_indices"), 14, "vertex_indices more");
   WriteFileAtomic(dir.File("extra.ply"), extra);
