@@ -119,7 +119,7 @@ void CheckPlyComplete(const std::string& path) {
   }
   if (ext != ".ply" && magic != "ply") return;
   if (file.rfind("ply\n", 0) != 0 && file.rfind("ply\r\n", 0) != 0) fail("not a PLY file: the first line is not 'ply'");
-  bool binary = false, big_endian = false, ended = false;
+  bool binary = false, big_endian = false, ended = false, seen_format = false;
   std::vector<PlyElement> elements;
   size_t pos = 0;
   for (int line_no = 1; pos < file.size() && !ended; ++line_no) {
@@ -135,6 +135,9 @@ void CheckPlyComplete(const std::string& path) {
       if (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian")
         PlyHeaderError(path, line_no, "unknown format '" + a + "' (ascii, binary_little_endian or binary_big_endian)");
       if (b != "1.0" || !c.empty()) PlyHeaderError(path, line_no, "the format line is 'format TYPE 1.0'");
+      // One format line: assimp freed memory it had not allocated on a second one (fuzz/ply_mesh).
+      if (seen_format) PlyHeaderError(path, line_no, "a second format line");
+      seen_format = true;
       binary = a != "ascii";
       big_endian = a == "binary_big_endian";
     } else if (key == "element") {

@@ -163,6 +163,10 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   format.replace(format.find("ascii 1.0"), 9, "ascii \x01d#.0");
   WriteFileAtomic(dir.File("format.ply"), format);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("format.ply")), Contains("header line 2") && Contains("format TYPE 1.0"));
+  std::string two_formats = ascii_header + "3 0 1 2\n";  // assimp freed what it had not allocated
+  two_formats.replace(two_formats.find("element face"), 0, "format ascii 1.0\n");
+  WriteFileAtomic(dir.File("two_formats.ply"), two_formats);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("two_formats.ply")), Contains("header line 7") && Contains("second format line"));
   std::string extra = ascii_header + "3 0 1 2\n";
   extra.replace(extra.find("vertex_indices"), 14, "vertex_indices more");
   WriteFileAtomic(dir.File("extra.ply"), extra);
