@@ -7,10 +7,10 @@
 
 #include "core/io/bop/dataset.h"
 #include "core/io/bop/gt_info.h"
-#include "core/util/fs.h"
-#include "datagen/bop_split_files.h"
 #include "core/synth/shard_plan.h"
+#include "core/util/fs.h"
 #include "datagen/bop_output.h"
+#include "datagen/bop_split_files.h"
 
 namespace ppc {
 namespace fs = std::filesystem;

@@ -45,11 +45,7 @@ void CommitScene(const Scene& scene,
   if (ec) throw IoError("cannot rename " + dir + " to " + final_dir + ": " + ec.message());
 }
 
-void AddFrameFiles(const Frame& frame,
-                   int im_id,
-                   const std::string& dir,
-                   const OutputOptions& output,
-                   Scene* scene) {
+void AddFrameFiles(const Frame& frame, int im_id, const std::string& dir, const OutputOptions& output, Scene* scene) {
   WriteImage(frame.rgb, dir + "/rgb/" + SixDigits(im_id) + output.rgb_format, output.jpeg_quality);
   WriteImage(frame.depth, dir + "/depth/" + SixDigits(im_id) + ".png");
   scene->camera[im_id].k = frame.k;
@@ -90,13 +86,12 @@ void WriteRootCamera(const SplitLayout& l, const DatasetCamera& camera, const st
   }
   const DatasetCamera existing = ReadDatasetCamera(path);
   if (!SameIntrinsics(existing, camera)) {
-    throw IoError(
-        path + ": fields 'fx', 'fy', 'cx', 'cy', 'width', 'height' differ from " + what +
-        "; a dataset has one camera: write the split into another dataset root or fix the camera");
+    throw IoError(path + ": fields 'fx', 'fy', 'cx', 'cy', 'width', 'height' differ from " + what +
+                  "; a dataset has one camera: write the split into another dataset root or fix the camera");
   }
   if (existing.depth_scale != camera.depth_scale) {
-    PPC_LOG_INFO("{} keeps depth_scale {}; the split's scene_camera.json files give {}", path,
-                 existing.depth_scale, camera.depth_scale);
+    PPC_LOG_INFO("{} keeps depth_scale {}; the split's scene_camera.json files give {}", path, existing.depth_scale,
+                 camera.depth_scale);
   }
 }
 

@@ -35,11 +35,7 @@ void CommitScene(const Scene& scene,
 
 // Writes the frame's rgb, depth and masks as image `im_id` into the scene folder `dir` and adds its
 // camera, poses and gt_info (every object, in frame order: the GT indices) to `scene`.
-void AddFrameFiles(const Frame& frame,
-                   int im_id,
-                   const std::string& dir,
-                   const OutputOptions& output,
-                   Scene* scene);
+void AddFrameFiles(const Frame& frame, int im_id, const std::string& dir, const OutputOptions& output, Scene* scene);
 
 // ROOT/<split>_targets_bop19.json from the scene_targets.json of every finished scene; the copy
 // that ppc wrote inside the split before is removed so that no stale list remains.
@@ -48,8 +44,6 @@ void WriteAllTargets(const SplitLayout& layout);
 // ROOT/camera.json: written if absent; an existing one must have the same intrinsics and size (its
 // depth_scale may differ: scene_camera.json gives each image's), else an IoError naming its fields.
 // @param what  where `camera` comes from, for the message ("the configured camera (camera.*)")
-void WriteRootCamera(const SplitLayout& layout,
-                     const DatasetCamera& camera,
-                     const std::string& what);
+void WriteRootCamera(const SplitLayout& layout, const DatasetCamera& camera, const std::string& what);
 
 }  // namespace ppc

@@ -21,10 +21,7 @@ cv::Size ImageSize(const std::string& path) {
 }
 
 // The size of image (scene_id, im_id): its rgb/gray file, else camera.json's; IoError naming both.
-cv::Size SourceImageSize(const std::string& scene_dir,
-                         int scene_id,
-                         int im_id,
-                         const DatasetCamera* root) {
+cv::Size SourceImageSize(const std::string& scene_dir, int scene_id, int im_id, const DatasetCamera* root) {
   try {
     return ImageSize(FindImagePath(scene_dir, scene_id, im_id));
   } catch (const IoError& e) {
@@ -35,21 +32,16 @@ cv::Size SourceImageSize(const std::string& scene_dir,
 
 // The instances of every image of one source scene; IoError naming scene_gt.json and the record for
 // an object without model.
-TwinScene ReadTwinScene(const std::string& dir,
-                        int scene_id,
-                        const BopDataset& models,
-                        const DatasetCamera* root) {
+TwinScene ReadTwinScene(const std::string& dir, int scene_id, const BopDataset& models, const DatasetCamera* root) {
   const Scene scene = ReadScene(dir, scene_id);
   TwinScene twin;
   twin.scene_id = scene_id;
   for (const auto& [im_id, gts] : scene.gt) {
     for (size_t i = 0; i < gts.size(); ++i) {
       if (models.models_info().count(gts[i].obj_id)) continue;
-      throw IoError(dir + "/scene_gt.json: scene " + std::to_string(scene_id) + ", image " +
-                    std::to_string(im_id) + ", instance " + std::to_string(i) +
-                    ": field 'obj_id': object " + std::to_string(gts[i].obj_id) +
-                    " has no model in " + models.root() +
-                    "/models/models_info.json; is --dataset right?");
+      throw IoError(dir + "/scene_gt.json: scene " + std::to_string(scene_id) + ", image " + std::to_string(im_id) +
+                    ", instance " + std::to_string(i) + ": field 'obj_id': object " + std::to_string(gts[i].obj_id) +
+                    " has no model in " + models.root() + "/models/models_info.json; is --dataset right?");
     }
     TwinImage image;
     image.im_id = im_id;
@@ -69,8 +61,7 @@ std::vector<Target> AllInstances(const TwinScene& scene) {
   for (const TwinImage& image : scene.images) {
     std::map<int, int> count;
     for (const GtInstance& gt : image.spec.instances) ++count[gt.obj_id];
-    for (const auto& [obj_id, n] : count)
-      targets.push_back({scene.scene_id, image.im_id, obj_id, n});
+    for (const auto& [obj_id, n] : count) targets.push_back({scene.scene_id, image.im_id, obj_id, n});
   }
   return targets;
 }
@@ -103,9 +94,8 @@ void AssignTargets(const std::string& path, std::vector<TwinScene>* scenes) {
       for (const GtInstance& gt : it->second->spec.instances) count += gt.obj_id == t.obj_id;
     }
     if (count < t.inst_count) {
-      throw IoError(path + ": record " + std::to_string(i) + " (scene " +
-                    std::to_string(t.scene_id) + ", image " + std::to_string(t.im_id) +
-                    ", obj_id " + std::to_string(t.obj_id) + "): inst_count " +
+      throw IoError(path + ": record " + std::to_string(i) + " (scene " + std::to_string(t.scene_id) + ", image " +
+                    std::to_string(t.im_id) + ", obj_id " + std::to_string(t.obj_id) + "): inst_count " +
                     std::to_string(t.inst_count) + " but the split has " + std::to_string(count) +
                     " such instances there; is it the targets file of this split?");
     }
@@ -115,9 +105,7 @@ void AssignTargets(const std::string& path, std::vector<TwinScene>* scenes) {
 
 }  // namespace
 
-TwinSource ReadTwinSource(const std::string& split_dir,
-                          const BopDataset& models,
-                          double depth_scale) {
+TwinSource ReadTwinSource(const std::string& split_dir, const BopDataset& models, double depth_scale) {
   const SplitLayout layout = Layout(split_dir);
   TwinSource source;
   source.split_dir = layout.split_dir;
@@ -126,12 +114,10 @@ TwinSource ReadTwinSource(const std::string& split_dir,
   if (has_camera) source.camera = ReadDatasetCamera(camera_path);
   for (int scene_id : ListSceneIds(layout.split_dir)) {
     const std::string dir = layout.split_dir + "/" + SixDigits(scene_id);
-    source.scenes.push_back(
-        ReadTwinScene(dir, scene_id, models, has_camera ? &source.camera : nullptr));
+    source.scenes.push_back(ReadTwinScene(dir, scene_id, models, has_camera ? &source.camera : nullptr));
   }
   if (source.scenes.empty() || source.scenes.front().images.empty()) {
-    throw IoError("--like " + split_dir +
-                  ": no scene folder with images (scene_gt.json); is it a BOP split folder?");
+    throw IoError("--like " + split_dir + ": no scene folder with images (scene_gt.json); is it a BOP split folder?");
   }
   if (!has_camera) {
     const TwinImage& first = source.scenes.front().images.front();
@@ -166,8 +152,7 @@ OutputStats WriteBopTwin(const TwinSource& source, const OutputContext& c) {
     scene.scene_id = source_scene.scene_id;
     for (const TwinImage& image : source_scene.images) {
       const uint64_t seed = DeriveSeed(c.seed, stream, source_scene.scene_id, image.im_id);
-      AddFrameFiles(c.generator->GenerateFor(image.spec, seed), image.im_id, dir, c.options->output,
-                    &scene);
+      AddFrameFiles(c.generator->GenerateFor(image.spec, seed), image.im_id, dir, c.options->output, &scene);
       ++stats.frames;
       c.progress->Add();
       if (c.on_frame) c.on_frame();

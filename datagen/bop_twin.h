@@ -31,8 +31,7 @@ struct TwinSource {
   std::string split_dir;          // ROOT/SPLIT as given to --like
   DatasetCamera camera;           // ROOT/camera.json, else the first image's K and size
   std::vector<TwinScene> scenes;  // ascending scene_id
-  std::string
-      targets_path;  // the source's targets file; "": every instance of every image is a target
+  std::string targets_path;       // the source's targets file; "": every instance of every image is a target
 };
 
 // Reads ROOT/SPLIT: the scene folders (scene_camera.json, scene_gt.json), each image's size from
@@ -42,9 +41,7 @@ struct TwinSource {
 // obj_id that `models` has no model of, an image without camera or size, a target that the split
 // does not have, a split without scenes.
 // @param depth_scale  the twin's depth_scale (camera.depth_scale of the result)
-TwinSource ReadTwinSource(const std::string& split_dir,
-                          const BopDataset& models,
-                          double depth_scale);
+TwinSource ReadTwinSource(const std::string& split_dir, const BopDataset& models, double depth_scale);
 
 // Writes the twin into c.out (a BOP split; its parent the dataset root, which gets camera.json and
 // the targets file as WriteBopSplit writes them). Image (s, i) is drawn from

@@ -58,15 +58,18 @@ int main(int argc, char** argv) {
         auto& list = (i % 2 == 0 ? occluded : clean);
         auto& other = (i % 2 == 0 ? clean : occluded);
         const size_t k = static_cast<size_t>(i / 2);
-        if (k < list.size()) tiles.push_back(Tile(list[k], tile_width));
-        else if (k < other.size()) tiles.push_back(Tile(other[other.size() - 1 - k], tile_width));
+        if (k < list.size())
+          tiles.push_back(Tile(list[k], tile_width));
+        else if (k < other.size())
+          tiles.push_back(Tile(other[other.size() - 1 - k], tile_width));
       }
     }
     if (tiles.empty()) throw std::runtime_error("no frames in the given shard folders");
     const int rows = (static_cast<int>(tiles.size()) + cols - 1) / cols;
     cv::Mat sheet(rows * tiles[0].rows, cols * tiles[0].cols, CV_8UC3, cv::Scalar(20, 20, 20));
     for (size_t i = 0; i < tiles.size(); ++i) {
-      tiles[i].copyTo(sheet(cv::Rect((i % cols) * tiles[0].cols, (i / cols) * tiles[0].rows, tiles[0].cols, tiles[0].rows)));
+      tiles[i].copyTo(
+          sheet(cv::Rect((i % cols) * tiles[0].cols, (i / cols) * tiles[0].rows, tiles[0].cols, tiles[0].rows)));
     }
     ppc::WriteImage(sheet, out);
     std::printf("ppc_datagen_contact_sheet: %zu frames -> %s\n", tiles.size(), out.c_str());

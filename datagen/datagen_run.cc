@@ -7,17 +7,17 @@
 
 #include "core/io/backgrounds.h"
 #include "core/io/bop/dataset.h"
+#include "core/synth/datagen_options.h"
+#include "core/synth/frame_generator.h"
+#include "core/synth/shard_plan.h"
+#include "core/synth/synth_run.h"
 #include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/fs.h"
 #include "core/util/logging.h"
 #include "core/util/progress.h"
-#include "datagen/bop_twin.h"
-#include "core/synth/datagen_options.h"
-#include "core/synth/frame_generator.h"
-#include "core/synth/shard_plan.h"
-#include "core/synth/synth_run.h"
 #include "datagen/bop_output.h"
+#include "datagen/bop_twin.h"
 
 namespace ppc {
 namespace {
@@ -27,11 +27,13 @@ void CheckArgs(const DatagenArgs& a) {
   if (a.out.empty()) throw UsageError("--out is required");
   if (a.format != "hdf5" && a.format != "bop") throw UsageError("--format must be hdf5 or bop, got " + a.format);
   if (!a.like.empty()) {
-    if (a.format != "bop") throw UsageError("--like writes a BOP split: it needs --format bop, got --format " + a.format);
+    if (a.format != "bop")
+      throw UsageError("--like writes a BOP split: it needs --format bop, got --format " + a.format);
     if (!a.obj_ids.empty()) throw UsageError("--like renders the split's own instances: drop --obj");
     if (a.frames != 0 || a.num_shards != 0 || a.shard_index >= 0) {
-      throw UsageError("--like renders every image of the split, one scene per source scene: drop --frames, "
-                       "--num-shards and --shard-index");
+      throw UsageError(
+          "--like renders every image of the split, one scene per source scene: drop --frames, "
+          "--num-shards and --shard-index");
     }
     return;
   }
@@ -76,9 +78,9 @@ DatagenSummary Summarise(const OutputStats& stats, const Progress& progress, con
 
 // The --like run: the source split read and checked first, then its twin (datagen/bop_twin.h).
 DatagenSummary RunLike(const DatagenArgs& args,
-                    DatagenOptions options,
-                    const BopDataset& dataset,
-                    const BackgroundSource& backgrounds) {
+                       DatagenOptions options,
+                       const BopDataset& dataset,
+                       const BackgroundSource& backgrounds) {
   const TwinSource source = ReadTwinSource(args.like, dataset, options.output.depth_scale);
   // The split's camera in resolved_config.yaml (each image is rendered with its own K and size).
   options.camera.width = source.camera.width, options.camera.height = source.camera.height;
@@ -100,9 +102,10 @@ DatagenSummary RunLike(const DatagenArgs& args,
   CheckSplitMadeAlike(args.out, options, Record(args, plan));
   WriteSynthRunFiles(options, Record(args, plan), args.out);
   FrameGenerator generator(options, dataset, {}, backgrounds, true);
-  PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, the Phong twin of {}: {} images in {} scenes, targets {}",
-               generator.gl_renderer(), backgrounds.Describe(), source.split_dir, plan.frames, plan.num_shards,
-               source.targets_path.empty() ? "= every instance (it has no targets file)" : "from " + source.targets_path);
+  PPC_LOG_INFO(
+      "ppc_datagen: GL_RENDERER {}, {}, the Phong twin of {}: {} images in {} scenes, targets {}",
+      generator.gl_renderer(), backgrounds.Describe(), source.split_dir, plan.frames, plan.num_shards,
+      source.targets_path.empty() ? "= every instance (it has no targets file)" : "from " + source.targets_path);
   OutputContext context;
   context.options = &options;
   context.generator = &generator;
@@ -151,8 +154,7 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
 
   FrameGenerator generator(options, dataset, args.obj_ids, backgrounds, args.format == "bop");
   PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, {} frames in {} shards{}", generator.gl_renderer(),
-               backgrounds.Describe(), plan.frames, plan.num_shards,
-               args.format == "hdf5" ? " per object" : "");
+               backgrounds.Describe(), plan.frames, plan.num_shards, args.format == "hdf5" ? " per object" : "");
   context.options = &options;
   context.generator = &generator;
   int64_t total = 0;

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   CLI::App app{"ppc_datagen: synthetic training observations (HDF5 shards) or BOP test splits"};
   ppc::SetupCommonOptions(app, "ppc_datagen");
   app.add_option("--config", args.config, "datagen YAML (configs/datagen/*.yaml); required without a subcommand");
-  app.add_option("--dataset", args.dataset, "BOP dataset root (models/models_info.json); required without a subcommand");
+  app.add_option("--dataset", args.dataset,
+                 "BOP dataset root (models/models_info.json); required without a subcommand");
   app.add_option("--obj", args.obj_ids, "target object id(s), comma separated (required without --like)")
       ->delimiter(',')
       ->check(ppc::IntInRange(1, 999999));
@@ -41,12 +42,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   return ppc::RunApp(app, "ppc_datagen", argc, argv, [&app, &args] {
     if (!app.get_subcommands().empty()) return;  // the subcommand ran in its callback
-    for (const auto& [flag, value] : {std::pair{"--config", &args.config}, {"--dataset", &args.dataset}, {"--out", &args.out}})
+    for (const auto& [flag, value] :
+         {std::pair{"--config", &args.config}, {"--dataset", &args.dataset}, {"--out", &args.out}})
       if (value->empty()) throw ppc::UsageError(std::string(flag) + " is required");
     const ppc::DatagenSummary s = ppc::RunDatagen(args);
-    std::printf("ppc_datagen: %lld frames (%lld occluded) in %d shards built, %d already finished; %.1f s, "
-                "%.2f frames/s; out %s\n",
-                static_cast<long long>(s.frames), static_cast<long long>(s.occluded_frames), s.shards_built,
-                s.shards_skipped, s.seconds, s.frames_per_s, args.out.c_str());
+    std::printf(
+        "ppc_datagen: %lld frames (%lld occluded) in %d shards built, %d already finished; %.1f s, "
+        "%.2f frames/s; out %s\n",
+        static_cast<long long>(s.frames), static_cast<long long>(s.occluded_frames), s.shards_built, s.shards_skipped,
+        s.seconds, s.frames_per_s, args.out.c_str());
   });
 }

@@ -24,10 +24,11 @@ int RunObjects(const objects::ObjectSetOptions& options, const std::string& out_
   const objects::ObjectSetStats s = objects::WriteObjectSet(options, out_dir);
   std::string families;
   for (const auto& [name, n] : s.per_family) families += fmt::format("{}{} {}", families.empty() ? "" : ", ", n, name);
-  std::cout << fmt::format("ppc_datagen objects: {} objects (ids {}-{}; {}), {} with discrete and {} with continuous "
-                           "symmetries, {}-{} faces; {:.1f} s; out {}/models",
-                           s.objects, options.first_id, options.first_id + s.objects - 1, families, s.with_discrete,
-                           s.with_continuous, s.min_faces, s.max_faces, s.seconds, out_dir)
+  std::cout << fmt::format(
+                   "ppc_datagen objects: {} objects (ids {}-{}; {}), {} with discrete and {} with continuous "
+                   "symmetries, {}-{} faces; {:.1f} s; out {}/models",
+                   s.objects, options.first_id, options.first_id + s.objects - 1, families, s.with_discrete,
+                   s.with_continuous, s.min_faces, s.max_faces, s.seconds, out_dir)
             << std::endl;
   return 0;
 }
@@ -42,8 +43,8 @@ int RunObjectsMontage(const ObjectsMontageCommandOptions& options) {
     labels.push_back(std::to_string(id));
   }
   WriteImage(objects::RenderMontage(meshes, labels, options.montage), options.out);
-  std::cout << fmt::format("ppc_datagen objects-montage: {} objects x {} poses -> {}", ids.size(), options.montage.poses,
-                           options.out)
+  std::cout << fmt::format("ppc_datagen objects-montage: {} objects x {} poses -> {}", ids.size(),
+                           options.montage.poses, options.out)
             << std::endl;
   return 0;
 }
@@ -51,17 +52,20 @@ int RunObjectsMontage(const ObjectsMontageCommandOptions& options) {
 void SetupObjectsCommands(CLI::App& app) {
   auto gen = std::make_shared<objects::ObjectSetOptions>();
   auto out_dir = std::make_shared<std::string>();
-  CLI::App* sub = app.add_subcommand("objects", "procedural objects (shape families, colour patterns, symmetries) "
-                                                "as a BOP models/ folder: DIR/models/{obj_*.ply, models_info.json, objects.json}");
+  CLI::App* sub = app.add_subcommand("objects",
+                                     "procedural objects (shape families, colour patterns, symmetries) "
+                                     "as a BOP models/ folder: DIR/models/{obj_*.ply, models_info.json, objects.json}");
   sub->add_option("--out", *out_dir, "output folder (gets models/)")->required();
   sub->add_option("--count", gen->count, "number of objects");
   sub->add_option("--seed", gen->seed, "base seed (object k depends only on seed, id and families)");
   sub->add_option("--first-id", gen->first_id, "obj_id of the first object");
   sub->add_option("--families", gen->families,
-                  fmt::format("families to draw from, comma separated (default all: {})", fmt::join(objects::FamilyNames(), ",")))
+                  fmt::format("families to draw from, comma separated (default all: {})",
+                              fmt::join(objects::FamilyNames(), ",")))
       ->delimiter(',');
-  sub->add_option("--pattern", gen->pattern,
-                  fmt::format("force one colour pattern ({}); default: drawn per object", fmt::join(objects::PatternNames(), ",")));
+  sub->add_option(
+      "--pattern", gen->pattern,
+      fmt::format("force one colour pattern ({}); default: drawn per object", fmt::join(objects::PatternNames(), ",")));
   sub->add_option("--min-diameter", gen->min_diameter_mm, "smallest diameter, mm");
   sub->add_option("--max-diameter", gen->max_diameter_mm, "largest diameter, mm");
   sub->add_flag("--overwrite", gen->overwrite, "replace an existing DIR/models");

@@ -12,9 +12,9 @@
 namespace ppc {
 
 struct ObjectsMontageCommandOptions {
-  std::string models;      // a BOP models/ folder (models_info.json, obj_%06d.ply)
-  std::string obj = "all"; // object pool (core/io/bop/object_pool.h)
-  std::string out;         // PNG
+  std::string models;       // a BOP models/ folder (models_info.json, obj_%06d.ply)
+  std::string obj = "all";  // object pool (core/io/bop/object_pool.h)
+  std::string out;          // PNG
   objects::MontageOptions montage;
   void Check() const;
 };

@@ -1,11 +1,11 @@
 #include "eval/bench_command.h"
 
-#include <filesystem>
 #include <fmt/format.h>
+#include <unistd.h>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <map>
-#include <unistd.h>
 
 #include "core/cli/cli_app.h"
 #include "core/util/check.h"
@@ -23,7 +23,7 @@ using BenchSection = std::function<nlohmann::json(BenchContext&)>;
 // The registered sections in their default order: name -> function returning its figures.
 const std::vector<std::pair<std::string, BenchSection>>& BenchSections() {
   static const std::vector<std::pair<std::string, BenchSection>> sections = {
-      {"render", BenchRender}, {"critic", BenchCritic}, {"refine", BenchRefine},
+      {"render", BenchRender}, {"critic", BenchCritic},   {"refine", BenchRefine},
       {"train", BenchTrain},   {"datagen", BenchDatagen}, {"score", BenchScore}};
   return sections;
 }
@@ -53,10 +53,14 @@ std::string FormatValue(const nlohmann::json& v) {
 std::string SummaryLine(const nlohmann::json& j, const std::string& json_path) {
   std::string line = "ppc_eval bench:";
   const std::vector<std::pair<std::string, std::string>> headline = {
-      {"render_per_s_5k", "renders/s 5K"},         {"render_per_s_50k", "renders/s 50K"},
-      {"critic_forward_ms_cpu_profile", "critic ms CPU"}, {"critic_forward_ms_paper_profile", "critic ms paper"},
-      {"refine_overhead_ratio", "refine overhead"}, {"train_samples_per_s", "train samples/s"},
-      {"train_data_wait_share", "train data wait"}, {"datagen_frames_per_s", "datagen frames/s"}};
+      {"render_per_s_5k", "renders/s 5K"},
+      {"render_per_s_50k", "renders/s 50K"},
+      {"critic_forward_ms_cpu_profile", "critic ms CPU"},
+      {"critic_forward_ms_paper_profile", "critic ms paper"},
+      {"refine_overhead_ratio", "refine overhead"},
+      {"train_samples_per_s", "train samples/s"},
+      {"train_data_wait_share", "train data wait"},
+      {"datagen_frames_per_s", "datagen frames/s"}};
   for (const auto& [key, label] : headline)
     if (j.contains(key)) line += fmt::format(" {} {};", label, FormatValue(j[key]));
   return line + " -> " + json_path;
@@ -93,9 +97,10 @@ int RunBench(BenchCommandOptions options) {
   ctx.options = options;
   ctx.eval = LoadOptions<EvalConfig>(options.config, options.overrides);
   if (!options.train_config.empty()) ctx.train = LoadOptions<TrainOptions>(options.train_config);
-  ctx.scratch = IsStdout(options.json) ? (std::filesystem::temp_directory_path() /
-                                          ("ppc_bench.scratch." + std::to_string(::getpid()))).string()
-                                       : options.json + ".scratch";
+  ctx.scratch =
+      IsStdout(options.json)
+          ? (std::filesystem::temp_directory_path() / ("ppc_bench.scratch." + std::to_string(::getpid()))).string()
+          : options.json + ".scratch";
   ScratchGuard guard{ctx.scratch};
   std::filesystem::remove_all(ctx.scratch);
   EnsureDirectory(ctx.scratch);
@@ -115,8 +120,8 @@ int RunBench(BenchCommandOptions options) {
 
 void SetupBench(CLI::App& app) {
   auto opt = std::make_shared<BenchCommandOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "bench", "timing side by side: renders/s, critic forward, refine overhead, training, datagen");
+  CLI::App* sub =
+      app.add_subcommand("bench", "timing side by side: renders/s, critic forward, refine overhead, training, datagen");
   sub->add_option("--sections", opt->sections, "comma-separated subset of render,critic,refine,train,datagen,score")
       ->delimiter(',');
   sub->add_flag("--quick", opt->quick, "2 repeats, small batches, 3 iterations (a short run)");

@@ -24,23 +24,23 @@
 namespace ppc {
 
 struct BenchCommandOptions {
-  std::string config;                // eval YAML for the refine section (configs/eval/*.yaml)
-  std::vector<std::string> overrides;  // eval config overrides key.path=value
+  std::string config;                                        // eval YAML for the refine section (configs/eval/*.yaml)
+  std::vector<std::string> overrides;                        // eval config overrides key.path=value
   std::string train_config = "configs/train/demo.yaml";      // CPU profile (model, sample, data, train)
   std::string datagen_config = "configs/datagen/demo.yaml";  // datagen and the train section's shards
   std::string dataset = "tools/demo_assets";                 // BOP root with models/
-  int obj_id = 1;                    // object of the datagen, train and refine sections
-  std::string critic;                // refine: checkpoint; empty: a random critic of the CPU profile
-  std::string mesh;                  // refine: mesh; empty: the dataset's model of obj_id
-  int instances = 8;                 // refine: objects refined jointly (the demo refines ~17: --batch-frames 8)
-  int iterations = 10;               // refine: refinement iterations timed
-  int repeats = 3;                   // timed repetitions of each forward pass / render batch
-  int render_batch = 8;              // render: requests per RenderBatch call
-  int critic_batch = 4;              // critic: the small batch (besides batch 1)
-  int train_batches = 6;             // train: timed batches (after one warm-up batch)
-  int datagen_frames = 10;           // datagen: frames generated (the train section's shard too)
+  int obj_id = 1;                                            // object of the datagen, train and refine sections
+  std::string critic;       // refine: checkpoint; empty: a random critic of the CPU profile
+  std::string mesh;         // refine: mesh; empty: the dataset's model of obj_id
+  int instances = 8;        // refine: objects refined jointly (the demo refines ~17: --batch-frames 8)
+  int iterations = 10;      // refine: refinement iterations timed
+  int repeats = 3;          // timed repetitions of each forward pass / render batch
+  int render_batch = 8;     // render: requests per RenderBatch call
+  int critic_batch = 4;     // critic: the small batch (besides batch 1)
+  int train_batches = 6;    // train: timed batches (after one warm-up batch)
+  int datagen_frames = 10;  // datagen: frames generated (the train section's shard too)
   std::vector<std::string> sections = {"render", "critic", "refine", "train", "datagen"};
-  bool quick = false;                // fewer repeats, batches and frames (about 1 minute on 2 cores)
+  bool quick = false;  // fewer repeats, batches and frames (about 1 minute on 2 cores)
   std::string json;
   void Check() const;
 };

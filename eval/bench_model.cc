@@ -3,12 +3,12 @@
 
 #include "core/model/critic.h"
 #include "core/model/device.h"
-#include "core/util/check.h"
-#include "core/util/progress.h"
-#include "eval/bench_sections.h"
 #include "core/training/batch_loader.h"
 #include "core/training/train_loop.h"
 #include "core/training/training_data.h"
+#include "core/util/check.h"
+#include "core/util/progress.h"
+#include "eval/bench_sections.h"
 
 namespace ppc {
 namespace {
@@ -73,8 +73,9 @@ nlohmann::json BenchTrain(BenchContext& ctx) {
   {  // the ppc_train loop: workers build batches ahead while the trainer steps. Each loop step is
      // followed by a step on one fixed batch (forward+backward+step alone, no data), interleaved so
      // that load from other processes hits both alike.
-    BatchLoader loader(n + 1, to.data.workers, to.data.prefetch_batches, [&data] { return data.MakeWorker(); },
-                       [&data](SampleWorker& w, int64_t seq) { return data.TrainBatch(w, 0, seq); });
+    BatchLoader loader(
+        n + 1, to.data.workers, to.data.prefetch_batches, [&data] { return data.MakeWorker(); },
+        [&data](SampleWorker& w, int64_t seq) { return data.TrainBatch(w, 0, seq); });
     const Batch fixed = ToBatch(loader.Next(), device);
     fill_s = loader.wait_seconds();
     TrainStep(model, fixed, sch, 0, 0);  // warm-up step, untimed

@@ -7,19 +7,19 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/training/train_options.h"
 #include "eval/bench_command.h"
 #include "eval/eval_config.h"
-#include "core/training/train_options.h"
 
 namespace ppc {
 
 struct BenchContext {
   BenchCommandOptions options;
-  EvalConfig eval;       // --config with --set overrides
-  TrainOptions train;    // --train-config (the CPU profile)
-  std::string scratch;   // temporary folder, removed at the end
-  std::string shards;    // ppc_datagen --out of this run ("" until the datagen section or the train
-                         // section made it)
+  EvalConfig eval;      // --config with --set overrides
+  TrainOptions train;   // --train-config (the CPU profile)
+  std::string scratch;  // temporary folder, removed at the end
+  std::string shards;   // ppc_datagen --out of this run ("" until the datagen section or the train
+                        // section made it)
 };
 
 // Renders per second at 256 x 256 for ~5K and ~50K triangles (BenchmarkRenderer).

@@ -32,9 +32,10 @@ std::string CriticCheckpointFor(const std::string& critics, const std::string& f
   const std::string dir = critics + "/obj_" + SixDigits(obj_id);
   if (fs::is_directory(dir)) return FindCriticCheckpoint(dir);
   if (fallback.empty()) {
-    throw IoError(fmt::format("no critic for object {} in {} (no obj_{}/): train one (ppc_train --obj {} ...), or "
-                              "pass --fallback generic to refine it with the shipped generic critic",
-                              obj_id, critics, SixDigits(obj_id), obj_id));
+    throw IoError(
+        fmt::format("no critic for object {} in {} (no obj_{}/): train one (ppc_train --obj {} ...), or "
+                    "pass --fallback generic to refine it with the shipped generic critic",
+                    obj_id, critics, SixDigits(obj_id), obj_id));
   }
   const std::string path = ResolveCriticCheckpoint(fallback);
   PPC_LOG_INFO("object {}: no critic in {}; --fallback {} ({})", obj_id, critics, fallback, path);

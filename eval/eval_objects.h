@@ -17,10 +17,10 @@ namespace ppc {
 
 struct EvalObject {
   int obj_id = 0;
-  Mesh mesh;                                // the bundle's (core/io/object_bundle.h)
-  Eigen::Matrix3Xd points;                  // mesh vertices, mm (oracle)
-  ObjectModel model;                        // diameter + symmetric twin
-  std::unique_ptr<CriticBackend> critic;    // null in oracle mode
+  Mesh mesh;                              // the bundle's (core/io/object_bundle.h)
+  Eigen::Matrix3Xd points;                // mesh vertices, mm (oracle)
+  ObjectModel model;                      // diameter + symmetric twin
+  std::unique_ptr<CriticBackend> critic;  // null in oracle mode
 };
 
 // The symmetric twin of an object for the refiner (SymmetricTwin of its models_info symmetries).

@@ -1,16 +1,16 @@
 #include "eval/perturb_command.h"
 
-#include <cmath>
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
 
 #include <iostream>
 #include <map>
 #include <memory>
 
+#include "core/cli/cli_app.h"
 #include "core/geometry/so3.h"
 #include "core/io/bop/dataset.h"
-#include "core/cli/cli_app.h"
 #include "core/io/bop/results_csv.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
@@ -18,9 +18,7 @@
 namespace ppc {
 namespace {
 
-double Magnitude(double m, bool jitter, Rng& rng) {
-  return jitter ? std::abs(Normal(rng, m, 0.25 * m)) : m;
-}
+double Magnitude(double m, bool jitter, Rng& rng) { return jitter ? std::abs(Normal(rng, m, 0.25 * m)) : m; }
 
 Eigen::Vector3d RandomUnitVector(Rng& rng) {
   Eigen::Vector3d v(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1));
@@ -99,8 +97,7 @@ int RunPerturb(const PerturbOptions& options) {
         e.im_id = im_id;
         e.obj_id = inst.obj_id;
         e.score = 1.0;
-        e.cam_from_model =
-            PerturbPose(inst.cam_from_model, dataset.object_info(inst.obj_id).diameter_mm, options, rng);
+        e.cam_from_model = PerturbPose(inst.cam_from_model, dataset.object_info(inst.obj_id).diameter_mm, options, rng);
         out.push_back(e);
         ++instances_of[inst.obj_id];
       }
@@ -109,9 +106,10 @@ int RunPerturb(const PerturbOptions& options) {
   std::ostream& summary = SummaryStream({options.out});
   for (const auto& [id, count] : instances_of) {
     if (count == 0) {
-      throw IoError(fmt::format("ppc_eval perturb: split '{}' of {} has no ground-truth instance of object {} "
-                                "(--obj); nothing to perturb",
-                                options.split, options.dataset, id));
+      throw IoError(
+          fmt::format("ppc_eval perturb: split '{}' of {} has no ground-truth instance of object {} "
+                      "(--obj); nothing to perturb",
+                      options.split, options.dataset, id));
     }
   }
   if (out.empty()) {
@@ -120,9 +118,8 @@ int RunPerturb(const PerturbOptions& options) {
   }
   WriteResultsCsv(out, options.out);
   summary << fmt::format("ppc_eval perturb: {} proposals ({:.1f} deg, {:.1f} % lateral, {:.1f} % depth) -> {}",
-                           out.size(), options.rot_deg, 100 * options.lateral_frac, 100 * options.depth_frac,
-                           options.out)
-            << std::endl;
+                         out.size(), options.rot_deg, 100 * options.lateral_frac, 100 * options.depth_frac, options.out)
+          << std::endl;
   return 0;
 }
 

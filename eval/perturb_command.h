@@ -20,10 +20,10 @@ struct PerturbOptions {
   std::string dataset;
   std::string split = "test";
   std::string out;
-  std::vector<int> objects;   // empty: all objects
-  double rot_deg = 8.0;       // rotation magnitude, degrees
-  double lateral_frac = 0.03; // lateral offset / object diameter
-  double depth_frac = 0.06;   // relative depth error
+  std::vector<int> objects;    // empty: all objects
+  double rot_deg = 8.0;        // rotation magnitude, degrees
+  double lateral_frac = 0.03;  // lateral offset / object diameter
+  double depth_frac = 0.06;    // relative depth error
   bool jitter = false;
   uint64_t seed = 1;
   void Check() const;

@@ -10,8 +10,8 @@ namespace ppc {
 
 struct PlotCurve {
   std::string label;
-  std::vector<double> y;       // one value per x
-  cv::Scalar color_rgb;        // RGB
+  std::vector<double> y;  // one value per x
+  cv::Scalar color_rgb;   // RGB
 };
 
 struct PlotMarker {

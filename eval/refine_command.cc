@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "core/cli/cli_app.h"
@@ -142,8 +142,8 @@ void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineRe
     po.input_size = config_.montage_patch_size;
     po.render_size = std::max(1, po.input_size / 2);
   }
-  const std::string path = fmt::format("{}/montage_{:06d}_{:06d}_{:06d}_{}.png", args_.montage_dir, p.scene_id,
-                                       p.im_id, p.obj_id, row);
+  const std::string path =
+      fmt::format("{}/montage_{:06d}_{:06d}_{:06d}_{}.png", args_.montage_dir, p.scene_id, p.im_id, p.obj_id, row);
   WriteRefineMontage(*renderer(), RendererMesh(p.obj_id), o.model.diameter_mm, f.rgb, f.camera.k, r.stats, po, path);
   ++montages_written_;
 }
@@ -166,16 +166,18 @@ BatchProblems RefineRun::MakeProblems(std::vector<FrameData>& frames) {
         b.fns.push_back(std::make_unique<CriticErrorFunction>(o.critic.get(), f.rgb, f.camera.k));
       } else {
         const int gi = gt_it == scene.gt.end() ? -1 : NearestGt(gt_it->second, p.obj_id, p.cam_from_model);
-        if (gi < 0) PPC_LOG_WARN("oracle: no ground truth of object {} in scene {} image {}", p.obj_id, f.key.first, f.key.second);
+        if (gi < 0)
+          PPC_LOG_WARN("oracle: no ground truth of object {} in scene {} image {}", p.obj_id, f.key.first,
+                       f.key.second);
         b.fns.push_back(gi < 0 ? nullptr
-                             : std::make_unique<OracleErrorFunction>(f.camera.k, o.points, o.model.diameter_mm,
-                                                                     gt_it->second[gi].cam_from_model,
-                                                                     std::vector<Rigid3d>{},
-                                                                     OracleErrorOptions{config_.refine.zoom_scale,
-                                                                                        config_.refine.reference_patch_size,
-                                                                                        config_.oracle.max_points}));
+                               : std::make_unique<OracleErrorFunction>(
+                                     f.camera.k, o.points, o.model.diameter_mm, gt_it->second[gi].cam_from_model,
+                                     std::vector<Rigid3d>{},
+                                     OracleErrorOptions{config_.refine.zoom_scale, config_.refine.reference_patch_size,
+                                                        config_.oracle.max_points}));
       }
-      b.problems.push_back(RefineProblem{p.cam_from_model, f.camera.k, f.rgb.cols, f.rgb.rows, o.model, b.fns.back().get()});
+      b.problems.push_back(
+          RefineProblem{p.cam_from_model, f.camera.k, f.rgb.cols, f.rgb.rows, o.model, b.fns.back().get()});
       b.where.emplace_back(fi, row);
     }
   }
@@ -196,8 +198,10 @@ void RefineRun::RefineFrames(std::vector<FrameData>& frames) {
       bool differ = false;
       const double proposal_s = ProposalTime(proposals_, frames[fi].rows, &differ);
       totals_.frames_with_differing_times += differ;
-      if (proposal_s < 0) ++totals_.frames_without_proposal_time;
-      else frame_time[fi] += proposal_s;
+      if (proposal_s < 0)
+        ++totals_.frames_without_proposal_time;
+      else
+        frame_time[fi] += proposal_s;
     }
   }
   for (size_t i = 0; i < results.size(); ++i) {
@@ -246,11 +250,11 @@ void RefineRun::WriteSummary(double wall_s) const {
   j["mean_final_estimated_error_px"] = Mean(totals_.final_errors);
   const std::string path = (fs::path(args_.out).replace_extension("").string()) + ".summary.json";
   WriteFileAtomic(path, j.dump(2) + "\n");
-  std::cout << fmt::format("ppc_eval refine: {} rows, {} frames, {:.3f} s/frame, {:.4f} s/iteration, est. error "
-                           "{:.2f} -> {:.2f} px; {} and {}",
-                           rows_.size(), totals_.frames, j["mean_frame_s"].get<double>(),
-                           j["mean_iteration_s"].get<double>(), Mean(totals_.initial_errors),
-                           Mean(totals_.final_errors), args_.out, path)
+  std::cout << fmt::format(
+                   "ppc_eval refine: {} rows, {} frames, {:.3f} s/frame, {:.4f} s/iteration, est. error "
+                   "{:.2f} -> {:.2f} px; {} and {}",
+                   rows_.size(), totals_.frames, j["mean_frame_s"].get<double>(), j["mean_iteration_s"].get<double>(),
+                   Mean(totals_.initial_errors), Mean(totals_.final_errors), args_.out, path)
             << std::endl;
 }
 
@@ -275,10 +279,10 @@ ShardManifest RefineRun::ExpectedManifest(const std::string& proposals_bytes) co
   m.proposals = args_.proposals;
   m.proposals_hash = ContentHash(proposals_bytes);
   m.proposals_rows = proposals_.size();
-  m.run_hash = ContentHash(fmt::format("{}|critics={}{}|split={}|batch_frames={}|time={}", OptionsHash(config_),
-                                       args_.critics, args_.fallback.empty() ? "" : "|fallback=" + args_.fallback,
-                                       args_.split, args_.batch_frames,
-                                       args_.time_mode == RefineTimeMode::kRefine ? "refine" : "total"));
+  m.run_hash =
+      ContentHash(fmt::format("{}|critics={}{}|split={}|batch_frames={}|time={}", OptionsHash(config_), args_.critics,
+                              args_.fallback.empty() ? "" : "|fallback=" + args_.fallback, args_.split,
+                              args_.batch_frames, args_.time_mode == RefineTimeMode::kRefine ? "refine" : "total"));
   m.rows = rows_;
   return m;
 }
@@ -303,14 +307,16 @@ bool RefineRun::SkipCompleteShard(const ShardManifest& expected) const {
 
 void RefineRun::WarnAboutTimes() const {
   if (totals_.frames_without_proposal_time > 0) {
-    PPC_LOG_WARN("{} of {} frames have proposals with time -1 (unknown) in {}: their refined time is the "
-                 "refinement's alone, not the whole method's",
-                 totals_.frames_without_proposal_time, totals_.frames, args_.proposals);
+    PPC_LOG_WARN(
+        "{} of {} frames have proposals with time -1 (unknown) in {}: their refined time is the "
+        "refinement's alone, not the whole method's",
+        totals_.frames_without_proposal_time, totals_.frames, args_.proposals);
   }
   if (totals_.frames_with_differing_times > 0) {
-    PPC_LOG_WARN("{} frames of {} have rows with different times (BOP expects one per image): the largest was "
-                 "added to the refinement time",
-                 totals_.frames_with_differing_times, args_.proposals);
+    PPC_LOG_WARN(
+        "{} frames of {} have rows with different times (BOP expects one per image): the largest was "
+        "added to the refinement time",
+        totals_.frames_with_differing_times, args_.proposals);
   }
 }
 
@@ -339,8 +345,8 @@ int RefineRun::Run() {
   const ShardManifest manifest = args_.num_shards > 0 ? ExpectedManifest(proposals_bytes) : ShardManifest{};
   if (args_.num_shards > 0 && SkipCompleteShard(manifest)) return 0;
   if (args_.num_shards > 0 && rows_.empty()) {
-    PPC_LOG_WARN("shard {} of {} has no frames (fewer frames than shards in {}): a header-only CSV",
-                 args_.shard_index, args_.num_shards, args_.proposals);
+    PPC_LOG_WARN("shard {} of {} has no frames (fewer frames than shards in {}): a header-only CSV", args_.shard_index,
+                 args_.num_shards, args_.proposals);
   }
   std::vector<PoseEstimate> rows;
   for (const size_t i : rows_) rows.push_back(proposals_[i]);
@@ -350,8 +356,8 @@ int RefineRun::Run() {
   std::set<int> ids;
   for (const size_t i : rows_) ids.insert(proposals_[i].obj_id);
   Renderer* r = args_.critics == "oracle" ? nullptr : renderer();
-  objects_ = LoadEvalObjects(dataset_, std::vector<int>(ids.begin(), ids.end()), args_.critics, config_, r,
-                             args_.fallback);
+  objects_ =
+      LoadEvalObjects(dataset_, std::vector<int>(ids.begin(), ids.end()), args_.critics, config_, r, args_.fallback);
   if (!args_.montage_dir.empty()) EnsureDirectory(args_.montage_dir);
   Progress progress("refine frames", static_cast<int64_t>(frames.size()));
   for (size_t b = 0; b < frames.size(); b += args_.batch_frames) {
@@ -371,8 +377,9 @@ void RefineCommandOptions::Check() const {
   PPC_CHECK_MSG(!dataset.empty(), "--dataset is required");
   PPC_CHECK_MSG(!proposals.empty(), "--proposals is required");
   PPC_CHECK_MSG(!out.empty(), "--out is required");
-  PPC_CHECK_MSG(!IsStdout(out), "--out -: refine writes OUT.summary.json and resolved_config.yaml beside its CSV, "
-                                "so it needs a file name");
+  PPC_CHECK_MSG(!IsStdout(out),
+                "--out -: refine writes OUT.summary.json and resolved_config.yaml beside its CSV, "
+                "so it needs a file name");
   PPC_CHECK_MSG(!critics.empty(), "--critics is required (a folder, 'generic', a checkpoint or 'oracle')");
   PPC_CHECK_MSG(fallback.empty() || critics != "oracle", "--fallback needs --critics DIR: the oracle needs no critic");
   PPC_CHECK_GE(montage_count, 0);

@@ -27,8 +27,7 @@ T Field(const nlohmann::json& j, const char* key, const std::string& path) {
   try {
     return j.at(key).get<T>();
   } catch (const nlohmann::json::exception&) {
-    throw IoError(
-        fmt::format("{}: field '{}' has the wrong type ({})", path, key, j.at(key).dump()));
+    throw IoError(fmt::format("{}: field '{}' has the wrong type ({})", path, key, j.at(key).dump()));
   }
 }
 
@@ -72,15 +71,13 @@ void CheckSameRun(const ShardManifest& m,
                   const std::string& csv,
                   const ShardManifest& ref,
                   const std::string& ref_csv) {
-  const auto foreign = [&](const std::string& field, const std::string& got,
-                           const std::string& want) {
-    throw IoError(fmt::format(
-        "{}: a foreign shard: field '{}' of its sidecar is {} but {} for {} (proposals {}); "
-        "shards of one refine run over one proposals file only",
-        csv, field, got, want, ref_csv, ref.proposals));
+  const auto foreign = [&](const std::string& field, const std::string& got, const std::string& want) {
+    throw IoError(
+        fmt::format("{}: a foreign shard: field '{}' of its sidecar is {} but {} for {} (proposals {}); "
+                    "shards of one refine run over one proposals file only",
+                    csv, field, got, want, ref_csv, ref.proposals));
   };
-  if (m.proposals_hash != ref.proposals_hash)
-    foreign("proposals_hash", m.proposals_hash, ref.proposals_hash);
+  if (m.proposals_hash != ref.proposals_hash) foreign("proposals_hash", m.proposals_hash, ref.proposals_hash);
   if (m.proposals_rows != ref.proposals_rows) {
     foreign("proposals_rows", std::to_string(m.proposals_rows), std::to_string(ref.proposals_rows));
   }
@@ -90,33 +87,25 @@ void CheckSameRun(const ShardManifest& m,
 }
 
 // The data lines of a checked shard, verified against its sidecar.
-std::vector<std::string> ShardDataLines(const std::string& csv,
-                                        const ShardManifest& m,
-                                        std::string* header) {
+std::vector<std::string> ShardDataLines(const std::string& csv, const ShardManifest& m, std::string* header) {
   std::vector<std::string> lines = Lines(ReadFile(csv));
   if (lines.empty()) throw IoError(fmt::format("{}: empty shard CSV (no header)", csv));
   if (header->empty()) *header = lines.front();
   if (lines.front() != *header)
-    throw IoError(
-        fmt::format("{}: line 1: header '{}' differs from '{}'", csv, lines.front(), *header));
+    throw IoError(fmt::format("{}: line 1: header '{}' differs from '{}'", csv, lines.front(), *header));
   if (lines.size() - 1 != m.rows.size()) {
-    throw IoError(fmt::format("{}: {} data rows but its sidecar lists {}", csv, lines.size() - 1,
-                              m.rows.size()));
+    throw IoError(fmt::format("{}: {} data rows but its sidecar lists {}", csv, lines.size() - 1, m.rows.size()));
   }
   return std::vector<std::string>(lines.begin() + 1, lines.end());
 }
 
 }  // namespace
 
-std::string ContentHash(const std::string& bytes) {
-  return fmt::format("{:016x}", HashString(bytes));
-}
+std::string ContentHash(const std::string& bytes) { return fmt::format("{:016x}", HashString(bytes)); }
 
 std::string SidecarPath(const std::string& csv_path) { return csv_path + kSidecarSuffix; }
 
-std::vector<size_t> ShardRows(const std::vector<PoseEstimate>& proposals,
-                              int num_shards,
-                              int shard_index) {
+std::vector<size_t> ShardRows(const std::vector<PoseEstimate>& proposals, int num_shards, int shard_index) {
   PPC_CHECK_GT(num_shards, 0);
   PPC_CHECK_GE(shard_index, 0);
   PPC_CHECK_LT(shard_index, num_shards);
@@ -127,16 +116,13 @@ std::vector<size_t> ShardRows(const std::vector<PoseEstimate>& proposals,
   std::vector<size_t> rows;
   for (size_t i = 0; i < proposals.size(); ++i) {
     const size_t position = frame_position.at({proposals[i].scene_id, proposals[i].im_id});
-    if (position % static_cast<size_t>(num_shards) == static_cast<size_t>(shard_index))
-      rows.push_back(i);
+    if (position % static_cast<size_t>(num_shards) == static_cast<size_t>(shard_index)) rows.push_back(i);
   }
   return rows;
 }
 
 std::pair<uint64_t, uint64_t> FrameSeedKey(int scene_id, int im_id, size_t row_in_frame) {
-  return {
-      (static_cast<uint64_t>(static_cast<uint32_t>(scene_id)) << 32) | static_cast<uint32_t>(im_id),
-      row_in_frame};
+  return {(static_cast<uint64_t>(static_cast<uint32_t>(scene_id)) << 32) | static_cast<uint32_t>(im_id), row_in_frame};
 }
 
 void WriteShardManifest(const ShardManifest& m, const std::string& csv_path) {
@@ -157,8 +143,7 @@ ShardManifest ReadShardManifest(const std::string& csv_path) {
   const std::string path = SidecarPath(csv_path);
   if (!fs::exists(path)) {
     throw IoError(fmt::format(
-        "{}: no shard sidecar {} (a shard CSV of `ppc_eval refine --num-shards`, run to the end?)",
-        csv_path, path));
+        "{}: no shard sidecar {} (a shard CSV of `ppc_eval refine --num-shards`, run to the end?)", csv_path, path));
   }
   nlohmann::json j;
   try {
@@ -170,8 +155,8 @@ ShardManifest ReadShardManifest(const std::string& csv_path) {
   m.num_shards = Field<int>(j, "num_shards", path);
   m.shard_index = Field<int>(j, "shard_index", path);
   if (m.num_shards < 1 || m.shard_index < 0 || m.shard_index >= m.num_shards) {
-    throw IoError(fmt::format("{}: field 'shard_index' {} is not in [0, num_shards = {})", path,
-                              m.shard_index, m.num_shards));
+    throw IoError(
+        fmt::format("{}: field 'shard_index' {} is not in [0, num_shards = {})", path, m.shard_index, m.num_shards));
   }
   m.proposals = Field<std::string>(j, "proposals", path);
   m.proposals_hash = Field<std::string>(j, "proposals_hash", path);
@@ -181,8 +166,7 @@ ShardManifest ReadShardManifest(const std::string& csv_path) {
   m.rows = Field<std::vector<size_t>>(j, "rows", path);
   for (const size_t r : m.rows) {
     if (r >= m.proposals_rows)
-      throw IoError(
-          fmt::format("{}: field 'rows': row {} >= proposals_rows {}", path, r, m.proposals_rows));
+      throw IoError(fmt::format("{}: field 'rows': row {} >= proposals_rows {}", path, r, m.proposals_rows));
   }
   return m;
 }
@@ -200,8 +184,7 @@ bool ShardComplete(const std::string& csv_path, const ShardManifest& expected, s
     return false;
   }
   const bool same = m.num_shards == expected.num_shards && m.shard_index == expected.shard_index &&
-                    m.proposals_hash == expected.proposals_hash &&
-                    m.proposals_rows == expected.proposals_rows &&
+                    m.proposals_hash == expected.proposals_hash && m.proposals_rows == expected.proposals_rows &&
                     m.run_hash == expected.run_hash && m.rows == expected.rows;
   if (!same)
     *why = SidecarPath(csv_path) + " is of another shard, proposals file or configuration";
@@ -221,10 +204,10 @@ ShardSet CheckShardSet(const std::vector<std::string>& paths) {
     if (!fs::exists(csv)) throw IoError(fmt::format("{}: no such shard CSV", csv));
     const ShardManifest m = ReadShardManifest(csv);
     if (ContentHash(ReadFile(csv)) != m.csv_hash) {
-      throw IoError(fmt::format(
-          "{}: its bytes do not match field 'csv_hash' of {} (changed or truncated after "
-          "refine wrote it?); rerun that shard",
-          csv, SidecarPath(csv)));
+      throw IoError(
+          fmt::format("{}: its bytes do not match field 'csv_hash' of {} (changed or truncated after "
+                      "refine wrote it?); rerun that shard",
+                      csv, SidecarPath(csv)));
     }
     if (by_index.empty()) {
       first = m;
@@ -235,16 +218,15 @@ ShardSet CheckShardSet(const std::vector<std::string>& paths) {
     }
     std::string& slot = by_index[m.shard_index];
     if (!slot.empty()) {
-      throw IoError(fmt::format("{}: shard {} of {} given twice (also {})", csv, m.shard_index,
-                                m.num_shards, slot));
+      throw IoError(fmt::format("{}: shard {} of {} given twice (also {})", csv, m.shard_index, m.num_shards, slot));
     }
     slot = csv;
     manifests[m.shard_index] = m;
   }
   for (size_t i = 0; i < by_index.size(); ++i) {
     if (by_index[i].empty()) {
-      throw IoError(fmt::format("shard {} of {} is missing (proposals {}; given: {})", i,
-                                by_index.size(), first.proposals, fmt::join(csvs, ", ")));
+      throw IoError(fmt::format("shard {} of {} is missing (proposals {}; given: {})", i, by_index.size(),
+                                first.proposals, fmt::join(csvs, ", ")));
     }
   }
   set.csvs = by_index;
@@ -262,8 +244,7 @@ std::string MergeShardCsvs(const ShardSet& shards) {
     const std::vector<std::string> lines = ShardDataLines(shards.csvs[s], m, &header);
     for (size_t i = 0; i < lines.size(); ++i) {
       if (filled[m.rows[i]])
-        throw IoError(fmt::format("{}: row {} of the proposals is also in another shard",
-                                  shards.csvs[s], m.rows[i]));
+        throw IoError(fmt::format("{}: row {} of the proposals is also in another shard", shards.csvs[s], m.rows[i]));
       filled[m.rows[i]] = true;
       merged[m.rows[i]] = lines[i];
     }

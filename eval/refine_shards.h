@@ -35,9 +35,7 @@ std::string SidecarPath(const std::string& csv_path);
 
 // The proposals rows (0-based, ascending) of shard `shard_index` of `num_shards`, by the
 // round-robin rule above. Precondition: 0 <= shard_index < num_shards.
-std::vector<size_t> ShardRows(const std::vector<PoseEstimate>& proposals,
-                              int num_shards,
-                              int shard_index);
+std::vector<size_t> ShardRows(const std::vector<PoseEstimate>& proposals, int num_shards, int shard_index);
 
 // The refiner's seed key of a row (Refiner::SeedKey): the frame and the row's place among the
 // frame's rows, never its position in the run or batch, so a row refines the same in any shard.

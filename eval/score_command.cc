@@ -29,8 +29,9 @@ void ScoreOptions::Check() const {
     throw ConfigError("ppc_eval score: --bop '" + bop + "': expected auto, on or off");
   }
   if (!instances.empty() && results.size() > 1) {
-    throw ConfigError("ppc_eval score: --instances takes one --results file; with several use --out DIR "
-                      "(instances_<column>.csv each)");
+    throw ConfigError(
+        "ppc_eval score: --instances takes one --results file; with several use --out DIR "
+        "(instances_<column>.csv each)");
   }
   if (json == "-" && instances == "-") {
     throw ConfigError("ppc_eval score: --json - and --instances - both want standard output; give one a file name");
@@ -42,24 +43,29 @@ void ScoreOptions::Check() const {
     b.Check();
   } catch (const std::invalid_argument& e) {
     throw ConfigError(std::string("ppc_eval score: --mssd-th/--mspd-th/--vsd-tau/--vsd-th need positive values and "
-                                  "--vsd-delta > 0: ") + e.what());
+                                  "--vsd-delta > 0: ") +
+                      e.what());
   }
   metrics.Check();
 }
 
 void SetupScore(CLI::App& app) {
   auto opt = std::make_shared<ScoreOptions>();
-  CLI::App* sub = app.add_subcommand("score", "score BOP results CSVs: ADD(-S), reproj(-s), 5cm/5deg(-s) recalls and "
-                                              "the BOP 19 AR_VSD, AR_MSSD, AR_MSPD, AR");
+  CLI::App* sub = app.add_subcommand("score",
+                                     "score BOP results CSVs: ADD(-S), reproj(-s), 5cm/5deg(-s) recalls and "
+                                     "the BOP 19 AR_VSD, AR_MSSD, AR_MSPD, AR");
   sub->add_option("--dataset", opt->dataset, "BOP dataset root")->required();
   sub->add_option("--split", opt->split, "split folder (test, train, ...)")->required();
-  sub->add_option("--results", opt->results, "BOP results CSV, or a folder of `refine --num-shards` shards scored as one CSV (repeatable: "
-                  "one column each)")->required();
+  sub->add_option("--results", opt->results,
+                  "BOP results CSV, or a folder of `refine --num-shards` shards scored as one CSV (repeatable: "
+                  "one column each)")
+      ->required();
   sub->add_option("--targets", opt->targets, "test_targets_bop19.json-style targets (default: every GT instance)");
   sub->add_option("--obj", opt->objects, "scored obj_ids, comma-separated (default: all)")
       ->delimiter(',')
       ->check(IntInRange(1, 999999));
-  CLI::Option* objects = sub->add_option("--objects", opt->objects, "deprecated alias of --obj")->delimiter(',')->group("");
+  CLI::Option* objects =
+      sub->add_option("--objects", opt->objects, "deprecated alias of --obj")->delimiter(',')->group("");
   CLI::Option* sym = sub->add_option("--symmetric", opt->symmetric,
                                      "obj_ids scored with ADD-S (default: those models_info declares symmetric)")
                          ->delimiter(',')
@@ -67,14 +73,17 @@ void SetupScore(CLI::App& app) {
   sub->add_option("--json", opt->json, "write the recalls as JSON here (- : standard output)");
   sub->add_option("--table", opt->table, "printed table format: md, latex or csv")->capture_default_str();
   sub->add_option("--out", opt->out, "write scores.{json,md,tex,csv} and instances_<column>.csv into this folder");
-  sub->add_option("--instances", opt->instances, "write the per-instance CSV (errors, pass flags) here (- : standard output)");
+  sub->add_option("--instances", opt->instances,
+                  "write the per-instance CSV (errors, pass flags) here (- : standard output)");
   sub->add_option("--bop", opt->bop, "BOP 19 metrics: auto (when scene_gt_info and the image width are there), on, off")
       ->capture_default_str();
   sub->add_flag("--no-vsd", opt->no_vsd, "skip VSD (no depth reading or rendering)");
   BopOptions& b = opt->bop_metrics;
   sub->add_option("--mssd-th", b.mssd_th, "MSSD thresholds, x diameter")->delimiter(',')->capture_default_str();
   sub->add_option("--mspd-th", b.mspd_th, "MSPD thresholds, px at 640 px width")->delimiter(',')->capture_default_str();
-  sub->add_option("--vsd-tau", b.vsd_tau, "VSD misalignment tolerances tau, x diameter")->delimiter(',')->capture_default_str();
+  sub->add_option("--vsd-tau", b.vsd_tau, "VSD misalignment tolerances tau, x diameter")
+      ->delimiter(',')
+      ->capture_default_str();
   sub->add_option("--vsd-th", b.vsd_th, "VSD correctness thresholds")->delimiter(',')->capture_default_str();
   sub->add_option("--vsd-delta", b.vsd_delta_mm, "VSD visibility tolerance delta, mm")->capture_default_str();
   sub->add_option("--visib-gt-min", b.visib_gt_min, "BOP metrics count instances with visib_fract >= this")
@@ -136,7 +145,8 @@ std::string Summary(const std::vector<RecallTable>& tables, const std::vector<st
     line += fmt::format("\n{} vs {}: passing before, failing after:", names[i], names[0]);
     for (Metric m : {Metric::kAddS, Metric::kReprojS, Metric::kCm5Deg5S}) {
       const Regressions r = CountRegressions(tables[0], tables[i], m);
-      line += fmt::format(" {} {} of {} ({:.1f} %);", MetricTitle(m), r.failed_after, r.passed_before, 100.0 * r.Share());
+      line +=
+          fmt::format(" {} {} of {} ({:.1f} %);", MetricTitle(m), r.failed_after, r.passed_before, 100.0 * r.Share());
     }
     line.pop_back();
   }
@@ -183,7 +193,8 @@ std::optional<BopOptions> ResolveBop(const ScoreOptions& o, const BopDataset& da
     const int scene_id = *set.scenes_without_gt_info.begin();
     const std::string path = dataset.SceneDir(o.split, scene_id) + "/scene_gt_info.json";
     why = path + (std::filesystem::exists(path) ? " lacks a scored image" : " is missing") +
-          " (the BOP metrics count instances with visib_fract >= " + fmt::format("{:g}", o.bop_metrics.visib_gt_min) + ")";
+          " (the BOP metrics count instances with visib_fract >= " + fmt::format("{:g}", o.bop_metrics.visib_gt_min) +
+          ")";
   }
   BopOptions b = o.bop_metrics;
   b.image_width = o.im_width > 0 ? o.im_width : DatasetImageWidth(dataset.root());
@@ -197,7 +208,9 @@ std::optional<BopOptions> ResolveBop(const ScoreOptions& o, const BopDataset& da
 }
 
 // The VSD depth source, or null (with a warning when depth/ is missing).
-std::unique_ptr<RenderedDepthSource> ResolveVsd(const ScoreOptions& o, const BopDataset& dataset, const ScoringSet& set) {
+std::unique_ptr<RenderedDepthSource> ResolveVsd(const ScoreOptions& o,
+                                                const BopDataset& dataset,
+                                                const ScoringSet& set) {
   if (o.no_vsd) return nullptr;
   std::set<int> scenes;
   for (const auto& [key, group] : set.groups) scenes.insert(std::get<0>(key));
@@ -210,8 +223,10 @@ std::unique_ptr<RenderedDepthSource> ResolveVsd(const ScoreOptions& o, const Bop
 }
 
 // Writes every output (each atomically); called once everything is computed.
-void WriteOutputs(const ScoreOptions& options, const std::vector<RecallTable>& tables,
-                  const std::vector<std::string>& names, const std::string& json) {
+void WriteOutputs(const ScoreOptions& options,
+                  const std::vector<RecallTable>& tables,
+                  const std::vector<std::string>& names,
+                  const std::string& json) {
   const std::vector<double>& taus = options.bop_metrics.vsd_tau;
   std::vector<std::string> instances;
   for (const RecallTable& t : tables) instances.push_back(InstancesCsv(t, taus));
@@ -234,8 +249,9 @@ void WarnNoValidInstances(const RecallTable& table, const std::string& source) {
   if (!table.bop_scored) return;
   for (const auto& [obj_id, counts] : table.bop) {
     if (counts.targets == 0) {
-      Warn(source + ": object " + std::to_string(obj_id) + " has no instance with visib_fract >= the minimum; its BOP "
-                    "metrics are null and the mean leaves it out");
+      Warn(source + ": object " + std::to_string(obj_id) +
+           " has no instance with visib_fract >= the minimum; its BOP "
+           "metrics are null and the mean leaves it out");
     }
   }
 }

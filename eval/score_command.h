@@ -6,7 +6,8 @@
 // definitions"): ADD(-S)-0.1d, ADD-0.1d, reproj(-s)-5px, 5cm/5deg(-s) per object, and the BOP 19
 // average recalls AR_VSD, AR_MSSD, AR_MSPD, AR (core/metrics/bop_recall.h), one column per results
 // file (a folder of `refine --num-shards` shard CSVs + sidecars is checked and merged like `ppc_eval
-// merge` into one column, docs/scaling.md). Prints the tables (Markdown unless --table says otherwise) and a one-line summary.
+// merge` into one column, docs/scaling.md). Prints the tables (Markdown unless --table says otherwise) and a one-line
+// summary.
 // --json writes the recalls (one results file: the flat JSON of RecallJson; several: keyed by
 // column name); --out DIR writes scores.json, scores.md, scores.tex, scores.csv and
 // instances_<column>.csv per results file; --instances the per-instance CSV of one results file.

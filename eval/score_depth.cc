@@ -1,7 +1,7 @@
 #include "eval/score_depth.h"
 
-#include <filesystem>
 #include <fmt/format.h>
+#include <filesystem>
 
 #include "core/io/bop/depth.h"
 #include "core/io/mesh.h"
@@ -12,7 +12,9 @@
 
 namespace ppc {
 
-RenderedDepthSource::RenderedDepthSource(const BopDataset& dataset, const std::string& split, const std::string& dump_dir)
+RenderedDepthSource::RenderedDepthSource(const BopDataset& dataset,
+                                         const std::string& split,
+                                         const std::string& dump_dir)
     : dataset_(dataset), split_(split), dump_dir_(dump_dir) {
   if (!dump_dir_.empty()) EnsureDirectory(dump_dir_);
 }
@@ -39,7 +41,8 @@ Renderer& RenderedDepthSource::RendererFor(cv::Size size) {
     try {
       renderer_ = std::make_unique<Renderer>(o);
     } catch (const RenderError& e) {
-      throw RenderError(std::string(e.what()) + "; VSD needs the EGL renderer for its depth renders (--no-vsd skips VSD)");
+      throw RenderError(std::string(e.what()) +
+                        "; VSD needs the EGL renderer for its depth renders (--no-vsd skips VSD)");
     }
     renderer_size_ = {o.max_width, o.max_height};
     PPC_LOG_INFO("VSD depth renders: {} ({}x{})", renderer_->gl_renderer(), o.max_width, o.max_height);
@@ -48,7 +51,10 @@ Renderer& RenderedDepthSource::RendererFor(cv::Size size) {
   return *renderer_;
 }
 
-cv::Mat RenderedDepthSource::RenderDepth(int obj_id, const Rigid3d& cam_from_model, const Intrinsics& k, cv::Size size) {
+cv::Mat RenderedDepthSource::RenderDepth(int obj_id,
+                                         const Rigid3d& cam_from_model,
+                                         const Intrinsics& k,
+                                         cv::Size size) {
   Renderer& renderer = RendererFor(size);
   if (!mesh_ids_.count(obj_id)) mesh_ids_[obj_id] = renderer.AddMesh(LoadMesh(dataset_.ModelPath(obj_id)));
   RenderRequest r;
@@ -64,10 +70,11 @@ cv::Mat RenderedDepthSource::RenderDepth(int obj_id, const Rigid3d& cam_from_mod
   if (!dump_dir_.empty()) {
     const Eigen::Matrix3d& R = cam_from_model.rotation;
     const Eigen::Vector3d& t = cam_from_model.translation;
-    index_ += fmt::format("{},{},{},{},{:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g},"
-                          "{:.17g} {:.17g} {:.17g}\n",
-                          renders_, std::get<0>(test_key_), std::get<1>(test_key_), obj_id, R(0, 0), R(0, 1), R(0, 2),
-                          R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2), t(0), t(1), t(2));
+    index_ += fmt::format(
+        "{},{},{},{},{:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g},"
+        "{:.17g} {:.17g} {:.17g}\n",
+        renders_, std::get<0>(test_key_), std::get<1>(test_key_), obj_id, R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1),
+        R(1, 2), R(2, 0), R(2, 1), R(2, 2), t(0), t(1), t(2));
     WriteNpy(depth, fmt::format("{}/render_{}.npy", dump_dir_, renders_));
   }
   ++renders_;
@@ -80,7 +87,9 @@ void RenderedDepthSource::FinishDump() const {
   if (!dump_dir_.empty()) WriteFileAtomic(dump_dir_ + "/index.csv", "n,scene_id,im_id,obj_id,R,t\n" + index_);
 }
 
-bool SplitHasDepth(const BopDataset& dataset, const std::string& split, const std::set<int>& scene_ids,
+bool SplitHasDepth(const BopDataset& dataset,
+                   const std::string& split,
+                   const std::set<int>& scene_ids,
                    std::string* missing) {
   for (int scene_id : scene_ids) {
     const std::string dir = dataset.SceneDir(split, scene_id) + "/depth";
@@ -94,7 +103,8 @@ bool SplitHasDepth(const BopDataset& dataset, const std::string& split, const st
 
 void WriteNpy(const cv::Mat& image, const std::string& path) {
   PPC_CHECK_EQ(image.type(), CV_32FC1);
-  std::string header = fmt::format("{{'descr': '<f4', 'fortran_order': False, 'shape': ({}, {}), }}", image.rows, image.cols);
+  std::string header =
+      fmt::format("{{'descr': '<f4', 'fortran_order': False, 'shape': ({}, {}), }}", image.rows, image.cols);
   while ((10 + header.size() + 1) % 64 != 0) header += ' ';
   header += '\n';
   std::string bytes = std::string("\x93NUMPY\x01\x00", 8);

@@ -48,7 +48,9 @@ class RenderedDepthSource : public DepthSource {
 
 // Whether every scene of `scene_ids` in the split has a depth/ folder; `missing` gets the first
 // folder that does not.
-bool SplitHasDepth(const BopDataset& dataset, const std::string& split, const std::set<int>& scene_ids,
+bool SplitHasDepth(const BopDataset& dataset,
+                   const std::string& split,
+                   const std::set<int>& scene_ids,
                    std::string* missing);
 
 // Writes a CV_32FC1 image as a little-endian float32 .npy (numpy format 1.0), atomically.

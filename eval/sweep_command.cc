@@ -47,8 +47,11 @@ Eigen::Vector3d Axis(const std::string& name) {
   return Eigen::Vector3d::UnitZ();
 }
 
-void SweepFrame(const SweepCommandOptions& args, const EvalConfig& config, const BopDataset& dataset,
-                const FrameSpec& spec, EvalObject& object) {
+void SweepFrame(const SweepCommandOptions& args,
+                const EvalConfig& config,
+                const BopDataset& dataset,
+                const FrameSpec& spec,
+                EvalObject& object) {
   const Scene& scene = dataset.LoadScene(args.split, spec.scene_id);
   const auto gt_it = scene.gt.find(spec.im_id);
   const GtInstance* gt = nullptr;
@@ -80,10 +83,9 @@ void SweepFrame(const SweepCommandOptions& args, const EvalConfig& config, const
   if (object.critic) {
     fn = std::make_unique<CriticErrorFunction>(object.critic.get(), rgb, k);
   } else {
-    fn = std::make_unique<OracleErrorFunction>(k, object.points, object.model.diameter_mm, gt->cam_from_model,
-                                               std::vector<Rigid3d>{},
-                                               OracleErrorOptions{config.refine.zoom_scale, config.refine.reference_patch_size,
-                                                                  config.oracle.max_points});
+    fn = std::make_unique<OracleErrorFunction>(
+        k, object.points, object.model.diameter_mm, gt->cam_from_model, std::vector<Rigid3d>{},
+        OracleErrorOptions{config.refine.zoom_scale, config.refine.reference_patch_size, config.oracle.max_points});
   }
   const std::vector<double> estimated = fn->Evaluate(poses);
   std::vector<double> truth;
@@ -97,11 +99,12 @@ void SweepFrame(const SweepCommandOptions& args, const EvalConfig& config, const
                                        spec.obj_id, depth ? "_depth" : "");
   WriteFileAtomic(stem + ".csv", csv);
   const size_t best = std::min_element(estimated.begin(), estimated.end()) - estimated.begin();
-  const std::vector<PlotCurve> curves = {{args.critics == "oracle" ? "estimated (oracle)" : "estimated (critic)", estimated, cv::Scalar(30, 90, 200)},
-                                         {"true eq. (1)", truth, cv::Scalar(0, 0, 0)}};
+  const std::vector<PlotCurve> curves = {
+      {args.critics == "oracle" ? "estimated (oracle)" : "estimated (critic)", estimated, cv::Scalar(30, 90, 200)},
+      {"true eq. (1)", truth, cv::Scalar(0, 0, 0)}};
   const std::vector<PlotMarker> markers = {
-      {angles[best], estimated[best], fmt::format("est. min {:+.{}f} {}", angles[best], depth ? 1 : 0, depth ? "%" : "deg"),
-       cv::Scalar(200, 30, 30)}};
+      {angles[best], estimated[best],
+       fmt::format("est. min {:+.{}f} {}", angles[best], depth ? 1 : 0, depth ? "%" : "deg"), cv::Scalar(200, 30, 30)}};
   const std::string what = depth ? "depth along the ray" : "rotation about camera " + args.axis + " axis";
   WriteImage(PlotCurves(angles, curves, markers,
                         fmt::format("scene {} image {} object {}: {}", spec.scene_id, spec.im_id, spec.obj_id, what),

@@ -24,7 +24,7 @@ struct SweepCommandOptions {
   std::string axis = "y";           // camera axis of the rotation, or "depth"
   double range_deg = 30.0;
   double step_deg = 1.0;
-  std::string out;                  // output folder
+  std::string out;  // output folder
   void Check() const;
 };
 

@@ -24,10 +24,11 @@ int RunUpgradeCritic(const UpgradeCommandOptions& options) {
   const CriticContract c = UpgradeCheckpoint(
       options.in, options.out, options.zoom_scale > 0 ? std::optional<double>(options.zoom_scale) : std::nullopt,
       options.reference_size > 0 ? std::optional<int>(options.reference_size) : std::nullopt);
-  std::cout << fmt::format("ppc_eval upgrade-critic: {} -> {}: zoom scale {}, reference patch {} px, input {} px, "
-                           "render {} px x{}",
-                           options.in, options.out, c.patch.zoom_scale, c.patch.reference_size, c.patch.input_size,
-                           c.patch.render_size, c.patch.render_supersample)
+  std::cout << fmt::format(
+                   "ppc_eval upgrade-critic: {} -> {}: zoom scale {}, reference patch {} px, input {} px, "
+                   "render {} px x{}",
+                   options.in, options.out, c.patch.zoom_scale, c.patch.reference_size, c.patch.input_size,
+                   c.patch.render_size, c.patch.render_supersample)
             << std::endl;
   return 0;
 }

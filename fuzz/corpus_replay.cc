@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
       try {
         accepted += ppc::fuzz::RunOne(target, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
       } catch (const std::exception& e) {
-        std::cerr << "FAIL " << file << ": " << target.name << " threw something other than IoError / ConfigError: " << e.what() << "\n";
+        std::cerr << "FAIL " << file << ": " << target.name
+                  << " threw something other than IoError / ConfigError: " << e.what() << "\n";
         ++failures;
       }
     }

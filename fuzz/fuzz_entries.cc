@@ -72,14 +72,10 @@ void LoadConfigFile(const std::string& path, const std::string& overrides) {
 
 const std::vector<FuzzTarget>& Targets() {
   static const std::vector<FuzzTarget> targets = {
-      {"bop_scene_gt", ".json", ReadSceneGtFile},
-      {"bop_scene_gt_info", ".json", ReadSceneGtInfoFile},
-      {"bop_scene_camera", ".json", ReadSceneCameraFile},
-      {"bop_camera", ".json", ReadCameraFile},
-      {"bop_models_info", ".json", ReadModelsInfoFile},
-      {"bop_targets", ".json", ReadTargetsFile},
-      {"results_csv", ".csv", ReadResultsFile},
-      {"ply_mesh", ".ply", LoadMeshFile},
+      {"bop_scene_gt", ".json", ReadSceneGtFile},         {"bop_scene_gt_info", ".json", ReadSceneGtInfoFile},
+      {"bop_scene_camera", ".json", ReadSceneCameraFile}, {"bop_camera", ".json", ReadCameraFile},
+      {"bop_models_info", ".json", ReadModelsInfoFile},   {"bop_targets", ".json", ReadTargetsFile},
+      {"results_csv", ".csv", ReadResultsFile},           {"ply_mesh", ".ply", LoadMeshFile},
       {"yaml_config", ".yaml", LoadConfigFile},
   };
   return targets;

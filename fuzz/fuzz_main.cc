@@ -1,6 +1,6 @@
 // libFuzzer entry of one target (PPC_FUZZ_TARGET, set per executable in fuzz/CMakeLists.txt).
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 
 #include "fuzz/fuzz_entries.h"
 

@@ -24,8 +24,13 @@ std::string Format(double v) {
 }
 
 // One panel: axes box at `area`, x = epochs, y from the data range (or [lo, hi] if given).
-void DrawPanel(cv::Mat& img, const cv::Rect& area, const std::vector<int>& x, const std::vector<Series>& series,
-               const std::string& y_label, double lo, double hi) {
+void DrawPanel(cv::Mat& img,
+               const cv::Rect& area,
+               const std::vector<int>& x,
+               const std::vector<Series>& series,
+               const std::string& y_label,
+               double lo,
+               double hi) {
   if (lo >= hi) {
     lo = 1e300;
     hi = -1e300;
@@ -46,12 +51,12 @@ void DrawPanel(cv::Mat& img, const cv::Rect& area, const std::vector<int>& x, co
   }
   for (int t = 0; t <= 4; ++t) {
     const int e = x0 + (x1 - x0) * t / 4;
-    cv::putText(img, std::to_string(e), {px(e) - 5, area.y + area.height + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                black, 1, cv::LINE_AA);
+    cv::putText(img, std::to_string(e), {px(e) - 5, area.y + area.height + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1,
+                cv::LINE_AA);
   }
   cv::rectangle(img, area, black, 1);
-  cv::putText(img, "epoch", {area.x + area.width / 2 - 20, area.y + area.height + 38}, cv::FONT_HERSHEY_SIMPLEX,
-              0.5, black, 1, cv::LINE_AA);
+  cv::putText(img, "epoch", {area.x + area.width / 2 - 20, area.y + area.height + 38}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              black, 1, cv::LINE_AA);
   cv::putText(img, y_label, {area.x, area.y - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
   for (size_t k = 0; k < series.size(); ++k) {
     const Series& s = series[k];

@@ -10,9 +10,9 @@
 namespace ppc {
 
 struct EpochRecord {
-  int epoch = 0;             // 1-based
+  int epoch = 0;  // 1-based
   double lr = 0;
-  double train_loss = 0;     // mean over the epoch's batches
+  double train_loss = 0;  // mean over the epoch's batches
   double val_mae_px = 0;
   double val_spearman = 0;
   double val_spearman_near = 0;

@@ -1,8 +1,8 @@
 #include "train/distributed.h"
 
+#include <fmt/format.h>
 #include <cerrno>
 #include <cstdlib>
-#include <fmt/format.h>
 #include <limits>
 
 #include "core/util/errors.h"
@@ -47,13 +47,14 @@ DistributedEnv DistributedEnvFromEnvironment() {
     env.source = "SLURM_PROCID/SLURM_NTASKS";
     const char* nodes = Get("SLURM_NNODES");
     if (env.world_size > 1 && nodes && ParseInt("SLURM_NNODES", nodes, 1, kMax) > 1 && !Get("MASTER_ADDR"))
-      throw ConfigError(fmt::format("SLURM_NNODES={}: a training over several nodes needs MASTER_ADDR (the host of "
-                                    "task 0, e.g. $(scontrol show hostnames $SLURM_NODELIST | head -n 1))",
-                                    nodes));
+      throw ConfigError(
+          fmt::format("SLURM_NNODES={}: a training over several nodes needs MASTER_ADDR (the host of "
+                      "task 0, e.g. $(scontrol show hostnames $SLURM_NODELIST | head -n 1))",
+                      nodes));
   }
   if (env.rank >= env.world_size)
-    throw ConfigError(fmt::format("rank {} is outside the world of {} processes ({})", env.rank, env.world_size,
-                                  env.source));
+    throw ConfigError(
+        fmt::format("rank {} is outside the world of {} processes ({})", env.rank, env.world_size, env.source));
   if (const char* addr = Get("MASTER_ADDR")) env.master_addr = addr;
   if (const char* port = Get("MASTER_PORT")) env.master_port = ParseInt("MASTER_PORT", port, 1, 65535);
   return env;
@@ -63,9 +64,10 @@ std::pair<int, int> BatchShare(int batch_size, int rank, int world_size) {
   if (world_size < 1 || rank < 0 || rank >= world_size)
     throw UsageError(fmt::format("rank {} of a world of {} processes", rank, world_size));
   if (batch_size % world_size != 0)
-    throw UsageError(fmt::format("train.batch_size {} is not a multiple of the world size {}: every rank must build "
-                                 "the same number of samples of each global batch",
-                                 batch_size, world_size));
+    throw UsageError(
+        fmt::format("train.batch_size {} is not a multiple of the world size {}: every rank must build "
+                    "the same number of samples of each global batch",
+                    batch_size, world_size));
   const int share = batch_size / world_size;
   return {rank * share, (rank + 1) * share};
 }
@@ -167,9 +169,10 @@ struct ProcessGroup::Impl {};
 
 ProcessGroup::ProcessGroup(const DistributedEnv& env, std::chrono::milliseconds) : env_(env) {
   if (env_.IsDistributed())
-    throw ConfigError(fmt::format("{} asks for {} processes, but this ppc was built without Gloo (install "
-                                  "libgloo-dev, tools/install_deps.sh does, and rebuild)",
-                                  env_.source, env_.world_size));
+    throw ConfigError(
+        fmt::format("{} asks for {} processes, but this ppc was built without Gloo (install "
+                    "libgloo-dev, tools/install_deps.sh does, and rebuild)",
+                    env_.source, env_.world_size));
 }
 void ProcessGroup::AverageGradients(const std::vector<torch::Tensor>&) {}
 void ProcessGroup::AverageTensors(const std::vector<torch::Tensor>&) {}

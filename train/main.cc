@@ -24,8 +24,9 @@ int main(int argc, char** argv) {
   app.add_option("--config", config, "YAML config (configs/train/*.yaml)")->required();
   app.add_option("--dataset", paths.dataset, "BOP dataset root (models/, models_info.json)")->required();
   app.add_option("--obj", paths.obj_id, "object id (a per-object critic)")->check(ppc::IntInRange(1, 999999));
-  app.add_option("--objects", paths.objects,
-                 "a pool of objects for one critic over all of them: \"1-1150\", \"1,4,7\", \"all\" (online frames only)");
+  app.add_option(
+      "--objects", paths.objects,
+      "a pool of objects for one critic over all of them: \"1-1150\", \"1,4,7\", \"all\" (online frames only)");
   app.add_option("--val-objects", paths.val_objects, "the pool's validation objects, never trained on");
   app.add_option("--shards", paths.shards, "shard folder (manifest.json) or ppc_datagen --out (with --obj)");
   app.add_option("--out", paths.out, "output folder")->required();
@@ -40,8 +41,9 @@ int main(int argc, char** argv) {
                  "stop cleanly after the first epoch ending past this many minutes (continue with --resume)")
       ->check(CLI::NonNegativeNumber);
   std::string validate;
-  app.add_option("--validate", validate,
-                 "score this critic.pt on the config's validation samples (writes OUT/validation.json) instead of training");
+  app.add_option(
+      "--validate", validate,
+      "score this critic.pt on the config's validation samples (writes OUT/validation.json) instead of training");
   std::string init;
   app.add_option("--init", init,
                  "start from a ppc critic: 'generic' (the shipped object-agnostic critic), a checkpoint or a run "
@@ -60,15 +62,16 @@ int main(int argc, char** argv) {
     const ppc::TrainOptions options = ppc::LoadOptions<ppc::TrainOptions>(config, overrides);
     if (!validate.empty()) {
       const ppc::ValMetrics m = ppc::ValidateCritic(options, paths, validate);
-      std::cout << fmt::format("ppc_train --validate {}: val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f} "
-                               "({} of {} samples)",
-                               validate, m.mae_px, m.spearman, m.spearman_near, m.count_near, m.count)
+      std::cout << fmt::format(
+                       "ppc_train --validate {}: val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f} "
+                       "({} of {} samples)",
+                       validate, m.mae_px, m.spearman, m.spearman_near, m.count_near, m.count)
                 << std::endl;
       return;
     }
     const ppc::TrainSummary summary = ppc::RunTraining(options, paths);
-    std::cout << ppc::SummaryLine(summary, paths.objects.empty() ? "obj " + std::to_string(paths.obj_id)
-                                                                 : "pool " + paths.objects)
+    std::cout << ppc::SummaryLine(
+                     summary, paths.objects.empty() ? "obj " + std::to_string(paths.obj_id) : "pool " + paths.objects)
               << std::endl;
   });
 }

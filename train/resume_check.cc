@@ -14,17 +14,21 @@
 namespace ppc {
 
 bool IsRunOnlyKey(const std::string& key_path) {
-  static const std::set<std::string> kRunOnly = {"train.stop_after_epochs", "train.intra_op_threads", "train.device",
-                                                 "data.workers",           "data.prefetch_batches",  "data.render_threads"};
+  static const std::set<std::string> kRunOnly = {
+      "train.stop_after_epochs", "train.intra_op_threads", "train.device", "data.workers",
+      "data.prefetch_batches",   "data.render_threads"};
   return kRunOnly.count(key_path) > 0;
 }
 
-bool CheckResume(const std::string& checkpoint, const std::string& config_yaml, bool allow_changes,
+bool CheckResume(const std::string& checkpoint,
+                 const std::string& config_yaml,
+                 bool allow_changes,
                  const std::string& defaults_yaml) {
   if (!std::filesystem::exists(checkpoint)) {
-    PPC_LOG_WARN("--resume: no checkpoint {} (no earlier run in this folder, or it ended before its first epoch): "
-                 "training from scratch",
-                 checkpoint);
+    PPC_LOG_WARN(
+        "--resume: no checkpoint {} (no earlier run in this folder, or it ended before its first epoch): "
+        "training from scratch",
+        checkpoint);
     return false;
   }
   const YAML::Node defaults = defaults_yaml.empty() ? YAML::Node() : YAML::Load(defaults_yaml);
@@ -43,9 +47,10 @@ bool CheckResume(const std::string& checkpoint, const std::string& config_yaml, 
 
 void CheckResumeOnlineFrames(const std::string& record, const std::string& now_yaml, bool allow_changes) {
   if (!std::filesystem::exists(record)) {
-    PPC_LOG_WARN("--resume: no {} (a run of ppc from before it was recorded): the online frames' randomisation "
-                 "cannot be compared with the one this run started with; recording today's",
-                 record);
+    PPC_LOG_WARN(
+        "--resume: no {} (a run of ppc from before it was recorded): the online frames' randomisation "
+        "cannot be compared with the one this run started with; recording today's",
+        record);
     return;
   }
   const YAML::Node defaults = OptionsToYaml(DatagenOptions());

@@ -20,7 +20,9 @@ bool IsRunOnlyKey(const std::string& key_path);
 // A key the checkpoint's config lacks whose value now is its default (`defaults_yaml`, the resolved
 // default options) is no change: a key ppc gained since, whose default does what ppc did before.
 // Called before resolved_config.yaml is written, so a refused resume leaves the folder as it was.
-bool CheckResume(const std::string& checkpoint, const std::string& config_yaml, bool allow_changes,
+bool CheckResume(const std::string& checkpoint,
+                 const std::string& config_yaml,
+                 bool allow_changes,
                  const std::string& defaults_yaml = "");
 
 // The online frames' randomisation on --resume: the datagen YAML behind data.online_datagen_config

@@ -47,8 +47,8 @@ void RunFiles::TruncateTo(int epoch, int64_t step) {
     EpochRecord r;
     char comma;
     std::istringstream is(row);
-    if (!(is >> r.epoch >> comma >> r.lr >> comma >> r.train_loss >> comma >> r.val_mae_px >> comma >>
-          r.val_spearman >> comma >> r.val_spearman_near))
+    if (!(is >> r.epoch >> comma >> r.lr >> comma >> r.train_loss >> comma >> r.val_mae_px >> comma >> r.val_spearman >>
+          comma >> r.val_spearman_near))
       throw IoError(out_ + "/epochs.csv: cannot parse row '" + row + "'; remove OUT to start afresh");
     if (r.epoch <= epoch) epochs_.push_back(r);
   }

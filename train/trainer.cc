@@ -4,10 +4,10 @@
 
 #include <torch/torch.h>
 
+#include <fmt/format.h>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fmt/format.h>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -15,27 +15,30 @@
 #include "core/model/checkpoint.h"
 #include "core/model/critic.h"
 #include "core/model/device.h"
+#include "core/training/batch_loader.h"
+#include "core/training/train_loop.h"
+#include "core/training/training_data.h"
+#include "core/training/val_metrics.h"
 #include "core/util/config.h"
 #include "core/util/fs.h"
 #include "core/util/logging.h"
 #include "core/util/progress.h"
-#include "core/training/batch_loader.h"
 #include "train/curves.h"
 #include "train/distributed.h"
 #include "train/run_files.h"
-#include "core/training/train_loop.h"
-#include "core/training/training_data.h"
-#include "core/training/val_metrics.h"
 
 namespace ppc {
 namespace {
 
 // val_predictions.csv and val_scatter.png (titled `label`: figures appended) of one scoring.
-void WriteValidationFiles(const std::string& out, const std::vector<ValPrediction>& predictions,
-                          const ValMetrics& m, const std::string& label) {
+void WriteValidationFiles(const std::string& out,
+                          const std::vector<ValPrediction>& predictions,
+                          const ValMetrics& m,
+                          const std::string& label) {
   RunFiles(out).WriteValPredictions(predictions);
-  WriteValScatter(predictions, fmt::format("{}: Spearman {:.3f}, near (< 10 px) {:.3f} over {} samples", label,
-                                           m.spearman, m.spearman_near, m.count_near),
+  WriteValScatter(predictions,
+                  fmt::format("{}: Spearman {:.3f}, near (< 10 px) {:.3f} over {} samples", label, m.spearman,
+                              m.spearman_near, m.count_near),
                   out + "/val_scatter.png");
 }
 
@@ -48,8 +51,8 @@ int StartOrResume(TrainModel& model, RunFiles& files, const TrainOptions& option
     if (root) files.Reset();
     return 0;
   }
-  const CheckpointState st = LoadCheckpoint(files.LastCheckpoint(), model.critic, model.adam.get(),
-                                            model.averaged_or_null());
+  const CheckpointState st =
+      LoadCheckpoint(files.LastCheckpoint(), model.critic, model.adam.get(), model.averaged_or_null());
   if (!root) {
     model.step = st.step;
     return static_cast<int>(st.epoch);
@@ -65,8 +68,13 @@ int StartOrResume(TrainModel& model, RunFiles& files, const TrainOptions& option
   return start_epoch;
 }
 
-void FillSummary(TrainSummary* summary, const RunFiles& files, const ScheduleOptions& sch, int start_epoch,
-                 int64_t batches, double seconds, double wait_seconds) {
+void FillSummary(TrainSummary* summary,
+                 const RunFiles& files,
+                 const ScheduleOptions& sch,
+                 int start_epoch,
+                 int64_t batches,
+                 double seconds,
+                 double wait_seconds) {
   summary->seconds = seconds;
   summary->completed = summary->epochs_done == sch.epochs || start_epoch == sch.epochs;
   if (!files.epochs().empty()) {
@@ -135,12 +143,12 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   const int64_t first_seq = static_cast<int64_t>(start_epoch) * sch.batches_per_epoch;
   const int64_t count = std::max<int64_t>(static_cast<int64_t>(end_epoch) * sch.batches_per_epoch - first_seq, 0);
   const int begin = env.IsDistributed() ? share_begin : 0, end = env.IsDistributed() ? share_end : -1;
-  BatchLoader loader(count, options.data.workers, options.data.prefetch_batches, [&data] { return data.MakeWorker(); },
-                     [&data, &sch, first_seq, begin, end](SampleWorker& w, int64_t seq) {
-                       const int64_t global = first_seq + seq;
-                       return data.TrainBatch(w, global / sch.batches_per_epoch, global % sch.batches_per_epoch,
-                                              begin, end);
-                     });
+  BatchLoader loader(
+      count, options.data.workers, options.data.prefetch_batches, [&data] { return data.MakeWorker(); },
+      [&data, &sch, first_seq, begin, end](SampleWorker& w, int64_t seq) {
+        const int64_t global = first_seq + seq;
+        return data.TrainBatch(w, global / sch.batches_per_epoch, global % sch.batches_per_epoch, begin, end);
+      });
   Progress progress("train batches", count);
   const double t0 = NowSeconds();
   TrainSummary summary;
@@ -151,8 +159,8 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
       progress.Add();
     });
     summary.epochs_done = epoch + 1;
-    bool stop = paths.stop_after_minutes > 0 && epoch + 1 < end_epoch &&
-                NowSeconds() - t0 >= 60.0 * paths.stop_after_minutes;
+    bool stop =
+        paths.stop_after_minutes > 0 && epoch + 1 < end_epoch && NowSeconds() - t0 >= 60.0 * paths.stop_after_minutes;
     if (root) {
       std::vector<ValPrediction> predictions;
       const ValMetrics m = Evaluate(model.Scored(), val, &predictions);
@@ -191,7 +199,7 @@ ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, 
   o.model = contract.model;
   o.sample.zoom_scale = contract.patch.zoom_scale;
   o.sample.reference_patch = contract.patch.reference_size;
-  o.data.online_share = 0;      // validation never observes online frames
+  o.data.online_share = 0;        // validation never observes online frames
   o.model.mismatch_head = false;  // nor needs the mismatch targets (the critic keeps its head)
   o.train.mismatch_weight = 0;
   o.Check();
@@ -218,8 +226,8 @@ std::string SummaryLine(const TrainSummary& s, const std::string& what) {
   return fmt::format(
       "ppc_train {}: {} epochs ({}), val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f}, "
       "{:.1f} samples/s, data wait {:.0f} %, {:.0f} s on {}",
-      what, s.epochs_done, s.completed ? "complete" : "stopped", s.val_mae_px, s.val_spearman,
-      s.val_spearman_near, s.samples_per_s, 100 * s.data_wait_share, s.seconds, s.device);
+      what, s.epochs_done, s.completed ? "complete" : "stopped", s.val_mae_px, s.val_spearman, s.val_spearman_near,
+      s.samples_per_s, 100 * s.data_wait_share, s.seconds, s.device);
 }
 
 }  // namespace ppc

@@ -16,7 +16,7 @@ namespace ppc {
 struct TrainSummary {
   int epochs_done = 0;
   int64_t steps_done = 0;
-  bool completed = false;      // false when stopped by train.stop_after_epochs
+  bool completed = false;  // false when stopped by train.stop_after_epochs
   double val_mae_px = 0, val_spearman = 0, val_spearman_near = 0;
   double samples_per_s = 0;    // training samples per second of wall time (this process)
   double data_wait_share = 0;  // share of the training loop's time spent waiting for batches

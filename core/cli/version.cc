@@ -1,8 +1,8 @@
 #include "core/cli/version.h"
 
 #include <fmt/format.h>
-#include <opencv2/core/version.hpp>
 #include <torch/version.h>
+#include <opencv2/core/version.hpp>
 
 #include <exception>
 
@@ -17,13 +17,13 @@ std::string VersionReport(const std::string& tool) {
   std::string gl;
   try {
     const EglContext context;
-    gl = fmt::format("{} ({} EGL platform), OpenGL {}", context.gl_renderer(), context.platform(),
-                     context.gl_version());
+    gl =
+        fmt::format("{} ({} EGL platform), OpenGL {}", context.gl_renderer(), context.platform(), context.gl_version());
   } catch (const std::exception& e) {
     gl = fmt::format("unavailable ({})", e.what());
   }
-  return fmt::format("{} {}\nlibtorch {} (headers)\nOpenCV {}\nGL {}\n", tool, GitDescribe(), TORCH_VERSION,
-                     CV_VERSION, gl);
+  return fmt::format("{} {}\nlibtorch {} (headers)\nOpenCV {}\nGL {}\n", tool, GitDescribe(), TORCH_VERSION, CV_VERSION,
+                     gl);
 }
 
 }  // namespace ppc

@@ -20,11 +20,8 @@ PoseParams PoseParams::FromVector(const Eigen::Matrix<double, 6, 1>& v) {
   return p;
 }
 
-PoseParameterization::PoseParameterization(const Intrinsics& k,
-                                           const Rigid3d& initial,
-                                           double diameter_mm,
-                                           double zoom_scale,
-                                           int patch_size)
+PoseParameterization::PoseParameterization(
+    const Intrinsics& k, const Rigid3d& initial, double diameter_mm, double zoom_scale, int patch_size)
     : initial_(initial) {
   const ZoomWindow window = ComputeZoomWindow(k, initial, diameter_mm, zoom_scale);
   patch_k_ = PatchIntrinsics(k, window, patch_size);

@@ -15,9 +15,9 @@
 namespace ppc {
 
 struct PoseParams {
-  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();   // theta_r, radians
-  Eigen::Vector2d lateral_px = Eigen::Vector2d::Zero(); // theta_l, initial-patch pixels
-  double log_depth = 0.0;                               // theta_d
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();    // theta_r, radians
+  Eigen::Vector2d lateral_px = Eigen::Vector2d::Zero();  // theta_l, initial-patch pixels
+  double log_depth = 0.0;                                // theta_d
 
   // Packed as [theta_r (3), theta_l (2), theta_d (1)].
   Eigen::Matrix<double, 6, 1> ToVector() const;
@@ -31,11 +31,8 @@ class PoseParameterization {
   // @param diameter_mm     object diameter
   // @param zoom_scale      window side / projected diameter (1.2)
   // @param patch_size      N of the patch the lateral pixels are measured in
-  PoseParameterization(const Intrinsics& k,
-                       const Rigid3d& initial,
-                       double diameter_mm,
-                       double zoom_scale,
-                       int patch_size);
+  PoseParameterization(
+      const Intrinsics& k, const Rigid3d& initial, double diameter_mm, double zoom_scale, int patch_size);
 
   Rigid3d ToPose(const PoseParams& params) const;
   // The inverse of ToPose (the rotation log is taken of R R_0^T, so |theta_r| <= pi).

@@ -15,9 +15,7 @@ struct Rigid3d {
   Rigid3d() = default;
   Rigid3d(const Eigen::Matrix3d& r, const Eigen::Vector3d& t) : rotation(r), translation(t) {}
 
-  Eigen::Vector3d operator*(const Eigen::Vector3d& point) const {
-    return rotation * point + translation;
-  }
+  Eigen::Vector3d operator*(const Eigen::Vector3d& point) const { return rotation * point + translation; }
   Rigid3d operator*(const Rigid3d& other) const {
     return {rotation * other.rotation, rotation * other.translation + translation};
   }

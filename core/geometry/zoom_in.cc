@@ -25,10 +25,7 @@ cv::Mat ZoomWindow::AffineToPatch(int patch_size) const {
   return (cv::Mat_<double>(2, 3) << a, 0, b.x(), 0, a, b.y());
 }
 
-ZoomWindow ComputeZoomWindow(const Intrinsics& k,
-                             const Rigid3d& cam_from_model,
-                             double diameter_mm,
-                             double scale) {
+ZoomWindow ComputeZoomWindow(const Intrinsics& k, const Rigid3d& cam_from_model, double diameter_mm, double scale) {
   const Eigen::Vector3d& t = cam_from_model.translation;
   PPC_CHECK_MSG(t.allFinite(), "pose translation is not finite");
   PPC_CHECK_MSG(t.z() > 1e-6, "object centre is not in front of the camera (z = " << t.z() << " mm)");
@@ -51,8 +48,8 @@ cv::Mat WarpToPatch(const cv::Mat& image, const ZoomWindow& window, int patch_si
   PPC_CHECK(!image.empty());
   PPC_CHECK_GT(patch_size, 0);
   cv::Mat patch;
-  cv::warpAffine(image, patch, window.AffineToPatch(patch_size), cv::Size(patch_size, patch_size),
-                 interpolation, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  cv::warpAffine(image, patch, window.AffineToPatch(patch_size), cv::Size(patch_size, patch_size), interpolation,
+                 cv::BORDER_CONSTANT, cv::Scalar::all(0));
   return patch;
 }
 

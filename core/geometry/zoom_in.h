@@ -31,10 +31,7 @@ struct ZoomWindow {
 // @param cam_from_model pose, translation in mm
 // @param diameter_mm   object diameter (models_info)
 // @param scale         window side / projected diameter (paper: 1.2)
-ZoomWindow ComputeZoomWindow(const Intrinsics& k,
-                             const Rigid3d& cam_from_model,
-                             double diameter_mm,
-                             double scale);
+ZoomWindow ComputeZoomWindow(const Intrinsics& k, const Rigid3d& cam_from_model, double diameter_mm, double scale);
 
 // Intrinsics of the N x N patch: the camera whose image is exactly the warped patch, so a
 // renderer with these intrinsics renders the patch directly.

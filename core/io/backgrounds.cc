@@ -34,8 +34,8 @@ std::vector<std::string> ReadImageSet(const fs::path& voc_root, const std::strin
   if (!fs::exists(list)) list = voc_root / "ImageSets" / "Main" / (image_set + ".txt");
   std::ifstream in(list);
   if (!in) {
-    throw IoError("background image set '" + image_set + "' not found (tried " + image_set + " and " +
-                  list.string() + "); is --backgrounds a VOC2012 root?");
+    throw IoError("background image set '" + image_set + "' not found (tried " + image_set + " and " + list.string() +
+                  "); is --backgrounds a VOC2012 root?");
   }
   std::vector<std::string> paths;
   for (std::string id; in >> id;) {
@@ -74,8 +74,8 @@ cv::Mat Gradient(Rng& rng, int width, int height) {
     for (int x = 0; x < width; ++x) {
       const double w = std::clamp(((x - width / 2.0) * c + (y - height / 2.0) * s) / span + 0.5, 0.0, 1.0);
       const cv::Vec3d v = a * (1 - w) + b * w;
-      image.at<cv::Vec3b>(y, x) = cv::Vec3b(cv::saturate_cast<uchar>(v[0]), cv::saturate_cast<uchar>(v[1]),
-                                            cv::saturate_cast<uchar>(v[2]));
+      image.at<cv::Vec3b>(y, x) =
+          cv::Vec3b(cv::saturate_cast<uchar>(v[0]), cv::saturate_cast<uchar>(v[1]), cv::saturate_cast<uchar>(v[2]));
     }
   }
   return image;
@@ -83,7 +83,8 @@ cv::Mat Gradient(Rng& rng, int width, int height) {
 
 // A patch of smooth colour noise (coarse random grid, cubic upsampling) pasted at a random place.
 void NoisePatch(Rng& rng, cv::Mat* image) {
-  const int w = UniformInt(rng, image->cols / 8, image->cols / 2), h = UniformInt(rng, image->rows / 8, image->rows / 2);
+  const int w = UniformInt(rng, image->cols / 8, image->cols / 2),
+            h = UniformInt(rng, image->rows / 8, image->rows / 2);
   cv::Mat coarse(UniformInt(rng, 3, 12), UniformInt(rng, 3, 12), CV_8UC3);
   for (int i = 0; i < coarse.rows * coarse.cols * 3; ++i) coarse.data[i] = static_cast<uchar>(UniformInt(rng, 0, 255));
   cv::Mat patch;
@@ -118,14 +119,15 @@ void RandomShape(Rng& rng, const Palette& palette, cv::Mat* image) {
                   cv::LINE_AA);
       break;
     case 3:
-      cv::line(*image, c, cv::Point(UniformInt(rng, 0, w - 1), UniformInt(rng, 0, h - 1)), color,
-               UniformInt(rng, 1, 8), cv::LINE_AA);
+      cv::line(*image, c, cv::Point(UniformInt(rng, 0, w - 1), UniformInt(rng, 0, h - 1)), color, UniformInt(rng, 1, 8),
+               cv::LINE_AA);
       break;
     default: {  // polygon
       std::vector<cv::Point> pts;
       const int n = UniformInt(rng, 3, 7);
       for (int i = 0; i < n; ++i) {
-        pts.emplace_back(c.x + UniformInt(rng, -extent / 8, extent / 8), c.y + UniformInt(rng, -extent / 8, extent / 8));
+        pts.emplace_back(c.x + UniformInt(rng, -extent / 8, extent / 8),
+                         c.y + UniformInt(rng, -extent / 8, extent / 8));
       }
       cv::fillPoly(*image, std::vector<std::vector<cv::Point>>{pts}, color, cv::LINE_AA);
     }

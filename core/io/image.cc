@@ -67,8 +67,8 @@ cv::Mat ReadImageGray(const std::string& path) {
   const cv::Mat img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data())),
                                    cv::IMREAD_UNCHANGED);
   if (img.empty()) throw IoError("cannot decode image " + path + "; is it a complete PNG file?");
-  if (img.channels() != 1) throw IoError("image " + path + " should have one channel, has " +
-                                         std::to_string(img.channels()));
+  if (img.channels() != 1)
+    throw IoError("image " + path + " should have one channel, has " + std::to_string(img.channels()));
   return img;
 }
 
@@ -80,8 +80,8 @@ cv::Size ReadImageFileSize(const std::string& path) {
 void CheckImageSize(const cv::Mat& image, cv::Size expected, const std::string& path, const std::string& why) {
   if (image.size() == expected) return;
   throw IoError(path + ": image is " + std::to_string(image.cols) + " x " + std::to_string(image.rows) +
-                " px, expected " + std::to_string(expected.width) + " x " + std::to_string(expected.height) +
-                " (" + why + ")");
+                " px, expected " + std::to_string(expected.width) + " x " + std::to_string(expected.height) + " (" +
+                why + ")");
 }
 
 std::vector<unsigned char> EncodeImage(const cv::Mat& image, const std::string& ext, int jpeg_quality) {

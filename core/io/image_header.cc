@@ -19,7 +19,8 @@ uint32_t Be16(const std::string& b, size_t at) {
 }
 
 ImageHeader ParsePng(const std::string& b, const std::string& what) {
-  if (b.size() < 33 || b.compare(12, 4, "IHDR") != 0) throw IoError(what + ": truncated or corrupt PNG (no IHDR chunk)");
+  if (b.size() < 33 || b.compare(12, 4, "IHDR") != 0)
+    throw IoError(what + ": truncated or corrupt PNG (no IHDR chunk)");
   ImageHeader h{"PNG", static_cast<int>(std::min<uint32_t>(Be32(b, 16), 1u << 30)),
                 static_cast<int>(std::min<uint32_t>(Be32(b, 20), 1u << 30))};
   if (h.width == 0 || h.height == 0) throw IoError(what + ": corrupt PNG (IHDR gives a size of 0)");
@@ -40,7 +41,8 @@ ImageHeader ParseJpeg(const std::string& b, const std::string& what) {
   ImageHeader h{"JPEG", 0, 0};
   size_t at = 2, scan = 0;
   while (at + 4 <= b.size() && scan == 0) {
-    if (static_cast<unsigned char>(b[at]) != 0xff) throw IoError(what + ": corrupt JPEG (no marker at byte " + std::to_string(at) + ")");
+    if (static_cast<unsigned char>(b[at]) != 0xff)
+      throw IoError(what + ": corrupt JPEG (no marker at byte " + std::to_string(at) + ")");
     const unsigned char m = static_cast<unsigned char>(b[at + 1]);
     if (m == 0xff) {  // fill byte
       ++at;
@@ -65,7 +67,8 @@ ImageHeader ParseJpeg(const std::string& b, const std::string& what) {
   // after the scan starts is the end of the image; a file cut short has none.
   static const char kEoi[] = {'\xff', '\xd9'};
   if (std::search(b.begin() + static_cast<std::ptrdiff_t>(scan), b.end(), kEoi, kEoi + 2) == b.end())
-    throw IoError(what + ": truncated JPEG (" + std::to_string(b.size()) + " bytes end before its end-of-image marker)");
+    throw IoError(what + ": truncated JPEG (" + std::to_string(b.size()) +
+                  " bytes end before its end-of-image marker)");
   return h;
 }
 

@@ -8,7 +8,7 @@
 namespace ppc {
 
 struct ImageHeader {
-  std::string format;  // "PNG" or "JPEG"
+  std::string format;         // "PNG" or "JPEG"
   int width = 0, height = 0;  // px
 };
 

@@ -6,10 +6,10 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <assimp/Importer.hpp>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -54,8 +54,8 @@ namespace {
 int PlyTypeBytes(const std::string& type) {
   if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
   if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-      type == "float32") return 4;
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32")
+    return 4;
   if (type == "double" || type == "float64") return 8;
   return 0;
 }
@@ -96,8 +96,9 @@ long long PlyElementCount(const std::string& path, int line_no, const std::strin
     PlyHeaderError(path, line_no, "element '" + name + "' has count '" + text + "'; expected a non-negative integer");
   const long long count = std::stoll(text);
   if (count > kMaxPlyElements) {
-    PlyHeaderError(path, line_no, "element '" + name + "' declares " + text + " entries, more than ppc reads (at most " +
-                                      std::to_string(kMaxPlyElements) + ")");
+    PlyHeaderError(path, line_no,
+                   "element '" + name + "' declares " + text + " entries, more than ppc reads (at most " +
+                       std::to_string(kMaxPlyElements) + ")");
   }
   return count;
 }
@@ -143,10 +144,11 @@ void CheckPlyComplete(const std::string& path) {
     } else if (key == "element") {
       // "element NAME COUNT", a printable ASCII name, nothing after: assimp corrupted its heap on
       // element lines with control bytes in the name and more words (fuzz/ply_mesh).
-      const bool printable = !a.empty() && std::all_of(a.begin(), a.end(), [](unsigned char ch) { return ch > 32 && ch < 127; });
+      const bool printable =
+          !a.empty() && std::all_of(a.begin(), a.end(), [](unsigned char ch) { return ch > 32 && ch < 127; });
       if (!printable || !c.empty())
-        PlyHeaderError(path, line_no, "an element line is 'element NAME COUNT' with a printable ASCII name, not '" +
-                                          text + "'");
+        PlyHeaderError(path, line_no,
+                       "an element line is 'element NAME COUNT' with a printable ASCII name, not '" + text + "'");
       elements.push_back({PlyElementCount(path, line_no, a, b), {}});
     } else if (key == "property") {
       const bool list = a == "list";
@@ -161,12 +163,13 @@ void CheckPlyComplete(const std::string& path) {
       // after it: assimp misread the element of a property line with more words and bytes above 127
       // (and allocated 3.5 GB for it; fuzz/ply_mesh).
       const std::string& name = list ? (words >> d, d) : b;
-      const bool printable = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char ch) {
-        return ch > 32 && ch < 127;
-      });
+      const bool printable =
+          !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char ch) { return ch > 32 && ch < 127; });
       if (!printable || (list ? !(words >> extra).fail() : !c.empty()))
-        PlyHeaderError(path, line_no, "a property line is 'property TYPE NAME' or 'property list COUNT TYPE NAME' "
-                                      "with a printable ASCII name, not '" + text + "'");
+        PlyHeaderError(path, line_no,
+                       "a property line is 'property TYPE NAME' or 'property list COUNT TYPE NAME' "
+                       "with a printable ASCII name, not '" +
+                           text + "'");
       PlyProperty property;
       property.bytes = PlyTypeBytes(list ? c : a);
       property.count_bytes = list ? PlyTypeBytes(b) : 0;
@@ -178,8 +181,9 @@ void CheckPlyComplete(const std::string& path) {
       ended = true;
     } else if (line_no > 1 && key != "comment" && key != "obj_info" && !key.empty()) {
       // assimp takes some misspelt lines for others and then leaks or misreads (fuzz/ply_mesh).
-      PlyHeaderError(path, line_no, "unknown keyword '" + key +
-                                        "' (expected format, element, property, comment, obj_info or end_header)");
+      PlyHeaderError(
+          path, line_no,
+          "unknown keyword '" + key + "' (expected format, element, property, comment, obj_info or end_header)");
     }
   }
   if (!ended) fail("truncated PLY header (no end_header)");
@@ -266,7 +270,8 @@ void CheckPlyComplete(const std::string& path) {
         }
         if (size - at < p.count_bytes) truncated(e);
         const long long n = ReadPlyCount(file.data() + at, p.count_bytes, big_endian, p.count_signed);
-        if (n < 0) fail("PLY element " + std::to_string(e) + ", instance " + std::to_string(i) + ": a negative list length");
+        if (n < 0)
+          fail("PLY element " + std::to_string(e) + ", instance " + std::to_string(i) + ": a negative list length");
         at += p.count_bytes;
         if (n > (size - at) / p.bytes) truncated(e);
         at += n * p.bytes;
@@ -287,8 +292,7 @@ Mesh LoadMesh(const std::string& path, float scale) {
   // No JoinIdenticalVertices: BOP's PLY vertices are kept one-to-one so model points are exact.
   const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (!scene || !scene->mRootNode || scene->mNumMeshes == 0) {
-    throw IoError("cannot read mesh " + path + ": " + importer.GetErrorString() +
-                  "; is it a complete PLY/OBJ file?");
+    throw IoError("cannot read mesh " + path + ": " + importer.GetErrorString() + "; is it a complete PLY/OBJ file?");
   }
   // Assimp's triangulation aborts the process (an ai_assert) on a face without indices, as a PLY
   // face line "0" or an ASCII PLY that ends before its faces gives (found by fuzz/): refuse those

@@ -13,9 +13,9 @@ namespace ppc {
 
 struct ObjectBundle {
   int obj_id = 0;
-  Mesh mesh;                        // mm, colours = albedo
-  double diameter_mm = 0;           // models_info.json diameter
-  ObjectInfo info;                  // its models_info.json record (symmetries as listed there)
+  Mesh mesh;               // mm, colours = albedo
+  double diameter_mm = 0;  // models_info.json diameter
+  ObjectInfo info;         // its models_info.json record (symmetries as listed there)
   // model_from_model symmetry transforms, identity first, continuous symmetries sampled every
   // symmetry_step_deg (ObjectInfo::SymmetryTransforms); just the identity for an asymmetric object.
   std::vector<Rigid3d> symmetries{Rigid3d()};

@@ -57,9 +57,9 @@ cv::Mat EstimateVisibMaskEst(const cv::Mat& dist_test,
 
 // VSD pixel counts of one (estimate, ground truth) pair, from which VsdErrors follow.
 struct VsdCounts {
-  int union_count = 0;         // #(V_gt | V_est)
-  int complement_count = 0;    // #(V_gt | V_est) - #(V_gt & V_est)
-  std::vector<double> dists;   // |D_gt - D_est| / diameter over V_gt & V_est
+  int union_count = 0;        // #(V_gt | V_est)
+  int complement_count = 0;   // #(V_gt | V_est) - #(V_gt & V_est)
+  std::vector<double> dists;  // |D_gt - D_est| / diameter over V_gt & V_est
 };
 // @param depth_test  the test image's depth (CV_32FC1, mm, 0 = none)
 // @param depth_est   depth render of the model under the estimate (CV_32FC1, mm, 0 = empty)

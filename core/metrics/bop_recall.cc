@@ -56,7 +56,8 @@ void AddVsd(const BopGroupInput& in, const BopOptions& opt, size_t num_ests, Dep
     const cv::Mat est_depth = depth->RenderDepth(obj_id, in.ests[e], in.k, test.size());
     for (size_t g = 0; g < in.gts.size(); ++g) {
       if (!in.valid[g]) continue;
-      const VsdCounts c = ComputeVsdCounts(test, est_depth, gt_depth[g], in.k, opt.vsd_delta_mm, in.object->diameter_mm);
+      const VsdCounts c =
+          ComputeVsdCounts(test, est_depth, gt_depth[g], in.k, opt.vsd_delta_mm, in.object->diameter_mm);
       r->errors[e][g].vsd = VsdErrors(c, opt.vsd_tau);
     }
   }
@@ -65,8 +66,13 @@ void AddVsd(const BopGroupInput& in, const BopOptions& opt, size_t num_ests, Dep
 // Matches the first `n` estimates at each threshold of `ths` on the errors picked by `error`;
 // adds to `tp` (per threshold) and `passed` (per instance).
 template <class F>
-void MatchAll(const BopGroupInput& in, const BopGroupResult& r, size_t n, const std::vector<double>& ths, F error,
-              std::vector<int>* tp, std::vector<int>* passed) {
+void MatchAll(const BopGroupInput& in,
+              const BopGroupResult& r,
+              size_t n,
+              const std::vector<double>& ths,
+              F error,
+              std::vector<int>* tp,
+              std::vector<int>* passed) {
   for (size_t t = 0; t < ths.size(); ++t) {
     std::vector<std::vector<double>> errs(n, std::vector<double>(in.gts.size()));
     for (size_t e = 0; e < n; ++e) {
@@ -102,10 +108,12 @@ BopGroupResult ScoreBopGroup(const BopGroupInput& in, const BopOptions& options,
   if (depth && r.targets > 0) AddVsd(in, options, in.ests.size(), depth, &r);
   for (std::vector<int>* p : {&r.mssd_passed, &r.mspd_passed, &r.vsd_passed}) p->assign(in.gts.size(), 0);
   const double width_factor = 640.0 / options.image_width;
-  MatchAll(in, r, n, options.mssd_th, [&](const BopPairErrors& p) { return p.mssd_mm / o.diameter_mm; }, &r.mssd_tp,
-           &r.mssd_passed);
-  MatchAll(in, r, n, options.mspd_th, [&](const BopPairErrors& p) { return width_factor * p.mspd_px; }, &r.mspd_tp,
-           &r.mspd_passed);
+  MatchAll(
+      in, r, n, options.mssd_th, [&](const BopPairErrors& p) { return p.mssd_mm / o.diameter_mm; }, &r.mssd_tp,
+      &r.mssd_passed);
+  MatchAll(
+      in, r, n, options.mspd_th, [&](const BopPairErrors& p) { return width_factor * p.mspd_px; }, &r.mspd_tp,
+      &r.mspd_passed);
   if (!depth) return r;
   for (size_t tau = 0; tau < options.vsd_tau.size(); ++tau) {
     // Invalid instances have no VSD; they never match (MatchBop skips them).

@@ -29,10 +29,10 @@ struct BopOptions {
   std::vector<double> mspd_th = ArangeLike(5, 5, 10);        // px at 640 px image width: 5 .. 50
   std::vector<double> vsd_tau = ArangeLike(0.05, 0.05, 10);  // x diameter: 0.05 .. 0.5
   std::vector<double> vsd_th = ArangeLike(0.05, 0.05, 10);   // VSD error: 0.05 .. 0.5
-  double vsd_delta_mm = 15.0;   // visibility tolerance (mm)
-  double visib_gt_min = 0.1;    // valid instances: visib_fract >= this
-  int image_width = 0;          // px, for the MSPD normalisation (BOP: the dataset's width); > 0
-  void Check() const;           // non-empty positive threshold lists, delta > 0, width > 0
+  double vsd_delta_mm = 15.0;                                // visibility tolerance (mm)
+  double visib_gt_min = 0.1;                                 // valid instances: visib_fract >= this
+  int image_width = 0;  // px, for the MSPD normalisation (BOP: the dataset's width); > 0
+  void Check() const;   // non-empty positive threshold lists, delta > 0, width > 0
 };
 
 // The test depth and depth renders VSD needs (implemented in eval/ with the EGL renderer).
@@ -50,23 +50,23 @@ struct BopGroupInput {
   const MetricObject* object = nullptr;
   int scene_id = 0, im_id = 0;
   Intrinsics k;
-  std::vector<Rigid3d> gts;    // the object's instances in the frame
-  std::vector<bool> valid;     // per instance: visib_fract >= visib_gt_min (and a target)
-  int inst_count = 0;          // estimates considered
-  std::vector<Rigid3d> ests;   // estimates, highest score first (at least the first inst_count)
+  std::vector<Rigid3d> gts;   // the object's instances in the frame
+  std::vector<bool> valid;    // per instance: visib_fract >= visib_gt_min (and a target)
+  int inst_count = 0;         // estimates considered
+  std::vector<Rigid3d> ests;  // estimates, highest score first (at least the first inst_count)
 };
 
 // Errors of one (estimate, instance) pair in BOP's units; NaN / empty where not computed.
 struct BopPairErrors {
   double mssd_mm = 0.0;
   double mspd_px = 0.0;
-  std::vector<double> vsd;     // per tau; empty for an invalid instance or without depth
+  std::vector<double> vsd;  // per tau; empty for an invalid instance or without depth
 };
 
 struct BopGroupResult {
-  std::vector<std::vector<BopPairErrors>> errors;  // [estimate][instance], every estimate of `ests`
-  int targets = 0;                                 // valid instances
-  std::vector<int> mssd_tp, mspd_tp, vsd_tp;       // per threshold; vsd_tp[tau * |vsd_th| + th]
+  std::vector<std::vector<BopPairErrors>> errors;         // [estimate][instance], every estimate of `ests`
+  int targets = 0;                                        // valid instances
+  std::vector<int> mssd_tp, mspd_tp, vsd_tp;              // per threshold; vsd_tp[tau * |vsd_th| + th]
   std::vector<int> mssd_passed, mspd_passed, vsd_passed;  // per instance: thresholds it was matched at
 };
 

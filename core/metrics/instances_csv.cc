@@ -1,7 +1,7 @@
 #include "core/metrics/instances_csv.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "core/util/check.h"
 
@@ -11,8 +11,9 @@ namespace {
 std::string Number(double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : std::string(); }
 
 std::string Header(const std::vector<double>& vsd_taus) {
-  std::string h = "scene_id,im_id,obj_id,gt_id,est_line,visib_fract,bop_valid,add,adi,reproj,reproj_s,rot_deg,trans_mm,"
-                  "mssd,mspd";
+  std::string h =
+      "scene_id,im_id,obj_id,gt_id,est_line,visib_fract,bop_valid,add,adi,reproj,reproj_s,rot_deg,trans_mm,"
+      "mssd,mspd";
   for (double tau : vsd_taus) h += fmt::format(",vsd_{:g}", tau);
   for (Metric m : kAllMetrics) h += std::string(",pass_") + MetricKey(m);
   return h + ",mssd_passed,mspd_passed,vsd_passed\n";

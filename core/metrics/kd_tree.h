@@ -25,8 +25,8 @@ class PointKdTree {
 
  private:
   struct Node {
-    int begin, end;   // point range [begin, end) in points_
-    int left, right;  // children (-1 for a leaf)
+    int begin, end;       // point range [begin, end) in points_
+    int left, right;      // children (-1 for a leaf)
     double lo[3], hi[3];  // tight bounding box of the node's points
   };
   double BoxDistanceSq(const Node& node, const Eigen::Vector3d& q) const;

@@ -61,10 +61,10 @@ DegMmVerdict DegMmCheck(const std::vector<Rigid3d>& symmetries,
 struct MetricObject {
   int obj_id = 0;
   double diameter_mm = 0.0;
-  bool symmetric = false;              // ADD(-S) uses ADD-S when true
-  Eigen::Matrix3Xd points;             // model vertices, mm
-  std::vector<Rigid3d> symmetries;     // identity first (ObjectInfo::SymmetryTransforms)
-  std::vector<Rigid3d> bop_symmetries; // BOP's sampling (BopSymmetryTransforms, max_sym_disc_step 0.01)
+  bool symmetric = false;                   // ADD(-S) uses ADD-S when true
+  Eigen::Matrix3Xd points;                  // model vertices, mm
+  std::vector<Rigid3d> symmetries;          // identity first (ObjectInfo::SymmetryTransforms)
+  std::vector<Rigid3d> bop_symmetries;      // BOP's sampling (BopSymmetryTransforms, max_sym_disc_step 0.01)
   std::shared_ptr<const PointKdTree> tree;  // over `points` (ADD-S, and the adi column of every object)
 };
 

@@ -11,44 +11,64 @@ namespace ppc {
 
 const char* MetricKey(Metric metric) {
   switch (metric) {
-    case Metric::kAddS: return "add_s_0.1d";
-    case Metric::kAdd: return "add_0.1d";
-    case Metric::kReproj: return "reproj_5px";
-    case Metric::kReprojS: return "reproj_s_5px";
-    case Metric::kCm5Deg5: return "cm5_deg5";
-    case Metric::kCm5Deg5S: return "cm5_deg5_s";
+    case Metric::kAddS:
+      return "add_s_0.1d";
+    case Metric::kAdd:
+      return "add_0.1d";
+    case Metric::kReproj:
+      return "reproj_5px";
+    case Metric::kReprojS:
+      return "reproj_s_5px";
+    case Metric::kCm5Deg5:
+      return "cm5_deg5";
+    case Metric::kCm5Deg5S:
+      return "cm5_deg5_s";
   }
   return "";
 }
 
 const char* MetricTitle(Metric metric) {
   switch (metric) {
-    case Metric::kAddS: return "ADD(-S)-0.1d";
-    case Metric::kAdd: return "ADD-0.1d";
-    case Metric::kReproj: return "reproj-5px";
-    case Metric::kReprojS: return "reproj-s-5px";
-    case Metric::kCm5Deg5: return "5cm/5deg";
-    case Metric::kCm5Deg5S: return "5cm/5deg-s";
+    case Metric::kAddS:
+      return "ADD(-S)-0.1d";
+    case Metric::kAdd:
+      return "ADD-0.1d";
+    case Metric::kReproj:
+      return "reproj-5px";
+    case Metric::kReprojS:
+      return "reproj-s-5px";
+    case Metric::kCm5Deg5:
+      return "5cm/5deg";
+    case Metric::kCm5Deg5S:
+      return "5cm/5deg-s";
   }
   return "";
 }
 
 const char* BopMetricKey(BopMetric metric) {
   switch (metric) {
-    case BopMetric::kVsd: return "ar_vsd";
-    case BopMetric::kMssd: return "ar_mssd";
-    case BopMetric::kMspd: return "ar_mspd";
-    case BopMetric::kAr: return "ar";
+    case BopMetric::kVsd:
+      return "ar_vsd";
+    case BopMetric::kMssd:
+      return "ar_mssd";
+    case BopMetric::kMspd:
+      return "ar_mspd";
+    case BopMetric::kAr:
+      return "ar";
   }
   return "";
 }
 
 const char* BopMetricTitle(BopMetric metric) {
   switch (metric) {
-    case BopMetric::kVsd: return "AR_VSD (BOP19)";
-    case BopMetric::kMssd: return "AR_MSSD (BOP19)";
-    case BopMetric::kMspd: return "AR_MSPD (BOP19)";
-    case BopMetric::kAr: return "AR (BOP19)";
+    case BopMetric::kVsd:
+      return "AR_VSD (BOP19)";
+    case BopMetric::kMssd:
+      return "AR_MSSD (BOP19)";
+    case BopMetric::kMspd:
+      return "AR_MSPD (BOP19)";
+    case BopMetric::kAr:
+      return "AR (BOP19)";
   }
   return "";
 }
@@ -170,10 +190,14 @@ namespace {
 
 std::optional<double> ArOf(const BopCounts& c, BopMetric metric) {
   switch (metric) {
-    case BopMetric::kVsd: return c.ArVsd();
-    case BopMetric::kMssd: return c.ArMssd();
-    case BopMetric::kMspd: return c.ArMspd();
-    case BopMetric::kAr: return c.Ar();
+    case BopMetric::kVsd:
+      return c.ArVsd();
+    case BopMetric::kMssd:
+      return c.ArMssd();
+    case BopMetric::kMspd:
+      return c.ArMspd();
+    case BopMetric::kAr:
+      return c.Ar();
   }
   return std::nullopt;
 }

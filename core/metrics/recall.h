@@ -30,7 +30,7 @@ namespace ppc {
 // The six metrics, in the order of the JSON and the tables.
 enum class Metric { kAddS, kAdd, kReproj, kReprojS, kCm5Deg5, kCm5Deg5S };
 constexpr int kNumMetrics = 6;
-constexpr std::array<Metric, kNumMetrics> kAllMetrics = {Metric::kAddS, Metric::kAdd, Metric::kReproj,
+constexpr std::array<Metric, kNumMetrics> kAllMetrics = {Metric::kAddS,    Metric::kAdd,     Metric::kReproj,
                                                          Metric::kReprojS, Metric::kCm5Deg5, Metric::kCm5Deg5S};
 // JSON key: add_s_0.1d (ADD-S for symmetric objects, ADD otherwise), add_0.1d, reproj_5px,
 // reproj_s_5px, cm5_deg5, cm5_deg5_s.
@@ -48,10 +48,10 @@ const char* BopMetricKey(BopMetric metric);
 const char* BopMetricTitle(BopMetric metric);
 
 struct MetricOptions {
-  double add_fraction_of_diameter = 0.1;  // ADD(-S) passes if error < fraction * diameter
-  double reproj_px = 5.0;                 // reproj(-s) passes if error < this (px)
-  double rot_deg = 5.0;                   // 5cm/5deg: rotation error <= this (deg)
-  double trans_mm = 50.0;                 // 5cm/5deg: translation error <= this (mm)
+  double add_fraction_of_diameter = 0.1;      // ADD(-S) passes if error < fraction * diameter
+  double reproj_px = 5.0;                     // reproj(-s) passes if error < this (px)
+  double rot_deg = 5.0;                       // 5cm/5deg: rotation error <= this (deg)
+  double trans_mm = 50.0;                     // 5cm/5deg: translation error <= this (mm)
   double continuous_symmetry_step_deg = 1.0;  // sampling of continuous symmetries (deg)
   void Check() const;
   template <class V>
@@ -66,16 +66,16 @@ struct MetricOptions {
 
 // The ground truth to score, grouped by (scene_id, im_id, obj_id).
 struct GtGroup {
-  Intrinsics k;               // the frame's cam_K
-  std::vector<Rigid3d> gts;   // the object's instances in the frame, in scene_gt order
-  std::vector<int> gt_ids;    // their indices in the frame's scene_gt list (BOP's gt_id)
+  Intrinsics k;                     // the frame's cam_K
+  std::vector<Rigid3d> gts;         // the object's instances in the frame, in scene_gt order
+  std::vector<int> gt_ids;          // their indices in the frame's scene_gt list (BOP's gt_id)
   std::vector<double> visib_fract;  // from scene_gt_info.json; empty when the scene has none
-  int inst_count = -1;        // the targets file's inst_count; -1 without a targets file
+  int inst_count = -1;              // the targets file's inst_count; -1 without a targets file
 };
 using GroupKey = std::tuple<int, int, int>;  // scene_id, im_id, obj_id
 struct ScoringSet {
   std::map<GroupKey, GtGroup> groups;
-  std::set<int> obj_ids;  // scored objects
+  std::set<int> obj_ids;                 // scored objects
   std::set<int> scenes_without_gt_info;  // scenes of scored frames that scene_gt_info.json does not cover
 };
 
@@ -109,14 +109,14 @@ struct ObjectRecall {
 // come from another estimate (as the recalls do).
 struct InstanceRecord {
   int scene_id = 0, im_id = 0, obj_id = 0;
-  int gt_id = 0;                 // index in the frame's scene_gt list
-  int est_line = -1;             // line of the estimate in the results CSV; -1: none
+  int gt_id = 0;      // index in the frame's scene_gt list
+  int est_line = -1;  // line of the estimate in the results CSV; -1: none
   double add_mm = 0, adi_mm = 0, reproj_px = 0, reproj_s_px = 0, rot_deg = 0, trans_mm = 0;
-  std::array<bool, 6> passed{};  // per Metric, as counted in the recalls
-  double visib_fract = -1;       // -1: no scene_gt_info
-  bool bop_valid = false;        // counts for the BOP metrics (visib_fract >= visib_gt_min)
-  double mssd_mm = 0, mspd_px = 0;  // NaN without an estimate or BOP metrics
-  std::vector<double> vsd;       // per tau; empty: not computed
+  std::array<bool, 6> passed{};                          // per Metric, as counted in the recalls
+  double visib_fract = -1;                               // -1: no scene_gt_info
+  bool bop_valid = false;                                // counts for the BOP metrics (visib_fract >= visib_gt_min)
+  double mssd_mm = 0, mspd_px = 0;                       // NaN without an estimate or BOP metrics
+  std::vector<double> vsd;                               // per tau; empty: not computed
   int mssd_passed = 0, mspd_passed = 0, vsd_passed = 0;  // thresholds (pairs for VSD) matched at
 };
 
@@ -124,14 +124,14 @@ struct InstanceRecord {
 using InstanceKey = std::tuple<int, int, int, int>;
 
 struct RecallTable {
-  std::vector<ObjectRecall> objects;  // ascending obj_id
+  std::vector<ObjectRecall> objects;                                     // ascending obj_id
   std::map<InstanceKey, std::array<bool, kNumMetrics>> instance_passed;  // per instance and metric
-  std::vector<InstanceRecord> instances;  // every scored instance, in (scene, image, object, gt) order
+  std::vector<InstanceRecord> instances;        // every scored instance, in (scene, image, object, gt) order
   bool bop_scored = false, vsd_scored = false;  // whether the BOP metrics / VSD were computed
-  std::map<int, BopCounts> bop;       // per object, when bop_scored
-  int used_estimates = 0;             // estimates of scored (frame, object) pairs
-  int ignored_estimates = 0;          // estimates outside the scored set
-  double MeanRecall(Metric metric) const;  // mean over objects
+  std::map<int, BopCounts> bop;                 // per object, when bop_scored
+  int used_estimates = 0;                       // estimates of scored (frame, object) pairs
+  int ignored_estimates = 0;                    // estimates outside the scored set
+  double MeanRecall(Metric metric) const;       // mean over objects
   // The object's BOP average recall (percent); nullopt when not scored, VSD not computed, or the
   // object has no valid instance.
   std::optional<double> BopRecall(int obj_id, BopMetric metric) const;

@@ -20,8 +20,8 @@ struct PairErrors {
   DegMmError deg_mm;
 };
 
-PairErrors EvaluatePair(const MetricObject& o, const Intrinsics& k, const Rigid3d& est, const Rigid3d& gt,
-                        const MetricOptions& opt) {
+PairErrors EvaluatePair(
+    const MetricObject& o, const Intrinsics& k, const Rigid3d& est, const Rigid3d& gt, const MetricOptions& opt) {
   PairErrors e;
   const double add_limit = opt.add_fraction_of_diameter * o.diameter_mm;
   e.error[1] = AddError(o.points, est, gt);
@@ -34,8 +34,12 @@ PairErrors EvaluatePair(const MetricObject& o, const Intrinsics& k, const Rigid3
   e.error[4] = plain.score;
   e.error[5] = sym.score;
   e.deg_mm = RotTransError(est, gt);
-  e.pass = {e.error[0] < add_limit, e.error[1] < add_limit, e.error[2] < opt.reproj_px,
-            e.error[3] < opt.reproj_px, plain.pass, sym.pass};
+  e.pass = {e.error[0] < add_limit,
+            e.error[1] < add_limit,
+            e.error[2] < opt.reproj_px,
+            e.error[3] < opt.reproj_px,
+            plain.pass,
+            sym.pass};
   return e;
 }
 
@@ -90,9 +94,13 @@ BopGroupResult ScoreBop(const GroupContext& c, size_t num_ests, const BopOptions
 }
 
 // The group's instance records; `add_match` as MatchGroup's, `bop` null without BOP metrics.
-void AddRecords(const GroupContext& c, const std::vector<std::vector<PairErrors>>& errors,
-                const std::vector<std::array<bool, kNumMetrics>>& gt_passed, const std::vector<int>& add_match,
-                const BopGroupResult* bop, double visib_gt_min, RecallTable* table) {
+void AddRecords(const GroupContext& c,
+                const std::vector<std::vector<PairErrors>>& errors,
+                const std::vector<std::array<bool, kNumMetrics>>& gt_passed,
+                const std::vector<int>& add_match,
+                const BopGroupResult* bop,
+                double visib_gt_min,
+                RecallTable* table) {
   for (size_t j = 0; j < c.group->gts.size(); ++j) {
     InstanceRecord r;
     std::tie(r.scene_id, r.im_id, r.obj_id) = c.key;
@@ -127,8 +135,12 @@ void AddRecords(const GroupContext& c, const std::vector<std::vector<PairErrors>
   }
 }
 
-void ScoreGroup(const GroupContext& c, const MetricOptions& options, const BopOptions* bop, DepthSource* depth,
-                ObjectRecall* rec, RecallTable* table) {
+void ScoreGroup(const GroupContext& c,
+                const MetricOptions& options,
+                const BopOptions* bop,
+                DepthSource* depth,
+                ObjectRecall* rec,
+                RecallTable* table) {
   const GtGroup& group = *c.group;
   rec->instances += static_cast<int>(group.gts.size());
   const size_t k = std::min(c.ordered.size(), group.gts.size());

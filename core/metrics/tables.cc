@@ -19,9 +19,12 @@ TableFormat ParseTableFormat(const std::string& name) {
 
 const char* TableExtension(TableFormat format) {
   switch (format) {
-    case TableFormat::kMarkdown: return "md";
-    case TableFormat::kLatex: return "tex";
-    case TableFormat::kCsv: return "csv";
+    case TableFormat::kMarkdown:
+      return "md";
+    case TableFormat::kLatex:
+      return "tex";
+    case TableFormat::kCsv:
+      return "csv";
   }
   return "";
 }
@@ -54,7 +57,8 @@ struct Rows {
 
 // `value(table, obj_id)` and `mean(table)` give the cells.
 template <class V, class M>
-Rows MakeRows(const std::vector<RecallTable>& tables, const std::string& key, const std::string& title, V value, M mean) {
+Rows MakeRows(
+    const std::vector<RecallTable>& tables, const std::string& key, const std::string& title, V value, M mean) {
   Rows rows{key, title, {}, {}};
   const std::vector<ObjectRecall>& objects = tables[0].objects;
   for (size_t i = 0; i < objects.size(); ++i) {
@@ -105,7 +109,8 @@ std::string Markdown(const Rows& rows, const std::vector<std::string>& names) {
   for (size_t r = 0; r < rows.labels.size(); ++r) {
     const bool mean = r + 1 == rows.labels.size();
     out += mean ? "| **Mean** |" : "| " + rows.labels[r] + " |";
-    for (const auto& v : rows.values[r]) out += mean ? " **" + Cell(v, "{:.1f}") + "** |" : " " + Cell(v, "{:.1f}") + " |";
+    for (const auto& v : rows.values[r])
+      out += mean ? " **" + Cell(v, "{:.1f}") + "** |" : " " + Cell(v, "{:.1f}") + " |";
     out += "\n";
   }
   return out + "\n";

@@ -14,24 +14,19 @@ namespace nn = torch::nn;
 // Conv2d without bias + BatchNorm2d + LeakyReLU(0.1).
 nn::Sequential Conv(bool batch_norm, int in, int out, int k = 3, int stride = 1) {
   if (batch_norm)
-    return nn::Sequential(
-        nn::Conv2d(nn::Conv2dOptions(in, out, k).stride(stride).padding((k - 1) / 2).bias(false)),
-        nn::BatchNorm2d(out), nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.1)));
-  return nn::Sequential(
-      nn::Conv2d(nn::Conv2dOptions(in, out, k).stride(stride).padding((k - 1) / 2).bias(true)),
-      nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.1)));
+    return nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, out, k).stride(stride).padding((k - 1) / 2).bias(false)),
+                          nn::BatchNorm2d(out), nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.1)));
+  return nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, out, k).stride(stride).padding((k - 1) / 2).bias(true)),
+                        nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.1)));
 }
 
 // FlowNet2-S `deconv()`: ConvTranspose2d(4, 2, 1, bias) + LeakyReLU(0.1).
 nn::Sequential Deconv(int in, int out) {
-  return nn::Sequential(
-      nn::ConvTranspose2d(nn::ConvTranspose2dOptions(in, out, 4).stride(2).padding(1).bias(true)),
-      nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.1)));
+  return nn::Sequential(nn::ConvTranspose2d(nn::ConvTranspose2dOptions(in, out, 4).stride(2).padding(1).bias(true)),
+                        nn::LeakyReLU(nn::LeakyReLUOptions().negative_slope(0.1)));
 }
 
-nn::Conv2d PredictFlow(int in) {
-  return nn::Conv2d(nn::Conv2dOptions(in, 2, 3).stride(1).padding(1).bias(true));
-}
+nn::Conv2d PredictFlow(int in) { return nn::Conv2d(nn::Conv2dOptions(in, 2, 3).stride(1).padding(1).bias(true)); }
 
 nn::ConvTranspose2d UpsampleFlow() {
   return nn::ConvTranspose2d(nn::ConvTranspose2dOptions(2, 2, 4).stride(2).padding(1).bias(false));
@@ -48,8 +43,7 @@ class BasicBlockImpl : public nn::Module {
     if (stride != 1 || in != out) {
       downsample_ = register_module(
           "downsample",
-          nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, out, 1).stride(stride).bias(false)),
-                         nn::BatchNorm2d(out)));
+          nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, out, 1).stride(stride).bias(false)), nn::BatchNorm2d(out)));
     }
   }
   torch::Tensor forward(const torch::Tensor& x) {
@@ -71,9 +65,7 @@ nn::Sequential ResLayer(int in, int out, int stride) {
 
 }  // namespace
 
-int ScaledChannels(int channels, double width) {
-  return std::max(1, static_cast<int>(std::lround(channels * width)));
-}
+int ScaledChannels(int channels, double width) { return std::max(1, static_cast<int>(std::lround(channels * width))); }
 
 torch::Tensor ConvTranspose4x4Stride2(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& bias) {
   TORCH_CHECK(weight.dim() == 4 && weight.size(2) == 4 && weight.size(3) == 4, "deconv weight ", weight.sizes());
@@ -145,9 +137,9 @@ EncoderFeatures FlowNetSEncoderImpl::forward(const torch::Tensor& x, bool with_s
 ResNet18SiameseImpl::ResNet18SiameseImpl(double width) {
   const auto c = [width](int ch) { return ScaledChannels(ch, width); };
   stem_ = register_module(
-      "stem", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(3, c(64), 7).stride(2).padding(3).bias(false)),
-                             nn::BatchNorm2d(c(64)), nn::ReLU(),
-                             nn::MaxPool2d(nn::MaxPool2dOptions(3).stride(2).padding(1))));
+      "stem",
+      nn::Sequential(nn::Conv2d(nn::Conv2dOptions(3, c(64), 7).stride(2).padding(3).bias(false)),
+                     nn::BatchNorm2d(c(64)), nn::ReLU(), nn::MaxPool2d(nn::MaxPool2dOptions(3).stride(2).padding(1))));
   layer1_ = register_module("layer1", ResLayer(c(64), c(64), 1));
   layer2_ = register_module("layer2", ResLayer(c(64), c(128), 2));
   layer3_ = register_module("layer3", ResLayer(c(128), c(256), 2));

@@ -47,9 +47,9 @@ class FlowNetSEncoderImpl : public torch::nn::Module {
   int seg_channels() const { return seg_channels_; }
 
  private:
-  torch::nn::Sequential conv1_{nullptr}, conv2_{nullptr}, conv3_{nullptr}, conv3_1_{nullptr},
-      conv4_{nullptr}, conv4_1_{nullptr}, conv5_{nullptr}, conv5_1_{nullptr}, conv6_{nullptr},
-      conv6_1_{nullptr}, deconv5_{nullptr}, deconv4_{nullptr};
+  torch::nn::Sequential conv1_{nullptr}, conv2_{nullptr}, conv3_{nullptr}, conv3_1_{nullptr}, conv4_{nullptr},
+      conv4_1_{nullptr}, conv5_{nullptr}, conv5_1_{nullptr}, conv6_{nullptr}, conv6_1_{nullptr}, deconv5_{nullptr},
+      deconv4_{nullptr};
   torch::nn::Conv2d predict_flow6_{nullptr}, predict_flow5_{nullptr};
   torch::nn::ConvTranspose2d upsampled_flow6_to_5_{nullptr}, upsampled_flow5_to_4_{nullptr};
   int head_channels_ = 0, seg_channels_ = 0, head_level_ = 6;
@@ -68,8 +68,7 @@ class ResNet18SiameseImpl : public torch::nn::Module {
 
  private:
   torch::Tensor Trunk(const torch::Tensor& x3, torch::Tensor* layer3_out);
-  torch::nn::Sequential stem_{nullptr}, layer1_{nullptr}, layer2_{nullptr}, layer3_{nullptr},
-      layer4_{nullptr};
+  torch::nn::Sequential stem_{nullptr}, layer1_{nullptr}, layer2_{nullptr}, layer3_{nullptr}, layer4_{nullptr};
   int head_channels_ = 0, seg_channels_ = 0;
 };
 TORCH_MODULE(ResNet18Siamese);

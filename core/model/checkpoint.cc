@@ -53,10 +53,11 @@ CriticOptions ReadModelOptions(torch::serialize::InputArchive& root, const std::
 void CheckFits(const PatchGeometry& patch, const CriticOptions& model, const std::string& where) {
   if (patch.input_size != model.input_size || patch.render_size != model.RenderSize() ||
       patch.render_supersample != model.render_supersample) {
-    throw IoError(fmt::format("{}: patch geometry (input {} px, render {} px x{}) does not fit the model options "
-                              "(input {} px, render {} px x{})",
-                              where, patch.input_size, patch.render_size, patch.render_supersample, model.input_size,
-                              model.RenderSize(), model.render_supersample));
+    throw IoError(
+        fmt::format("{}: patch geometry (input {} px, render {} px x{}) does not fit the model options "
+                    "(input {} px, render {} px x{})",
+                    where, patch.input_size, patch.render_size, patch.render_supersample, model.input_size,
+                    model.RenderSize(), model.render_supersample));
   }
 }
 
@@ -84,21 +85,23 @@ PatchGeometry ReadPatch(torch::serialize::InputArchive& root,
     }
     const bool from_config = sample && sample.IsMap() && sample["zoom_scale"] && sample["reference_patch"];
     if (!from_config && !(zoom_scale && reference_size)) {
-      throw IoError(path + ": checkpoint has no patch geometry record (written before it existed) and its config_yaml "
-                           "has no sample.zoom_scale and sample.reference_patch, so the patches it was trained on are "
-                           "unknown; convert it with `ppc_eval upgrade-critic --in " + path +
-                    " --out NEW.pt --zoom-scale Z --reference-size N` (the values it was trained with)");
+      throw IoError(path +
+                    ": checkpoint has no patch geometry record (written before it existed) and its config_yaml "
+                    "has no sample.zoom_scale and sample.reference_patch, so the patches it was trained on are "
+                    "unknown; convert it with `ppc_eval upgrade-critic --in " +
+                    path + " --out NEW.pt --zoom-scale Z --reference-size N` (the values it was trained with)");
     }
     if (from_config) {
       patch.zoom_scale = sample["zoom_scale"].as<double>();
       patch.reference_size = sample["reference_patch"].as<int>();
     }
     if (!zoom_scale && !reference_size) {
-      PPC_LOG_WARN("{}: a checkpoint without the patch geometry record (written before it existed): its geometry is "
-                   "taken from its config_yaml (zoom scale {}, reference patch {} px, input {} px, render {} px x{}); "
-                   "`ppc_eval upgrade-critic --in {} --out NEW.pt` writes the record",
-                   path, patch.zoom_scale, patch.reference_size, patch.input_size, patch.render_size,
-                   patch.render_supersample, path);
+      PPC_LOG_WARN(
+          "{}: a checkpoint without the patch geometry record (written before it existed): its geometry is "
+          "taken from its config_yaml (zoom scale {}, reference patch {} px, input {} px, render {} px x{}); "
+          "`ppc_eval upgrade-critic --in {} --out NEW.pt` writes the record",
+          path, patch.zoom_scale, patch.reference_size, patch.input_size, patch.render_size, patch.render_supersample,
+          path);
     }
   }
   if (zoom_scale) patch.zoom_scale = *zoom_scale;
@@ -268,8 +271,9 @@ CriticContract UpgradeCheckpoint(const std::string& in,
   torch::serialize::InputArchive root = OpenArchive(in);
   torch::serialize::InputArchive probe;
   if (root.try_read("optimizer", probe)) {
-    throw IoError(in + ": holds an optimiser state (a last.pt); upgrade the run's critic.pt, or resume the run with "
-                       "the current ppc_train, which rewrites last.pt with the patch geometry record");
+    throw IoError(in +
+                  ": holds an optimiser state (a last.pt); upgrade the run's critic.pt, or resume the run with "
+                  "the current ppc_train, which rewrites last.pt with the patch geometry record");
   }
   CriticContract contract;
   contract.model = ReadModelOptions(root, in);

@@ -6,8 +6,7 @@ namespace ppc {
 
 torch::Tensor NormalizeCriticInput(const torch::Tensor& obs, const torch::Tensor& rend) {
   TORCH_CHECK(obs.dim() == 4 && obs.size(1) == 3, "critic: obs must be N x 3 x S x S, got ", obs.sizes());
-  TORCH_CHECK(obs.sizes() == rend.sizes(), "critic: obs ", obs.sizes(), " and rend ", rend.sizes(),
-              " differ in shape");
+  TORCH_CHECK(obs.sizes() == rend.sizes(), "critic: obs ", obs.sizes(), " and rend ", rend.sizes(), " differ in shape");
   const torch::Tensor mean = (obs.mean({2, 3}, true) + rend.mean({2, 3}, true)) * 0.5;
   return torch::cat({obs - mean, rend - mean}, 1);
 }
@@ -39,8 +38,8 @@ CriticImpl::CriticImpl(const CriticOptions& options) : options_(options) {
 }
 
 EncoderFeatures CriticImpl::Encode(const torch::Tensor& obs, const torch::Tensor& rend, bool with_seg) {
-  TORCH_CHECK(obs.size(2) == options_.input_size && obs.size(3) == options_.input_size,
-              "critic: patches must be ", options_.input_size, " px square, got ", obs.sizes());
+  TORCH_CHECK(obs.size(2) == options_.input_size && obs.size(3) == options_.input_size, "critic: patches must be ",
+              options_.input_size, " px square, got ", obs.sizes());
   const torch::Tensor x = NormalizeCriticInput(obs, rend);
   return flownets_ ? flownets_->forward(x, with_seg) : resnet_->forward(x);
 }

@@ -11,7 +11,8 @@ namespace ppc {
 namespace fs = std::filesystem;
 
 std::string FindCriticCheckpoint(const std::string& dir) {
-  if (!fs::is_directory(dir)) throw IoError("no critic folder " + dir + "; is --critics the folder of obj_XXXXXX/ ppc_train outputs?");
+  if (!fs::is_directory(dir))
+    throw IoError("no critic folder " + dir + "; is --critics the folder of obj_XXXXXX/ ppc_train outputs?");
   for (const char* name : {"critic.pt", "final.pt", "last.pt"}) {
     if (fs::is_regular_file(fs::path(dir) / name)) return (fs::path(dir) / name).string();
   }
@@ -37,7 +38,8 @@ std::string ShippedCriticPath(const std::string& name) {
   for (const fs::path& p : {dir / "critic.pt", dir / "checkpoints" / "last.pt"}) {
     if (fs::is_regular_file(p)) return p.string();
   }
-  throw IoError("the shipped critic '" + name + "' is not in " + dir.string() + " (no critic.pt, no checkpoints/last.pt)" +
+  throw IoError("the shipped critic '" + name + "' is not in " + dir.string() +
+                " (no critic.pt, no checkpoints/last.pt)" +
                 (name == kGenericCritic ? "; tools/pretrain_generic.sh makes it, or give a checkpoint path" : "") +
                 " (PPC_CRITICS_DIR sets the folder)");
 }

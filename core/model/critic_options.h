@@ -29,9 +29,9 @@ struct CriticOptions {
   // 5 = conv5_1 at S/32, 4 = conv4_1 at S/16 (8 x 8 at 128 px: the paper's spatial grid for a
   // small input; inference then stops at conv4_1). Not in the paper for levels 4 and 5.
   int head_level = 6;
-  int render_supersample = 1;         // not in the paper: rendered at this multiple of render_size
-                                      // and area-averaged down (anti-aliased silhouettes;
-                                      // core/refine/patches.h). Stored with the checkpoint too.
+  int render_supersample = 1;  // not in the paper: rendered at this multiple of render_size
+                               // and area-averaged down (anti-aliased silhouettes;
+                               // core/refine/patches.h). Stored with the checkpoint too.
 
   int RenderSize() const { return render_size > 0 ? render_size : input_size / 2; }
   // The patch geometry of this network trained at `zoom_scale` with errors in a `reference_size`
@@ -63,7 +63,8 @@ struct CriticOptions {
     PPC_CHECK_MSG(head_level == 6 || backbone == "flownets", "model.head_level applies to the flownets backbone");
     PPC_CHECK_GE(render_supersample, 1);
     PPC_CHECK_LE(render_supersample, 8);
-    PPC_CHECK_MSG(render_size <= input_size, "model.render_size " << render_size << " exceeds input_size " << input_size);
+    PPC_CHECK_MSG(render_size <= input_size,
+                  "model.render_size " << render_size << " exceeds input_size " << input_size);
   }
   template <class V>
   void VisitFields(V& v) {

@@ -12,9 +12,9 @@ torch::Tensor RgbToTensor(const std::vector<cv::Mat>& images) {
   torch::Tensor t = torch::empty({static_cast<int64_t>(images.size()), s, s, 3}, torch::kUInt8);
   for (size_t i = 0; i < images.size(); ++i) {
     const cv::Mat& m = images[i];
-    PPC_CHECK_MSG(m.rows == s && m.cols == s && m.type() == CV_8UC3,
-                  "image " << i << ": " << m.cols << " x " << m.rows << " type " << m.type() << ", expected " << s
-                           << " x " << s << " CV_8UC3");
+    PPC_CHECK_MSG(m.rows == s && m.cols == s && m.type() == CV_8UC3, "image " << i << ": " << m.cols << " x " << m.rows
+                                                                              << " type " << m.type() << ", expected "
+                                                                              << s << " x " << s << " CV_8UC3");
     const cv::Mat c = m.isContinuous() ? m : m.clone();
     std::memcpy(t[static_cast<int64_t>(i)].data_ptr(), c.data, static_cast<size_t>(s) * s * 3);
   }

@@ -19,8 +19,7 @@ class Cursor {
   Cursor(const std::string& bytes, const std::string& path) : bytes_(bytes), path_(path) {}
   void Read(void* out, size_t n, const std::string& what) {
     if (pos_ + n > bytes_.size())
-      throw IoError(path_ + ": truncated PPCW file while reading " + what +
-                    "; re-run tools/convert_flownet2s.py");
+      throw IoError(path_ + ": truncated PPCW file while reading " + what + "; re-run tools/convert_flownet2s.py");
     std::memcpy(out, bytes_.data() + pos_, n);
     pos_ += n;
   }
@@ -60,7 +59,8 @@ NamedTensors ReadWeightFile(const std::string& path) {
   char magic[8];
   cur.Read(magic, 8, "the header");
   if (std::memcmp(magic, kMagic, 8) != 0)
-    throw IoError(path + ": not a PPCW weight file (bad magic); convert the checkpoint with "
+    throw IoError(path +
+                  ": not a PPCW weight file (bad magic); convert the checkpoint with "
                   "tools/convert_flownet2s.py first");
   const uint32_t count = cur.Get<uint32_t>("the entry count");
   NamedTensors out;
@@ -106,8 +106,8 @@ void WriteWeightFile(const NamedTensors& tensors, const std::string& path) {
 }
 
 bool IsUnusedFlowNet2SName(const std::string& name) {
-  for (const char* prefix : {"deconv3.", "deconv2.", "predict_flow4.", "predict_flow3.",
-                             "predict_flow2.", "upsampled_flow4_to_3.", "upsampled_flow3_to_2."}) {
+  for (const char* prefix : {"deconv3.", "deconv2.", "predict_flow4.", "predict_flow3.", "predict_flow2.",
+                             "upsampled_flow4_to_3.", "upsampled_flow3_to_2."}) {
     if (name.rfind(prefix, 0) == 0) return true;
   }
   return false;

@@ -13,12 +13,18 @@ namespace {
 Eigen::Vector3f Hsv(double h, double s, double v) {
   const double c = v * s, hp = std::fmod(h, 1.0) * 6.0, x = c * (1 - std::abs(std::fmod(hp, 2.0) - 1));
   Eigen::Vector3d rgb;
-  if (hp < 1) rgb = {c, x, 0};
-  else if (hp < 2) rgb = {x, c, 0};
-  else if (hp < 3) rgb = {0, c, x};
-  else if (hp < 4) rgb = {0, x, c};
-  else if (hp < 5) rgb = {x, 0, c};
-  else rgb = {c, 0, x};
+  if (hp < 1)
+    rgb = {c, x, 0};
+  else if (hp < 2)
+    rgb = {x, c, 0};
+  else if (hp < 3)
+    rgb = {0, c, x};
+  else if (hp < 4)
+    rgb = {0, x, c};
+  else if (hp < 5)
+    rgb = {x, 0, c};
+  else
+    rgb = {c, 0, x};
   return (rgb.array() + (v - c)).cast<float>();
 }
 
@@ -42,7 +48,7 @@ double Fraction(double x) { return x - std::floor(x); }
 }  // namespace
 
 const std::vector<std::string>& PatternNames() {
-  static const std::vector<std::string> names = {"uniform",  "parts",   "bands", "gradient", "two_tone",
+  static const std::vector<std::string> names = {"uniform", "parts",   "bands", "gradient", "two_tone",
                                                  "stripes", "checker", "spots", "noise"};
   return names;
 }

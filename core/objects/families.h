@@ -16,10 +16,10 @@ namespace ppc::objects {
 
 struct Shape {
   MeshBuilder builder;
-  nlohmann::json params;             // the drawn parameters, for objects.json
-  std::vector<Rigid3d> candidates;   // discrete symmetry candidates about the origin
-  int revolution_segments = 0;       // > 0: a surface of revolution about z with this many steps
-  bool closed = true;                // geometrically closed (signed volume meaningful)
+  nlohmann::json params;            // the drawn parameters, for objects.json
+  std::vector<Rigid3d> candidates;  // discrete symmetry candidates about the origin
+  int revolution_segments = 0;      // > 0: a surface of revolution about z with this many steps
+  bool closed = true;               // geometrically closed (signed volume meaningful)
 };
 
 // Family names: superquadric, assembly, extrusion, lathe, blob, torus, frame, plate, vessel.

@@ -19,8 +19,9 @@ void AddPrimitive(MeshBuilder* b, int type, const Eigen::Vector3d& half, int aro
   if (type == 0) {
     AddBox(b, half, box_cells_per_unit);  // the shapes span ~1-2 units
   } else if (type == 1) {
-    AddLathe(b, {{{0, h}, {r / 2, h}, {r, h}}, {{r, h}, {r, h / 3}, {r, -h / 3}, {r, -h}}, {{r, -h}, {r / 2, -h}, {0, -h}}},
-             around);
+    AddLathe(
+        b, {{{0, h}, {r / 2, h}, {r, h}}, {{r, h}, {r, h / 3}, {r, -h / 3}, {r, -h}}, {{r, -h}, {r / 2, -h}, {0, -h}}},
+        around);
   } else if (type == 2) {
     AddSuperquadric(b, half, 1.0, 1.0, 0.0, around / 2 - (around / 2) % 2, around);
   } else {
@@ -43,7 +44,8 @@ Shape BuildAssembly(Rng& rng) {
   if (Bernoulli(rng, 0.4)) {  // n-fold: a hub and n equal arms, optionally with tips
     const int n = UniformInt(rng, 2, 8), around = n * ((47 + n) / n);
     const int hub = UniformInt(rng, 0, 2), arm = UniformInt(rng, 0, 1), tip = UniformInt(rng, -1, 2);
-    const double hub_r = Uniform(rng, 0.2, 0.45), arm_r = Uniform(rng, 0.04, 0.6) * hub_r, length = Uniform(rng, 0.5, 1.0);
+    const double hub_r = Uniform(rng, 0.2, 0.45), arm_r = Uniform(rng, 0.04, 0.6) * hub_r,
+                 length = Uniform(rng, 0.5, 1.0);
     const double hub_h = Uniform(rng, 0.1, 0.6);
     const double cells = 12.0 * std::min(1.0, 3.0 / n);  // box resolution within the vertex budget
     s.builder.SetPart(0);
@@ -62,8 +64,13 @@ Shape BuildAssembly(Rng& rng) {
         AddPrimitive(&s.builder, tip, Eigen::Vector3d::Constant(tip_r), 16, cells);
       }
     }
-    s.params = {{"layout", "radial"}, {"arms", n}, {"hub", kPrimitives[hub]}, {"arm", kPrimitives[arm]},
-                {"tip", tip < 0 ? "none" : kPrimitives[tip]}, {"hub_radius", hub_r}, {"arm_radius", arm_r},
+    s.params = {{"layout", "radial"},
+                {"arms", n},
+                {"hub", kPrimitives[hub]},
+                {"arm", kPrimitives[arm]},
+                {"tip", tip < 0 ? "none" : kPrimitives[tip]},
+                {"hub_radius", hub_r},
+                {"arm_radius", arm_r},
                 {"arm_length", length}};
     s.candidates = DihedralRotations(n);
     return s;
@@ -79,7 +86,11 @@ Shape BuildAssembly(Rng& rng) {
     if (type == 2) half.z() = Bernoulli(rng, 0.5) ? half.x() : half.z();
     if (k > 0) half *= Uniform(rng, 0.3, 0.8);
     Eigen::Matrix3d r = AxisRotation(rng);
-    if (Bernoulli(rng, 0.25)) r = Eigen::AngleAxisd(Uniform(rng, -0.8, 0.8), Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized()).toRotationMatrix() * r;
+    if (Bernoulli(rng, 0.25))
+      r = Eigen::AngleAxisd(Uniform(rng, -0.8, 0.8),
+                            Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized())
+              .toRotationMatrix() *
+          r;
     const Eigen::Vector3d ext = (r.cwiseAbs() * half);
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     if (k > 0) {
@@ -95,7 +106,8 @@ Shape BuildAssembly(Rng& rng) {
     s.builder.SetPart(k);
     s.builder.SetTransform({r, c});
     AddPrimitive(&s.builder, type, half, 32);
-    list.push_back({{"type", kPrimitives[type]}, {"half", {half.x(), half.y(), half.z()}}, {"centre", {c.x(), c.y(), c.z()}}});
+    list.push_back(
+        {{"type", kPrimitives[type]}, {"half", {half.x(), half.y(), half.z()}}, {"centre", {c.x(), c.y(), c.z()}}});
   }
   s.params = {{"layout", "random"}, {"parts", list}};
   return s;
@@ -109,7 +121,8 @@ Shape BuildTorus(Rng& rng) {
   if (sector) {
     const double sweep = Uniform(rng, 0.6, 0.85) * 2 * M_PI;
     // Turned by -sweep / 2 so that the half turn about +x maps the arc onto itself.
-    s.builder.SetTransform({Eigen::AngleAxisd(-sweep / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d::Zero()});
+    s.builder.SetTransform(
+        {Eigen::AngleAxisd(-sweep / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d::Zero()});
     AddTorusSector(&s.builder, 1.0, minor, sweep, 24, 64);
     s.params = {{"kind", "arc"}, {"minor_radius", minor}, {"sweep_deg", sweep * 180 / M_PI}};
     s.closed = true;
@@ -120,7 +133,8 @@ Shape BuildTorus(Rng& rng) {
   Profile loop;
   for (int i = 0; i < m; ++i) {  // clockwise in (r, z): theta = -2 pi i / m
     const double t = -2 * M_PI * i / m, c = std::cos(t), sn = std::sin(t);
-    const double pc = std::copysign(std::pow(std::abs(c), exponent), c), ps = std::copysign(std::pow(std::abs(sn), exponent), sn);
+    const double pc = std::copysign(std::pow(std::abs(c), exponent), c),
+                 ps = std::copysign(std::pow(std::abs(sn), exponent), sn);
     loop.emplace_back(1.0 + minor * pc, minor * squash * ps);
   }
   AddRingLoop(&s.builder, loop, 96);
@@ -151,7 +165,11 @@ Shape BuildFrame(Rng& rng) {
     inner = SquareRayOutline(ratio, 64);
   }
   AddAnnulus(&s.builder, outer, inner, half_height, 3);
-  s.params = {{"kind", kind == 0 ? "polygon" : kind == 1 ? "nut" : "square"}, {"fold", fold}, {"window_ratio", ratio},
+  s.params = {{"kind", kind == 0   ? "polygon"
+                       : kind == 1 ? "nut"
+                                   : "square"},
+              {"fold", fold},
+              {"window_ratio", ratio},
               {"half_height", half_height}};
   if (fold == 96) s.revolution_segments = 96;  // a washer: round inside and out
   s.candidates = DihedralRotations(fold == 96 ? 4 : fold);
@@ -174,7 +192,8 @@ Shape BuildPlate(Rng& rng) {
     for (int j = 0; j < rows; ++j) {
       const bool has_hole = Bernoulli(rng, p_hole);
       holes += has_hole;
-      s.builder.SetTransform({Eigen::Matrix3d::Identity(), Eigen::Vector3d((i - (cols - 1) / 2.0) * cell, (j - (rows - 1) / 2.0) * cell, 0)});
+      s.builder.SetTransform({Eigen::Matrix3d::Identity(),
+                              Eigen::Vector3d((i - (cols - 1) / 2.0) * cell, (j - (rows - 1) / 2.0) * cell, 0)});
       AddAnnulus(&s.builder, square, has_hole ? hole : centre, half_t, cols * rows <= 6 ? 4 : 2, has_hole ? 2 : 0);
     }
   s.builder.SetTransform(Rigid3d());
@@ -189,8 +208,8 @@ Shape BuildPlate(Rng& rng) {
     for (int k = 0; k < per; ++k) rim.points.push_back(a + (b - a) * k / per);
   }
   AddOutlineWall(&s.builder, rim, half_t, -half_t, 2);
-  s.params = {{"cols", cols}, {"rows", rows}, {"cell", cell}, {"half_thickness", half_t}, {"hole_radius", hole_r},
-              {"holes", holes}};
+  s.params = {{"cols", cols},          {"rows", rows},  {"cell", cell}, {"half_thickness", half_t},
+              {"hole_radius", hole_r}, {"holes", holes}};
   s.candidates = AxisRotations();
   return s;
 }

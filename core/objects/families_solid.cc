@@ -55,8 +55,10 @@ Shape BuildSuperquadric(Rng& rng) {
   Shape s;
   Eigen::Vector3d radii(1.0, Uniform(rng, 0.4, 1.0), Uniform(rng, 0.3, 1.5));
   const double round = Uniform(rng, 0, 1);
-  if (round < 0.1) radii = Eigen::Vector3d::Ones();
-  else if (round < 0.4) radii.y() = 1.0;
+  if (round < 0.1)
+    radii = Eigen::Vector3d::Ones();
+  else if (round < 0.4)
+    radii.y() = 1.0;
   const double e1 = LogUniform(rng, 0.15, 2.2), e2 = LogUniform(rng, 0.15, 2.2);
   const double taper = Bernoulli(rng, 0.25) ? Uniform(rng, -0.6, 0.6) : 0.0;
   AddSuperquadric(&s.builder, radii, e1, e2, taper, 48, 96);
@@ -175,7 +177,10 @@ Shape BuildLathe(Rng& rng) {
   segments.push_back(side);
   if (!closed_bottom) segments.push_back(cap(0.0, false));
   AddLathe(&s.builder, segments, around);
-  s.params = {{"height", height}, {"radius_knots", knots}, {"mirror", mirror}, {"closed_top", closed_top},
+  s.params = {{"height", height},
+              {"radius_knots", knots},
+              {"mirror", mirror},
+              {"closed_top", closed_top},
               {"closed_bottom", closed_bottom}};
   s.candidates = AxisRotations();
   s.revolution_segments = around;
@@ -197,12 +202,16 @@ Shape BuildBlob(Rng& rng) {
     phase.push_back(Uniform(rng, 0, 2 * M_PI));
   }
   const Eigen::Vector3d scale(1.0, Uniform(rng, 0.5, 1.0), Uniform(rng, 0.4, 1.2));
-  AddRadialBlob(&s.builder, 4, [&](const Eigen::Vector3d& p) {
-    double r = 1.0;
-    for (int k = 0; k < waves; ++k) r += amp[k] * std::sin(freq[k] * dirs[k].dot(p) + phase[k]);
-    return r;
-  }, scale);
-  s.params = {{"waves", waves}, {"frequencies", freq}, {"amplitudes", amp}, {"scale", {scale.x(), scale.y(), scale.z()}}};
+  AddRadialBlob(
+      &s.builder, 4,
+      [&](const Eigen::Vector3d& p) {
+        double r = 1.0;
+        for (int k = 0; k < waves; ++k) r += amp[k] * std::sin(freq[k] * dirs[k].dot(p) + phase[k]);
+        return r;
+      },
+      scale);
+  s.params = {
+      {"waves", waves}, {"frequencies", freq}, {"amplitudes", amp}, {"scale", {scale.x(), scale.y(), scale.z()}}};
   return s;
 }
 

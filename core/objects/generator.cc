@@ -28,9 +28,10 @@ void ObjectSetOptions::Check() const {
   for (const std::string& f : families)
     PPC_CHECK_MSG(std::find(FamilyNames().begin(), FamilyNames().end(), f) != FamilyNames().end(),
                   "unknown family '" << f << "' (known: " << fmt::format("{}", fmt::join(FamilyNames(), ", ")) << ")");
-  PPC_CHECK_MSG(pattern.empty() || std::find(PatternNames().begin(), PatternNames().end(), pattern) != PatternNames().end(),
-                "unknown colour pattern '" << pattern << "' (known: " << fmt::format("{}", fmt::join(PatternNames(), ", "))
-                                           << ")");
+  PPC_CHECK_MSG(
+      pattern.empty() || std::find(PatternNames().begin(), PatternNames().end(), pattern) != PatternNames().end(),
+      "unknown colour pattern '" << pattern << "' (known: " << fmt::format("{}", fmt::join(PatternNames(), ", "))
+                                 << ")");
 }
 
 namespace {
@@ -65,8 +66,9 @@ GeneratedObject GenerateObject(const ObjectSetOptions& options, int obj_id) {
   ObjectInfo& info = out.info;
   info.obj_id = obj_id;
   if (shape.revolution_segments > 0) {
-    const Rigid3d step(Eigen::AngleAxisd(2 * M_PI / shape.revolution_segments, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
-                       Eigen::Vector3d::Zero());
+    const Rigid3d step(
+        Eigen::AngleAxisd(2 * M_PI / shape.revolution_segments, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+        Eigen::Vector3d::Zero());
     if (CheckSymmetry(mesh, step, tol).unmatched == 0) info.symmetries_continuous.push_back({});
   }
   for (Rigid3d s : KeepSymmetries(mesh, shape.candidates, tol)) {
@@ -129,14 +131,14 @@ ObjectSetStats WriteObjectSet(const ObjectSetOptions& options, const std::string
     }
     WriteModelsInfo(models_info, (tmp_dir / "models_info.json").string());
     nlohmann::ordered_json meta = {{"generator", "ppc_datagen objects"},
-                           {"seed", options.seed},
-                           {"first_id", options.first_id},
-                           {"count", options.count},
-                           {"families", options.families.empty() ? FamilyNames() : options.families},
-                           {"pattern", options.pattern.empty() ? "drawn" : options.pattern},
-                           {"min_diameter_mm", options.min_diameter_mm},
-                           {"max_diameter_mm", options.max_diameter_mm},
-                           {"objects", objects}};
+                                   {"seed", options.seed},
+                                   {"first_id", options.first_id},
+                                   {"count", options.count},
+                                   {"families", options.families.empty() ? FamilyNames() : options.families},
+                                   {"pattern", options.pattern.empty() ? "drawn" : options.pattern},
+                                   {"min_diameter_mm", options.min_diameter_mm},
+                                   {"max_diameter_mm", options.max_diameter_mm},
+                                   {"objects", objects}};
     WriteFileAtomic((tmp_dir / "objects.json").string(), meta.dump(1) + "\n");
     if (fs::exists(final_dir)) {
       const fs::path old = TempPathFor(final_dir.string() + ".old");

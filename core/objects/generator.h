@@ -24,7 +24,7 @@ struct ObjectSetOptions {
   std::string pattern;                // force one colour pattern (PatternNames()); empty: drawn
   double min_diameter_mm = 40.0;
   double max_diameter_mm = 400.0;
-  bool overwrite = false;             // replace an existing DIR/models
+  bool overwrite = false;  // replace an existing DIR/models
   void Check() const;
 };
 

@@ -19,7 +19,8 @@ double FastDiameter(const Mesh& mesh) {
   for (int i = 0; i < n; ++i) dist[i] = (mesh.vertices.col(i).cast<double>() - centroid).norm();
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return dist[a] > dist[b] || (dist[a] == dist[b] && a < b); });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return dist[a] > dist[b] || (dist[a] == dist[b] && a < b); });
   double best = 0.0;  // squared, as ComputeDiameter keeps it
   // |p_a - p_b| <= dist_a + dist_b; the float difference may exceed that by rounding, hence the slack.
   const double slack = 1e-5 * (dist[order[0]] + 1e-30);

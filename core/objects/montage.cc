@@ -17,7 +17,9 @@ void MontageOptions::Check() const {
   PPC_CHECK_MSG(poses >= 1, "--poses must be at least 1, got " << poses);
 }
 
-cv::Mat RenderMontage(const std::vector<Mesh>& meshes, const std::vector<std::string>& labels, const MontageOptions& options) {
+cv::Mat RenderMontage(const std::vector<Mesh>& meshes,
+                      const std::vector<std::string>& labels,
+                      const MontageOptions& options) {
   options.Check();
   PPC_CHECK_EQ(meshes.size(), labels.size());
   PPC_CHECK(!meshes.empty());
@@ -32,11 +34,16 @@ cv::Mat RenderMontage(const std::vector<Mesh>& meshes, const std::vector<std::st
   for (size_t m = 0; m < meshes.size(); ++m) {
     const int id = renderer.AddMesh(meshes[m]);
     const double diameter = FastDiameter(meshes[m]);
-    const Eigen::Vector3d centre = 0.5 * (meshes[m].vertices.rowwise().minCoeff() + meshes[m].vertices.rowwise().maxCoeff()).cast<double>();
+    const Eigen::Vector3d centre =
+        0.5 * (meshes[m].vertices.rowwise().minCoeff() + meshes[m].vertices.rowwise().maxCoeff()).cast<double>();
     for (int p = 0; p < options.poses; ++p) {
-      Eigen::Matrix3d r = (Eigen::AngleAxisd(2.1, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+      Eigen::Matrix3d r =
+          (Eigen::AngleAxisd(2.1, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()))
+              .toRotationMatrix();
       if (p > 0) {
-        r = Eigen::Quaterniond(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized().toRotationMatrix();
+        r = Eigen::Quaterniond(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1))
+                .normalized()
+                .toRotationMatrix();
       }
       // The diameter spans ~85 % of the cell at this distance.
       const double z = f * diameter / (0.85 * options.cell_px);
@@ -53,10 +60,12 @@ cv::Mat RenderMontage(const std::vector<Mesh>& meshes, const std::vector<std::st
       req.want_instance = true;
       const RenderOutput out = renderer.Render(req);
       const int cell = static_cast<int>(m) * options.poses + p;
-      cv::Mat roi = sheet(cv::Rect((cell % cols) * options.cell_px, (cell / cols) * options.cell_px, options.cell_px, options.cell_px));
+      cv::Mat roi = sheet(
+          cv::Rect((cell % cols) * options.cell_px, (cell / cols) * options.cell_px, options.cell_px, options.cell_px));
       out.rgb.copyTo(roi, out.instance > 0);
       if (p == 0)
-        cv::putText(roi, labels[m], cv::Point(4, 14), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+        cv::putText(roi, labels[m], cv::Point(4, 14), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1,
+                    cv::LINE_AA);
     }
   }
   return sheet;

@@ -21,6 +21,8 @@ struct MontageOptions {
 
 // Renders `meshes` (mm; labels[i] written in the cell's corner, e.g. the obj_id) into one RGB image
 // of ceil(meshes * poses / cols) rows. Each object is framed by its diameter.
-cv::Mat RenderMontage(const std::vector<Mesh>& meshes, const std::vector<std::string>& labels, const MontageOptions& options);
+cv::Mat RenderMontage(const std::vector<Mesh>& meshes,
+                      const std::vector<std::string>& labels,
+                      const MontageOptions& options);
 
 }  // namespace ppc::objects

@@ -50,12 +50,8 @@ void AddRingLoop(MeshBuilder* builder, const Profile& loop, int segments_around)
   });
 }
 
-void AddTorusSector(MeshBuilder* builder,
-                    double major,
-                    double minor,
-                    double sweep_rad,
-                    int minor_segments,
-                    int sweep_segments) {
+void AddTorusSector(
+    MeshBuilder* builder, double major, double minor, double sweep_rad, int minor_segments, int sweep_segments) {
   PPC_CHECK(0 < minor && minor < major);
   PPC_CHECK(0 < sweep_rad && sweep_rad < 2 * M_PI);
   const int m = minor_segments;
@@ -98,13 +94,8 @@ void AddBox(MeshBuilder* builder, const Eigen::Vector3d& half, double cells_per_
   }
 }
 
-void AddSuperquadric(MeshBuilder* builder,
-                     const Eigen::Vector3d& radii,
-                     double e1,
-                     double e2,
-                     double taper,
-                     int rows,
-                     int around) {
+void AddSuperquadric(
+    MeshBuilder* builder, const Eigen::Vector3d& radii, double e1, double e2, double taper, int rows, int around) {
   PPC_CHECK_EQ(rows % 2, 0);
   builder->AddGrid(rows + 1, around, false, true, [&](int i, int j) {
     // eta = pi/2 - pi i / rows: cos/sin of the quarter-turn index (rows / 2 - i) of 2 rows.
@@ -113,8 +104,8 @@ void AddSuperquadric(MeshBuilder* builder,
     const double z = radii.z() * SignedPow(ce.y(), e1);
     const double k = 1.0 + taper * z / radii.z();
     const double ring = SignedPow(ce.x(), e1);
-    return Eigen::Vector3d(k * radii.x() * ring * SignedPow(cw.x(), e2),
-                           k * radii.y() * ring * SignedPow(cw.y(), e2), z);
+    return Eigen::Vector3d(k * radii.x() * ring * SignedPow(cw.x(), e2), k * radii.y() * ring * SignedPow(cw.y(), e2),
+                           z);
   });
 }
 
@@ -151,7 +142,9 @@ void AddExtrusion(MeshBuilder* builder,
 
 void AddOutlineWall(MeshBuilder* builder, const Outline& outline, double z_from, double z_to, int rows) {
   const int n = static_cast<int>(outline.points.size());
-  auto p = [&](int i, int j) { return At(outline.points[((j % n) + n) % n], z_from + (z_to - z_from) * i / (rows - 1)); };
+  auto p = [&](int i, int j) {
+    return At(outline.points[((j % n) + n) % n], z_from + (z_to - z_from) * i / (rows - 1));
+  };
   if (!outline.sharp) {
     builder->AddGrid(rows, n, false, true, p);
   } else {
@@ -160,12 +153,8 @@ void AddOutlineWall(MeshBuilder* builder, const Outline& outline, double z_from,
   }
 }
 
-void AddAnnulus(MeshBuilder* builder,
-                const Outline& outer,
-                const Outline& inner,
-                double half_height,
-                int strip_rings,
-                int walls) {
+void AddAnnulus(
+    MeshBuilder* builder, const Outline& outer, const Outline& inner, double half_height, int strip_rings, int walls) {
   const int n = static_cast<int>(outer.points.size());
   PPC_CHECK_EQ(static_cast<int>(inner.points.size()), n);
   const double h = half_height;
@@ -184,12 +173,12 @@ void AddRadialBlob(MeshBuilder* builder,
                    const std::function<double(const Eigen::Vector3d&)>& radius,
                    const Eigen::Vector3d& scale) {
   const double p = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> v = {{-1, p, 0}, {1, p, 0}, {-1, -p, 0}, {1, -p, 0}, {0, -1, p}, {0, 1, p},
-                                    {0, -1, -p}, {0, 1, -p}, {p, 0, -1}, {p, 0, 1}, {-p, 0, -1}, {-p, 0, 1}};
+  std::vector<Eigen::Vector3d> v = {{-1, p, 0},  {1, p, 0},  {-1, -p, 0}, {1, -p, 0}, {0, -1, p},  {0, 1, p},
+                                    {0, -1, -p}, {0, 1, -p}, {p, 0, -1},  {p, 0, 1},  {-p, 0, -1}, {-p, 0, 1}};
   for (Eigen::Vector3d& x : v) x.normalize();
-  std::vector<Eigen::Vector3i> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                                    {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  std::vector<Eigen::Vector3i> f = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                                    {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (int level = 0; level < levels; ++level) {
     std::map<std::pair<int, int>, int> mid;
     auto midpoint = [&](int a, int b) {

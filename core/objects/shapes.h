@@ -26,12 +26,8 @@ void AddRingLoop(MeshBuilder* builder, const Profile& loop, int segments_around)
 // A torus sector: the circle of radius `minor` centred at distance `major` from z, swept from angle
 // 0 to `sweep_rad` about z, with flat caps at both ends. `minor_segments` around the tube,
 // `sweep_segments` along the sweep. Precondition: 0 < minor < major, 0 < sweep_rad < 2 pi.
-void AddTorusSector(MeshBuilder* builder,
-                    double major,
-                    double minor,
-                    double sweep_rad,
-                    int minor_segments,
-                    int sweep_segments);
+void AddTorusSector(
+    MeshBuilder* builder, double major, double minor, double sweep_rad, int minor_segments, int sweep_segments);
 
 // An axis-aligned box [-h, h] with `cells` subdivisions per unit of length (at least 1 per edge)
 // on each face; every face is its own panel.
@@ -39,13 +35,8 @@ void AddBox(MeshBuilder* builder, const Eigen::Vector3d& half, double cells_per_
 
 // The superquadric x = a c(eta)^e1 c(w)^e2, y = b c(eta)^e1 s(w)^e2, z = c s(eta)^e1 (signed powers),
 // eta from pi/2 (top) to -pi/2, w around z with `around` steps (a multiple of 4 keeps its symmetries).
-void AddSuperquadric(MeshBuilder* builder,
-                     const Eigen::Vector3d& radii,
-                     double e1,
-                     double e2,
-                     double taper,
-                     int rows,
-                     int around);
+void AddSuperquadric(
+    MeshBuilder* builder, const Eigen::Vector3d& radii, double e1, double e2, double taper, int rows, int around);
 
 // A closed 2D outline in the xy plane, counter-clockwise seen from +z, star-shaped about the origin.
 struct Outline {

@@ -23,8 +23,8 @@ std::vector<Rigid3d> AxisRotations() {
 std::vector<Rigid3d> DihedralRotations(int n) {
   std::vector<Rigid3d> out;
   for (int k = 1; k < n; ++k)
-    out.push_back({Eigen::AngleAxisd(2.0 * M_PI * k / n, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
-                   Eigen::Vector3d::Zero()});
+    out.push_back(
+        {Eigen::AngleAxisd(2.0 * M_PI * k / n, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d::Zero()});
   for (int k = 0; k < n; ++k) {
     const double a = M_PI * k / n;
     out.push_back({Eigen::AngleAxisd(M_PI, Eigen::Vector3d(std::cos(a), std::sin(a), 0)).toRotationMatrix(),

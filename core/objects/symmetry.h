@@ -22,8 +22,8 @@ std::vector<Rigid3d> DihedralRotations(int n);
 // How well `s` maps the mesh onto itself: each transformed vertex needs a vertex within `tol_mm`
 // with the same colour and a normal within ~8 degrees of the transformed normal.
 struct SymmetryCheck {
-  int unmatched = 0;          // vertices without such a partner
-  double max_distance_mm = 0; // largest distance from a transformed vertex to its nearest vertex
+  int unmatched = 0;           // vertices without such a partner
+  double max_distance_mm = 0;  // largest distance from a transformed vertex to its nearest vertex
 };
 SymmetryCheck CheckSymmetry(const Mesh& mesh, const Rigid3d& s, double tol_mm);
 

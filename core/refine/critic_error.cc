@@ -58,7 +58,9 @@ int CriticBackend::input_size() const { return patch_.input_size; }
 
 std::string CriticBackend::device() const { return impl_->device.str(); }
 
-std::vector<PatchPair> CriticBackend::Patches(const cv::Mat& rgb, const Intrinsics& k, const std::vector<Rigid3d>& poses) {
+std::vector<PatchPair> CriticBackend::Patches(const cv::Mat& rgb,
+                                              const Intrinsics& k,
+                                              const std::vector<Rigid3d>& poses) {
   const double t0 = NowSeconds();
   std::vector<PatchPair> pairs = MakePatches(*renderer_, mesh_id_, diameter_mm_, rgb, k, poses, patch_);
   timing_.patch_s += NowSeconds() - t0;

@@ -22,10 +22,10 @@ namespace ppc {
 
 // Seconds spent per stage since construction, and counts.
 struct CriticTiming {
-  double patch_s = 0.0;     // zoom-in warps, render batch and resizes
-  double forward_s = 0.0;   // tensor conversion + critic forward (incl. device transfer)
-  long long poses = 0;      // candidates evaluated
-  long long forwards = 0;   // forward passes
+  double patch_s = 0.0;    // zoom-in warps, render batch and resizes
+  double forward_s = 0.0;  // tensor conversion + critic forward (incl. device transfer)
+  long long poses = 0;     // candidates evaluated
+  long long forwards = 0;  // forward passes
 };
 
 class CriticErrorFunction;

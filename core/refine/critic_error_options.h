@@ -12,7 +12,7 @@ struct CriticErrorOptions {
   // > 0: render at this side instead of the checkpoint's render size (an experiment that breaks the
   // critic's contract; a `warning:` line says so). 0: the checkpoint's.
   int render_size = 0;
-  int max_batch = 64;       // candidates per forward pass (larger batches are split)
+  int max_batch = 64;           // candidates per forward pass (larger batches are split)
   std::string device = "auto";  // "cpu", "cuda" or "auto" (CUDA when available)
   // Overlap patch making (warps + rendering) with the critic: the candidates of one EvaluateMany
   // call are cut into chunks of at least `pipeline_min_chunk`, and the patches of chunk c+1 are made

@@ -5,11 +5,11 @@
 namespace ppc {
 
 struct EdgeCheckOptions {
-  bool enabled = false;      // off: refined poses are kept as they are (the paper)
-  double tolerance_px = 0.5;  // kept when its distance <= the proposal's + this (patch px)
-  int patch_size = 256;      // side of the zoom-in both poses are compared in, px
-  double zoom_scale = 1.5;   // its window side / projected diameter (wider than the critic's: the
-                             // proposal's whole contour in view)
+  bool enabled = false;                     // off: refined poses are kept as they are (the paper)
+  double tolerance_px = 0.5;                // kept when its distance <= the proposal's + this (patch px)
+  int patch_size = 256;                     // side of the zoom-in both poses are compared in, px
+  double zoom_scale = 1.5;                  // its window side / projected diameter (wider than the critic's: the
+                                            // proposal's whole contour in view)
   double canny_low = 40, canny_high = 120;  // Canny hysteresis thresholds on the 8-bit grey patch
   double max_distance_px = 20;              // a contour pixel farther than this from any edge counts this
   void Check() const;

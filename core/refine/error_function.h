@@ -32,9 +32,8 @@ class ErrorBackend {
   virtual ~ErrorBackend() = default;
   // result[i] = functions[i]->Evaluate(poses[i]), computed jointly. All functions return this
   // backend from backend().
-  virtual std::vector<std::vector<double>> EvaluateMany(
-      const std::vector<ErrorFunction*>& functions,
-      const std::vector<std::vector<Rigid3d>>& poses) = 0;
+  virtual std::vector<std::vector<double>> EvaluateMany(const std::vector<ErrorFunction*>& functions,
+                                                        const std::vector<std::vector<Rigid3d>>& poses) = 0;
 };
 
 // result[i] = functions[i]->Evaluate(poses[i]); functions sharing a backend go through one

@@ -15,8 +15,8 @@ namespace ppc {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 struct FdStencil {
-  std::vector<Vector6d> points;     // points[0] = theta, then 6 (one-sided) or 12 (central) offsets
-  Vector6d signed_steps;            // s_i h_i (one-sided) or h_i (central)
+  std::vector<Vector6d> points;  // points[0] = theta, then 6 (one-sided) or 12 (central) offsets
+  Vector6d signed_steps;         // s_i h_i (one-sided) or h_i (central)
   bool central = false;
 };
 

@@ -7,11 +7,7 @@
 namespace ppc {
 
 AdamState::AdamState(int dim, double beta1, double beta2, double epsilon)
-    : beta1_(beta1),
-      beta2_(beta2),
-      epsilon_(epsilon),
-      m_(Eigen::VectorXd::Zero(dim)),
-      v_(Eigen::VectorXd::Zero(dim)) {}
+    : beta1_(beta1), beta2_(beta2), epsilon_(epsilon), m_(Eigen::VectorXd::Zero(dim)), v_(Eigen::VectorXd::Zero(dim)) {}
 
 Eigen::VectorXd AdamState::Step(const Eigen::VectorXd& grad, double step) {
   PPC_CHECK_EQ(grad.size(), m_.size());

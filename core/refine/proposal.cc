@@ -7,10 +7,14 @@ namespace ppc {
 
 const char* RefineStatusName(RefineStatus status) {
   switch (status) {
-    case RefineStatus::kOk: return "ok";
-    case RefineStatus::kNonFinite: return "non_finite";
-    case RefineStatus::kOutsideImage: return "outside_image";
-    case RefineStatus::kFailed: return "failed";
+    case RefineStatus::kOk:
+      return "ok";
+    case RefineStatus::kNonFinite:
+      return "non_finite";
+    case RefineStatus::kOutsideImage:
+      return "outside_image";
+    case RefineStatus::kFailed:
+      return "failed";
   }
   return "unknown";
 }
@@ -20,20 +24,16 @@ Rigid3d CorrectNegativeDepth(const Rigid3d& cam_from_model) {
   return {rz180 * cam_from_model.rotation, -cam_from_model.translation};
 }
 
-RefineStatus CheckProposal(const Rigid3d& cam_from_model,
-                           const Intrinsics& k,
-                           int width,
-                           int height,
-                           double diameter_mm,
-                           double zoom_scale) {
+RefineStatus CheckProposal(
+    const Rigid3d& cam_from_model, const Intrinsics& k, int width, int height, double diameter_mm, double zoom_scale) {
   if (!cam_from_model.AllFinite()) return RefineStatus::kNonFinite;
   const Eigen::Vector3d& t = cam_from_model.translation;
   if (t.z() <= 1.0) return RefineStatus::kOutsideImage;
   const Eigen::Vector2d c = k.Project(t);
   const double half = 0.5 * zoom_scale * diameter_mm * 0.5 * (k.fx + k.fy) / t.z();
   if (!c.allFinite() || !std::isfinite(half)) return RefineStatus::kNonFinite;
-  const bool overlaps = c.x() + half > -0.5 && c.x() - half < width - 0.5 && c.y() + half > -0.5 &&
-                        c.y() - half < height - 0.5;
+  const bool overlaps =
+      c.x() + half > -0.5 && c.x() - half < width - 0.5 && c.y() + half > -0.5 && c.y() - half < height - 0.5;
   return overlaps ? RefineStatus::kOk : RefineStatus::kOutsideImage;
 }
 

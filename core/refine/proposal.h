@@ -29,13 +29,8 @@ Rigid3d CorrectNegativeDepth(const Rigid3d& cam_from_model);
 
 // kOk if the proposal is finite, its centre lies in front of the camera (z > 1 mm) and its zoom
 // window (side `zoom_scale` x projected diameter) overlaps the width x height image.
-RefineStatus CheckProposal(const Rigid3d& cam_from_model,
-                           const Intrinsics& k,
-                           int width,
-                           int height,
-                           double diameter_mm,
-                           double zoom_scale);
-
+RefineStatus CheckProposal(
+    const Rigid3d& cam_from_model, const Intrinsics& k, int width, int height, double diameter_mm, double zoom_scale);
 
 // The twin used for a symmetric object: the first discrete symmetry if there is one, else
 // 180 degrees about the first continuous axis; nullopt for an asymmetric object.

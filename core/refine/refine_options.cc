@@ -77,8 +77,7 @@ void RefineOptions::Check() const {
   rotation.Check();
   lateral.Check();
   depth.Check();
-  PPC_CHECK_MSG(result == "last" || result == "best",
-                "result must be last or best, got '" << result << "'");
+  PPC_CHECK_MSG(result == "last" || result == "best", "result must be last or best, got '" << result << "'");
   PPC_CHECK_GT(zoom_scale, 0.0);
   PPC_CHECK_GT(reference_patch_size, 0);
   PPC_CHECK_LE(reference_patch_size, 4096);

@@ -162,8 +162,9 @@ std::vector<Rigid3d> PrepareStarts(const RefineOptions& o,
       start = CorrectNegativeDepth(start);
       res.stats.depth_corrected = true;
     }
-    res.stats.status = p.error == nullptr ? RefineStatus::kFailed
-                                          : CheckProposal(start, p.k, p.width, p.height, p.object.diameter_mm, o.zoom_scale);
+    res.stats.status = p.error == nullptr
+                           ? RefineStatus::kFailed
+                           : CheckProposal(start, p.k, p.width, p.height, p.object.diameter_mm, o.zoom_scale);
     if (res.stats.status != RefineStatus::kOk) {
       PPC_LOG_WARN("refine: proposal {} not refined ({}); passed through unchanged", i,
                    RefineStatusName(res.stats.status));
@@ -194,10 +195,12 @@ std::vector<RefineResult> Refiner::RefineMany(const std::vector<RefineProblem>& 
   for (size_t i = 0; i < problems.size(); ++i) {
     if (results[i].stats.status != RefineStatus::kOk) continue;
     const int idx = static_cast<int>(i);
-    runs.emplace_back(o, problems[i], starts[i], idx, false, DeriveSeed(o.seed, seed_keys[i].first, seed_keys[i].second, 0));
+    runs.emplace_back(o, problems[i], starts[i], idx, false,
+                      DeriveSeed(o.seed, seed_keys[i].first, seed_keys[i].second, 0));
     const std::optional<Rigid3d>& twin = problems[i].object.symmetric_twin;
     if (o.symmetric_twin && twin) {
-      runs.emplace_back(o, problems[i], starts[i] * *twin, idx, true, DeriveSeed(o.seed, seed_keys[i].first, seed_keys[i].second, 1));
+      runs.emplace_back(o, problems[i], starts[i] * *twin, idx, true,
+                        DeriveSeed(o.seed, seed_keys[i].first, seed_keys[i].second, 1));
     }
   }
   const double error_time = Optimise(o, problems, &runs);

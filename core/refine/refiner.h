@@ -21,35 +21,35 @@ namespace ppc {
 
 // What the refiner needs to know about the object besides its error function.
 struct ObjectModel {
-  double diameter_mm = 0.0;                 // models_info diameter
-  std::optional<Rigid3d> symmetric_twin;    // model_from_model (SymmetricTwin()); none if asymmetric
+  double diameter_mm = 0.0;               // models_info diameter
+  std::optional<Rigid3d> symmetric_twin;  // model_from_model (SymmetricTwin()); none if asymmetric
 };
 
 // One proposal to refine in one observed image.
 struct RefineProblem {
-  Rigid3d proposal;                 // cam_from_model, mm
-  Intrinsics k;                     // full-image intrinsics
-  int width = 0, height = 0;        // observed image size, px
+  Rigid3d proposal;           // cam_from_model, mm
+  Intrinsics k;               // full-image intrinsics
+  int width = 0, height = 0;  // observed image size, px
   ObjectModel object;
-  ErrorFunction* error = nullptr;   // J for this observation and object; not owned
+  ErrorFunction* error = nullptr;  // J for this observation and object; not owned
 };
 
 struct RefineStats {
   RefineStatus status = RefineStatus::kOk;
-  bool depth_corrected = false;     // the proposal had negative depth and was corrected
-  bool used_twin = false;           // the symmetric twin's run was kept
-  int iterations = 0;               // gradient steps taken
-  int evaluations = 0;              // poses evaluated (all runs)
-  double time_s = 0.0;              // wall time of the (joint) refinement this problem was part of
-  double error_time_s = 0.0;        // of which inside the error functions
-  double initial_error = -1.0;      // estimated error of the (corrected) proposal, px; -1 if unknown
-  double final_error = -1.0;        // estimated error of the returned pose, px
-  std::vector<double> errors;       // estimated error of the kept run's iterate at each iteration
-  std::vector<Rigid3d> iterates;    // the kept run's pose at each iteration, then the final pose
+  bool depth_corrected = false;   // the proposal had negative depth and was corrected
+  bool used_twin = false;         // the symmetric twin's run was kept
+  int iterations = 0;             // gradient steps taken
+  int evaluations = 0;            // poses evaluated (all runs)
+  double time_s = 0.0;            // wall time of the (joint) refinement this problem was part of
+  double error_time_s = 0.0;      // of which inside the error functions
+  double initial_error = -1.0;    // estimated error of the (corrected) proposal, px; -1 if unknown
+  double final_error = -1.0;      // estimated error of the returned pose, px
+  std::vector<double> errors;     // estimated error of the kept run's iterate at each iteration
+  std::vector<Rigid3d> iterates;  // the kept run's pose at each iteration, then the final pose
 };
 
 struct RefineResult {
-  Rigid3d cam_from_model;           // refined pose (the proposal itself if status != kOk)
+  Rigid3d cam_from_model;  // refined pose (the proposal itself if status != kOk)
   RefineStats stats;
 };
 

@@ -21,16 +21,26 @@ const char* kHint =
 
 std::string EglErrorString(EGLint error) {
   switch (error) {
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    default: return "EGL error " + std::to_string(error);
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    default:
+      return "EGL error " + std::to_string(error);
   }
 }
 
@@ -167,14 +177,17 @@ EglContext::EglContext(const EglContextOptions& options) : impl_(std::make_uniqu
     if (!eglChooseConfig(impl_->display, attribs, &config, 1, &n) || n < 1)
       ThrowEgl("eglChooseConfig (desktop OpenGL, pbuffer)");
   }
-  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, options.gl_major,
-                                    EGL_CONTEXT_MINOR_VERSION, options.gl_minor,
-                                    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                    options.gl_major,
+                                    EGL_CONTEXT_MINOR_VERSION,
+                                    options.gl_minor,
+                                    EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                    EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                     EGL_NONE};
   impl_->context = eglCreateContext(impl_->display, config, EGL_NO_CONTEXT, context_attribs);
   if (impl_->context == EGL_NO_CONTEXT)
-    ThrowEgl("eglCreateContext (OpenGL " + std::to_string(options.gl_major) + "." +
-             std::to_string(options.gl_minor) + " core profile)");
+    ThrowEgl("eglCreateContext (OpenGL " + std::to_string(options.gl_major) + "." + std::to_string(options.gl_minor) +
+             " core profile)");
   MakeCurrent();
   gl_renderer_ = GlString(GL_RENDERER);
   gl_version_ = GlString(GL_VERSION);

@@ -16,7 +16,7 @@
 namespace ppc {
 
 struct EglContextOptions {
-  bool require_gpu = false;  // throw RenderError if the GL renderer is a software rasteriser
+  bool require_gpu = false;        // throw RenderError if the GL renderer is a software rasteriser
   int gl_major = 3, gl_minor = 3;  // desktop OpenGL core profile version asked for
   void Check() const;
 };

@@ -13,12 +13,12 @@ namespace {
 // The 12 icosahedron vertices (unit) and 20 faces, counter-clockwise seen from outside.
 void Icosahedron(std::vector<Eigen::Vector3d>* vertices, std::vector<std::array<int, 3>>* faces) {
   const double p = (1.0 + std::sqrt(5.0)) / 2.0;
-  *vertices = {{-1, p, 0}, {1, p, 0}, {-1, -p, 0}, {1, -p, 0}, {0, -1, p}, {0, 1, p},
-               {0, -1, -p}, {0, 1, -p}, {p, 0, -1}, {p, 0, 1}, {-p, 0, -1}, {-p, 0, 1}};
+  *vertices = {{-1, p, 0},  {1, p, 0},  {-1, -p, 0}, {1, -p, 0}, {0, -1, p},  {0, 1, p},
+               {0, -1, -p}, {0, 1, -p}, {p, 0, -1},  {p, 0, 1},  {-p, 0, -1}, {-p, 0, 1}};
   for (Eigen::Vector3d& v : *vertices) v.normalize();
-  *faces = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-            {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-            {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  *faces = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+            {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+            {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
 }
 
 }  // namespace
@@ -43,8 +43,9 @@ Mesh MakeGeodesicSphere(int frequency, double radius_mm, const Eigen::Vector3f& 
     auto index = [&](int i, int j) { return base + i * (n + 1) - i * (i - 1) / 2 + j; };
     for (int i = 0; i <= n; ++i)
       for (int j = 0; j <= n - i; ++j) {
-        const Eigen::Vector3d p = (ico[f[0]] + (ico[f[2]] - ico[f[0]]) * i / double(n) +
-                                   (ico[f[1]] - ico[f[0]]) * j / double(n)).normalized();
+        const Eigen::Vector3d p =
+            (ico[f[0]] + (ico[f[2]] - ico[f[0]]) * i / double(n) + (ico[f[1]] - ico[f[0]]) * j / double(n))
+                .normalized();
         mesh.vertices.col(next_vertex) = (radius_mm * p).cast<float>();
         mesh.normals.col(next_vertex) = p.cast<float>();
         mesh.colors.col(next_vertex) =

@@ -1,5 +1,5 @@
-#include "core/util/check.h"
 #include "core/render/renderer.h"
+#include "core/util/check.h"
 
 namespace ppc {
 
@@ -7,11 +7,7 @@ namespace ppc {
 // where the OpenCV -> GL flip happens: the GL camera sees (x, -y, -z), and GL window rows grow upward
 // while OpenCV rows grow downward, which the readback undoes by flipping rows (renderer.cc).
 // Pixel centres: OpenCV pixel u covers [u - 0.5, u + 0.5], GL window x covers [u, u + 1], hence +0.5.
-Eigen::Matrix4f ProjectionFromIntrinsics(const Intrinsics& k,
-                                         int width,
-                                         int height,
-                                         float near_mm,
-                                         float far_mm) {
+Eigen::Matrix4f ProjectionFromIntrinsics(const Intrinsics& k, int width, int height, float near_mm, float far_mm) {
   PPC_CHECK_GT(width, 0);
   PPC_CHECK_GT(height, 0);
   PPC_CHECK_GT(near_mm, 0.f);

@@ -1,10 +1,10 @@
 #include "core/render/render_bench.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <fmt/format.h>
 
 #include "core/geometry/so3.h"
 #include "core/render/primitive_meshes.h"
@@ -57,8 +57,8 @@ void RenderBenchOptions::Check() const {
 }
 
 std::string RenderBenchStats::ToTable() const {
-  std::string out = fmt::format("GL_RENDERER: {}\n{:>9} {:>9} {:>6} {:>12} {:>13} {:>17}\n", gl_renderer,
-                                "triangles", "size", "batch", "ms/batch", "ms/render", "cpu ms/render");
+  std::string out = fmt::format("GL_RENDERER: {}\n{:>9} {:>9} {:>6} {:>12} {:>13} {:>17}\n", gl_renderer, "triangles",
+                                "size", "batch", "ms/batch", "ms/render", "cpu ms/render");
   for (const RenderBenchRow& r : rows)
     out += fmt::format("{:>9} {:>9} {:>6} {:>12.2f} {:>13.2f} {:>17.2f}\n", r.triangles,
                        fmt::format("{}x{}", r.width, r.height), r.batch_size, r.ms_per_batch, r.ms_per_render,

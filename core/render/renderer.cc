@@ -1,10 +1,10 @@
 #include "core/render/renderer.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Geometry>
-#include <map>
 #include <cstdlib>
+#include <map>
 #include <string>
 
 #include "core/render/egl_context.h"
@@ -125,9 +125,9 @@ struct Renderer::Impl {
   RendererOptions options;
   EglContext context;  // declared first: destroyed last, after the GL objects below
   gl::Object program;
-  GLint loc_cam_from_model = -1, loc_clip_from_cam = -1, loc_phong = -1, loc_weights = -1,
-        loc_shininess = -1, loc_light = -1, loc_instance = -1, loc_extended = -1, loc_light_colour = -1,
-        loc_ambient_colour = -1, loc_num_extra = -1, loc_extra_position = -1, loc_extra_colour = -1;
+  GLint loc_cam_from_model = -1, loc_clip_from_cam = -1, loc_phong = -1, loc_weights = -1, loc_shininess = -1,
+        loc_light = -1, loc_instance = -1, loc_extended = -1, loc_light_colour = -1, loc_ambient_colour = -1,
+        loc_num_extra = -1, loc_extra_position = -1, loc_extra_colour = -1;
   std::vector<GpuMesh> meshes;
   gl::Object fbo, rb_rgb, rb_z, rb_instance, rb_depth;
   int fbo_width = 0, fbo_height = 0;
@@ -145,8 +145,7 @@ struct Renderer::Impl {
   void EnsureFramebuffer(int width, int height);
   void ValidateRequest(const RenderRequest& r) const;
   void DrawRequest(const RenderRequest& r, const Placement& place);
-  void RenderChunk(const std::vector<RenderRequest>& requests, const Chunk& chunk,
-                   std::vector<RenderOutput>* outputs);
+  void RenderChunk(const std::vector<RenderRequest>& requests, const Chunk& chunk, std::vector<RenderOutput>* outputs);
 };
 
 // Makes the context current for the duration of a public call, and releases it on return so the
@@ -316,7 +315,8 @@ void Renderer::Impl::RenderChunk(const std::vector<RenderRequest>& requests,
     bool RenderRequest::*want;
   };
   const Target targets[] = {
-      {chunk.rgb, GL_COLOR_ATTACHMENT0, GL_RGB, GL_UNSIGNED_BYTE, CV_8UC3, &RenderOutput::rgb, &RenderRequest::want_rgb},
+      {chunk.rgb, GL_COLOR_ATTACHMENT0, GL_RGB, GL_UNSIGNED_BYTE, CV_8UC3, &RenderOutput::rgb,
+       &RenderRequest::want_rgb},
       {chunk.depth, GL_COLOR_ATTACHMENT1, GL_RED, GL_FLOAT, CV_32FC1, &RenderOutput::depth, &RenderRequest::want_depth},
       {chunk.instance, GL_COLOR_ATTACHMENT2, GL_RED_INTEGER, GL_UNSIGNED_SHORT, CV_16UC1, &RenderOutput::instance,
        &RenderRequest::want_instance}};

@@ -41,18 +41,19 @@ inline constexpr int kMaxExtraLights = 7;
 // colour = ambient * ambient_colour * albedo + sum over lights of colour_l * (diffuse * albedo
 // * max(0, n.l_l) + specular * spec_colour * max(0, r_l.v)^shininess).
 struct PhongParams {
-  float ambient = 0.75f;             // weight of the ambient term (times albedo)
-  float diffuse = 0.25f;             // weight of the diffuse term (times albedo * max(0, n.l))
-  float specular = 0.3f;             // weight of the specular term
-  float specular_whiteness = 0.2f;   // 0: specular colour = albedo, 1: white
-  float shininess = 8.0f;            // Phong exponent
-  Eigen::Vector3f light_in_cam = Eigen::Vector3f::Zero();  // light position, mm, OpenCV camera frame
+  float ambient = 0.75f;                                     // weight of the ambient term (times albedo)
+  float diffuse = 0.25f;                                     // weight of the diffuse term (times albedo * max(0, n.l))
+  float specular = 0.3f;                                     // weight of the specular term
+  float specular_whiteness = 0.2f;                           // 0: specular colour = albedo, 1: white
+  float shininess = 8.0f;                                    // Phong exponent
+  Eigen::Vector3f light_in_cam = Eigen::Vector3f::Zero();    // light position, mm, OpenCV camera frame
   Eigen::Vector3f light_colour = Eigen::Vector3f::Ones();    // the primary light's RGB intensity
   Eigen::Vector3f ambient_colour = Eigen::Vector3f::Ones();  // tint of the ambient term
   std::vector<PointLight> extra_lights;                      // at most kMaxExtraLights
   // True when anything beyond the paper's one white light is set (the shader's extended path).
   bool Extended() const {
-    return !extra_lights.empty() || light_colour != Eigen::Vector3f::Ones() || ambient_colour != Eigen::Vector3f::Ones();
+    return !extra_lights.empty() || light_colour != Eigen::Vector3f::Ones() ||
+           ambient_colour != Eigen::Vector3f::Ones();
   }
 };
 
@@ -66,11 +67,11 @@ struct RenderItem {
 // What to render: items, camera and outputs. width x height must not exceed RendererOptions' maxima.
 struct RenderRequest {
   std::vector<RenderItem> items;
-  Intrinsics k;                  // render directly in these intrinsics (e.g. a patch's K)
-  int width = 0, height = 0;     // pixels
+  Intrinsics k;                            // render directly in these intrinsics (e.g. a patch's K)
+  int width = 0, height = 0;               // pixels
   float near_mm = 10.f, far_mm = 10000.f;  // clipping planes, camera z in mm
   Shading shading = Shading::kLambertian;
-  PhongParams phong;             // used with Shading::kPhong
+  PhongParams phong;  // used with Shading::kPhong
   bool want_rgb = true, want_depth = false, want_instance = false;
 };
 
@@ -157,10 +158,6 @@ class Renderer {
 // @param height   image height, pixels
 // @param near_mm  near clipping plane, camera z in mm (> 0)
 // @param far_mm   far clipping plane, camera z in mm (> near_mm)
-Eigen::Matrix4f ProjectionFromIntrinsics(const Intrinsics& k,
-                                         int width,
-                                         int height,
-                                         float near_mm,
-                                         float far_mm);
+Eigen::Matrix4f ProjectionFromIntrinsics(const Intrinsics& k, int width, int height, float near_mm, float far_mm);
 
 }  // namespace ppc

@@ -5,8 +5,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "core/util/rng.h"
 #include "core/synth/datagen_options.h"
+#include "core/util/rng.h"
 
 namespace ppc {
 

@@ -17,8 +17,9 @@ void PlacementOptions::Check() const {
   PPC_CHECK_MSG(rotation == "uniform" || rotation == "split", "placement.rotation: uniform or split");
   PPC_CHECK_GT(depth_min_mm, 0.0);
   PPC_CHECK_LE(depth_min_mm, depth_max_mm);
-  PPC_CHECK_MSG((depth_min_diam == 0 && depth_max_diam == 0) || (0 < depth_min_diam && depth_min_diam <= depth_max_diam),
-                "placement.depth_min_diam / depth_max_diam: both 0 (depth in mm) or 0 < min <= max");
+  PPC_CHECK_MSG(
+      (depth_min_diam == 0 && depth_max_diam == 0) || (0 < depth_min_diam && depth_min_diam <= depth_max_diam),
+      "placement.depth_min_diam / depth_max_diam: both 0 (depth in mm) or 0 < min <= max");
   PPC_CHECK_GE(max_outside_fraction, 0.0);
   PPC_CHECK_LT(max_outside_fraction, 1.0);
   PPC_CHECK_GT(max_tries, 0);
@@ -30,8 +31,9 @@ void ShadingOptions::Check() const {
   PPC_CHECK(0.0 <= whiteness_min && whiteness_min <= whiteness_max && whiteness_max <= 1.0);
   PPC_CHECK(0.0 < shininess_min && shininess_min <= shininess_max);
   PPC_CHECK_GE(light_offset_mm, 0.0);
-  PPC_CHECK_MSG(0 <= extra_lights_max && extra_lights_max <= (soft_light_mm > 0 ? kMaxExtraLights - 3 : kMaxExtraLights),
-                "shading.extra_lights_max: 0..7, 0..4 with shading.soft_light_mm > 0");
+  PPC_CHECK_MSG(
+      0 <= extra_lights_max && extra_lights_max <= (soft_light_mm > 0 ? kMaxExtraLights - 3 : kMaxExtraLights),
+      "shading.extra_lights_max: 0..7, 0..4 with shading.soft_light_mm > 0");
   PPC_CHECK_MSG(0.0 <= extra_light_min && extra_light_min <= extra_light_max && extra_light_max <= 4.0,
                 "shading.extra_light_min / extra_light_max: 0 <= min <= max <= 4");
   PPC_CHECK_MSG(soft_light_mm >= 0.0, "shading.soft_light_mm: >= 0");

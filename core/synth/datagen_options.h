@@ -12,7 +12,7 @@ namespace ppc {
 
 // Frame size and camera (default: 640 x 480 with the LINEMOD intrinsics).
 struct CameraOptions {
-  int width = 640, height = 480;  // pixels
+  int width = 640, height = 480;                                        // pixels
   double fx = 572.4114, fy = 573.57043, cx = 325.2611, cy = 242.04899;  // pixels
   Intrinsics K() const { return {fx, fy, cx, cy}; }
   void Check() const;

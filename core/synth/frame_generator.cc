@@ -7,11 +7,11 @@
 
 #include "core/geometry/so3.h"
 #include "core/io/mesh.h"
+#include "core/synth/compositor.h"
+#include "core/synth/sensor.h"
 #include "core/util/check.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
-#include "core/synth/compositor.h"
-#include "core/synth/sensor.h"
 
 namespace ppc {
 
@@ -62,7 +62,7 @@ PhongParams SamplePhong(const ShadingOptions& s, const cv::Mat& background, Rng&
     p.extra_lights.push_back(light);
   }
   if (s.ambient_background_max > 0) {
-    const cv::Scalar m = cv::mean(background);  // RGB order
+    const cv::Scalar m = cv::mean(background);         // RGB order
     const double mean = (m[0] + m[1] + m[2]) / 3 + 1;  // + 1: a black photo gives a grey, not a NaN
     const double mix = Uniform(rng, 0.0, s.ambient_background_max);
     for (int c = 0; c < 3; ++c) p.ambient_colour[c] = static_cast<float>(1 - mix + mix * (m[c] + 1) / mean);
@@ -136,8 +136,9 @@ Rigid3d FrameGenerator::SampleTargetPose(int obj_id, Rng& rng) const {
     rotation = RandomRotation(rng);
   }
   const double radius = models_.at(obj_id).radius_mm;
-  const double z = p.depth_max_diam > 0 ? Uniform(rng, p.depth_min_diam, p.depth_max_diam) * models_.at(obj_id).diameter_mm
-                                        : Uniform(rng, p.depth_min_mm, p.depth_max_mm);
+  const double z = p.depth_max_diam > 0
+                       ? Uniform(rng, p.depth_min_diam, p.depth_max_diam) * models_.at(obj_id).diameter_mm
+                       : Uniform(rng, p.depth_min_mm, p.depth_max_mm);
   const double keep = 1.0 - 2.0 * p.max_outside_fraction;  // share of the radius kept inside
   auto coordinate = [&](double f, int size) {
     const double margin = keep * f * radius / z;
@@ -175,11 +176,8 @@ RenderRequest FrameGenerator::Request(const std::vector<RenderItem>& items, bool
   return r;
 }
 
-bool FrameGenerator::PlaceOccluders(const std::vector<int>& targets,
-                                    Frame* frame,
-                                    std::vector<RenderItem>* items,
-                                    Rng& rng,
-                                    RenderOutput* out) {
+bool FrameGenerator::PlaceOccluders(
+    const std::vector<int>& targets, Frame* frame, std::vector<RenderItem>* items, Rng& rng, RenderOutput* out) {
   std::vector<int> candidates;
   for (int id : all_ids_) {
     if (std::find(targets.begin(), targets.end(), id) == targets.end()) candidates.push_back(id);
@@ -315,8 +313,8 @@ Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
   phong_ = SamplePhong(options_.shading, background, rng);
   const bool can_occlude = options_.occlusion.count > 0 && all_ids_.size() > targets.size();
   frame.occluded = Bernoulli(rng, options_.occlusion.share) && can_occlude;
-  frame.transparent_occluders = frame.occluded && !annotate_occluders_ &&
-                                Bernoulli(rng, options_.occlusion.transparent_share);
+  frame.transparent_occluders =
+      frame.occluded && !annotate_occluders_ && Bernoulli(rng, options_.occlusion.transparent_share);
   for (int attempt = 0; attempt < options_.placement.max_tries; ++attempt) {
     RenderOutput out;
     if (!TryPlace(targets, rng, &frame, &out)) continue;

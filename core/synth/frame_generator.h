@@ -37,7 +37,7 @@ struct Frame {
   Intrinsics k;                      // its camera
   std::vector<FrameObject> objects;  // the targets first, then the occluders
   int num_targets = 0;
-  bool occluded = false;             // occluders were rendered
+  bool occluded = false;               // occluders were rendered
   bool transparent_occluders = false;  // their pixels show the background (no masks then)
   uint64_t seed = 0;
 };
@@ -45,9 +45,9 @@ struct Frame {
 // A frame given in full: its camera, its size and the instances in it (BOP scene_gt order), as a
 // BOP split's image describes them.
 struct FrameSpec {
-  Intrinsics k;                         // cam_K, pixels
-  int width = 0, height = 0;            // image size, pixels
-  std::vector<GtInstance> instances;    // obj_id and cam_from_model (mm) of every object
+  Intrinsics k;                       // cam_K, pixels
+  int width = 0, height = 0;          // image size, pixels
+  std::vector<GtInstance> instances;  // obj_id and cam_from_model (mm) of every object
 };
 
 // The renderer options for BOP's 3x canvas of a `camera` frame: `base` with max sizes 3 W x 3 H.
@@ -116,8 +116,8 @@ class FrameGenerator {
               const std::array<int, 4>& box,
               Rng& rng,
               Frame* frame) const;
-  bool PlaceOccluders(const std::vector<int>& targets, Frame* frame, std::vector<RenderItem>* items, Rng& rng,
-                      RenderOutput* out);
+  bool PlaceOccluders(
+      const std::vector<int>& targets, Frame* frame, std::vector<RenderItem>* items, Rng& rng, RenderOutput* out);
 
   DatagenOptions options_;
   BackgroundSource backgrounds_;

@@ -5,9 +5,9 @@
 #include "core/io/shards/manifest.h"
 #include "core/io/shards/shard_reader.h"
 #include "core/io/shards/shard_writer.h"
+#include "core/synth/shard_plan.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
-#include "core/synth/shard_plan.h"
 
 namespace ppc {
 namespace {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/util/progress.h"
 #include "core/synth/datagen_options.h"
 #include "core/synth/frame_generator.h"
+#include "core/util/progress.h"
 
 namespace ppc {
 
@@ -31,9 +31,9 @@ struct OutputContext {
   FrameGenerator* generator = nullptr;
   std::vector<int> obj_ids;  // --obj
   ShardPlan plan;
-  std::vector<int> shards;   // the shards this run builds
-  uint64_t seed = 0;         // --seed
-  std::string out;           // --out
+  std::vector<int> shards;  // the shards this run builds
+  uint64_t seed = 0;        // --seed
+  std::string out;          // --out
   std::string config_hash;
   // Hashes of finished shards that are these shards (AcceptedShardHashes) and how OUT's earlier run
   // differed from this one, for the error about any other.

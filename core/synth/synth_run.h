@@ -18,8 +18,8 @@ struct SynthRunRecord {
   std::string format = "hdf5";  // hdf5 | bop
   uint64_t seed = 1;
   int num_shards = 0;
-  std::string like;             // the BOP split a Phong twin was made of ("" = none)
-  std::vector<int> obj_ids;     // target objects (none for --like)
+  std::string like;          // the BOP split a Phong twin was made of ("" = none)
+  std::vector<int> obj_ids;  // target objects (none for --like)
   // HDF5: hashes that finished shards of this folder carry although they are this run's, made by an
   // earlier ppc whose hash differed (AcceptedShardHashes); kept in run.yaml so that later runs know them.
   std::vector<std::string> earlier_shard_hashes;

@@ -1,7 +1,7 @@
 #include "core/training/batch_loader.h"
 
-#include "core/util/check.h"
 #include "core/synth/frame_generator.h"
+#include "core/util/check.h"
 #include "core/util/progress.h"
 
 namespace ppc {

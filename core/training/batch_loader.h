@@ -1,8 +1,8 @@
 // Builds batches ahead of the trainer on worker threads. Each worker owns its SampleWorker (a
-// Renderer and, for online frames, a FrameGenerator: EGL contexts per thread, created in that thread). Batch `seq` is built by whichever worker claims it,
-// but its content depends only on `seq` (the build function seeds every sample by (seed, epoch,
-// batch, index)), so results do not depend on thread timing. At most `prefetch` batches are built
-// ahead of the one the trainer consumes.
+// Renderer and, for online frames, a FrameGenerator: EGL contexts per thread, created in that thread). Batch `seq` is
+// built by whichever worker claims it, but its content depends only on `seq` (the build function seeds every sample by
+// (seed, epoch, batch, index)), so results do not depend on thread timing. At most `prefetch` batches are built ahead
+// of the one the trainer consumes.
 #pragma once
 
 #include <condition_variable>

@@ -23,7 +23,8 @@ Proposal JointProposal(const Rigid3d& gt, double diameter_mm, const ProposalOpti
   p.cam_from_model.rotation = ExpSO3(RandomAxis(rng) * DegToRad(angle)) * gt.rotation;
   const double sigma = o.joint_lateral_sigma_diam * diameter_mm * p.magnitude;
   const Eigen::Vector3d offset(Normal(rng, 0.0, sigma), Normal(rng, 0.0, sigma), 0.0);
-  p.cam_from_model.translation = (gt.translation + offset) * std::exp(Normal(rng, 0.0, o.joint_depth_log_sigma * p.magnitude));
+  p.cam_from_model.translation =
+      (gt.translation + offset) * std::exp(Normal(rng, 0.0, o.joint_depth_log_sigma * p.magnitude));
   return p;
 }
 
@@ -31,10 +32,14 @@ Proposal JointProposal(const Rigid3d& gt, double diameter_mm, const ProposalOpti
 
 const char* ProposalKindName(ProposalKind kind) {
   switch (kind) {
-    case ProposalKind::kRotation: return "rotation";
-    case ProposalKind::kLateral: return "lateral";
-    case ProposalKind::kDepth: return "depth";
-    case ProposalKind::kJoint: return "joint";
+    case ProposalKind::kRotation:
+      return "rotation";
+    case ProposalKind::kLateral:
+      return "lateral";
+    case ProposalKind::kDepth:
+      return "depth";
+    case ProposalKind::kJoint:
+      return "joint";
   }
   return "?";
 }

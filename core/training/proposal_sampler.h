@@ -6,8 +6,8 @@
 #pragma once
 
 #include "core/geometry/rigid3.h"
-#include "core/util/rng.h"
 #include "core/training/train_options.h"
+#include "core/util/rng.h"
 
 namespace ppc {
 

@@ -92,7 +92,8 @@ TrainingSample BuildSample(const Observation& observation,
   }
   s.true_px = static_cast<float>(e);
   s.target_px = static_cast<float>(std::min(e, options.target_saturation_px));
-  if (with_mismatch) s.mismatch = SilhouetteMismatch(renderer, object, observation.k, window, input_size, est, closest_gt);
+  if (with_mismatch)
+    s.mismatch = SilhouetteMismatch(renderer, object, observation.k, window, input_size, est, closest_gt);
   return s;
 }
 

@@ -29,14 +29,14 @@ struct TrainingSample {
   float target_px = 0;  // saturated eq. (1) error, reference-patch pixels
   float true_px = 0;    // unsaturated eq. (1) error
   Proposal proposal;
-  int object = 0;       // its object: the index into TrainingData::objects() (0 for one object)
+  int object = 0;  // its object: the index into TrainingData::objects() (0 for one object)
 };
 
 // The object the samples are of.
 struct SampleObject {
   Eigen::Matrix3Xd points_in_model;  // model points for eq. (1), mm
   double diameter_mm = 0;
-  int mesh_id = 0;                   // in the Renderer passed to BuildSample
+  int mesh_id = 0;  // in the Renderer passed to BuildSample
   // model_from_model symmetry transforms, identity first; the target is the smallest eq. (1) error
   // over gt * S for S in these (just the identity: the plain error).
   std::vector<Rigid3d> symmetries{Rigid3d()};

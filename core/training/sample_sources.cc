@@ -13,9 +13,8 @@
 namespace ppc {
 
 ShardSource::ShardSource(const std::string& dir, int obj_id, double begin_fraction, double end_fraction, bool cache) {
-  const std::string folder = std::filesystem::exists(ShardDirForObject(dir, obj_id) + "/manifest.json")
-                                 ? ShardDirForObject(dir, obj_id)
-                                 : dir;
+  const std::string folder =
+      std::filesystem::exists(ShardDirForObject(dir, obj_id) + "/manifest.json") ? ShardDirForObject(dir, obj_id) : dir;
   std::vector<std::pair<int, int>> all;
   for (const std::string& path : ListCompleteShardsForObject(dir, obj_id)) {  // IoError for a bad shard
     readers_.push_back(std::make_unique<ShardReader>(path));
@@ -36,8 +35,8 @@ ShardSource::ShardSource(const std::string& dir, int obj_id, double begin_fracti
   const size_t end = std::min(all.size(), static_cast<size_t>(std::floor(end_fraction * n)));
   index_.assign(all.begin() + static_cast<long>(begin), all.begin() + static_cast<long>(std::max(begin, end)));
   if (index_.empty())
-    throw IoError(folder + ": only " + std::to_string(all.size()) + " samples of object " +
-                  std::to_string(obj_id) + ", too few to split off validation; generate more frames");
+    throw IoError(folder + ": only " + std::to_string(all.size()) + " samples of object " + std::to_string(obj_id) +
+                  ", too few to split off validation; generate more frames");
   if (cache) {
     cached_.reserve(index_.size());
     for (const auto& [reader, sample] : index_) {

@@ -26,15 +26,17 @@ void InitFromCritic(const TrainOptions& options, Critic& critic) {
   model.dropout = options.model.dropout;  // only training uses it
   const std::string changes = YamlChanges(OptionsToYaml(model), OptionsToYaml(options.model));
   if (!changes.empty()) {
-    throw ConfigError(fmt::format("train.init {} ({}): its model options differ from this config's (critic -> "
-                                  "config):{}\nset model.* to the critic's (the generic critic: configs/train/generic.yaml)",
-                                  init, path, changes));
+    throw ConfigError(
+        fmt::format("train.init {} ({}): its model options differ from this config's (critic -> "
+                    "config):{}\nset model.* to the critic's (the generic critic: configs/train/generic.yaml)",
+                    init, path, changes));
   }
   const std::string patch = YamlChanges(OptionsToYaml(theirs.patch), OptionsToYaml(options.Patches()));
   if (!patch.empty()) {
-    throw ConfigError(fmt::format("train.init {} ({}): its patch geometry differs from this config's (critic -> "
-                                  "config):{}\nset sample.zoom_scale / sample.reference_patch to the critic's",
-                                  init, path, patch));
+    throw ConfigError(
+        fmt::format("train.init {} ({}): its patch geometry differs from this config's (critic -> "
+                    "config):{}\nset sample.zoom_scale / sample.reference_patch to the critic's",
+                    init, path, patch));
   }
   LoadCriticWeights(path, critic);
   PPC_LOG_INFO("initialised the critic from {} ({})", init, path);
@@ -124,7 +126,8 @@ StepLosses TrainStep(TrainModel& m, const Batch& batch, const ScheduleOptions& s
   StepLosses r;
   r.loss = mean(loss.total.item<double>());  // the global batch's: every rank stops alike
   if (!std::isfinite(r.loss))
-    throw std::runtime_error(fmt::format("non-finite loss at epoch {} batch {}; lower train.lr", epoch + 1, batch_index));
+    throw std::runtime_error(
+        fmt::format("non-finite loss at epoch {} batch {}; lower train.lr", epoch + 1, batch_index));
   m.adam->zero_grad();
   loss.total.backward();
   if (m.average_gradients) m.average_gradients(m.critic->parameters());

@@ -20,10 +20,10 @@ namespace ppc {
 
 // A batch of training samples as tensors on the device.
 struct Batch {
-  torch::Tensor obs, rend;   // N x 3 x S x S float RGB in [0, 1]
-  torch::Tensor seg;         // N x 1 x S/16 x S/16 segmentation target in [0, 1]
-  torch::Tensor target;      // N saturated eq. (1) targets, reference-patch px
-  torch::Tensor mismatch;    // N x 1 x S/16 x S/16; undefined without model.mismatch_head
+  torch::Tensor obs, rend;  // N x 3 x S x S float RGB in [0, 1]
+  torch::Tensor seg;        // N x 1 x S/16 x S/16 segmentation target in [0, 1]
+  torch::Tensor target;     // N saturated eq. (1) targets, reference-patch px
+  torch::Tensor mismatch;   // N x 1 x S/16 x S/16; undefined without model.mismatch_head
   std::vector<double> target_px, true_px;
   std::vector<Proposal> proposals;
 };
@@ -68,11 +68,8 @@ struct StepLosses {
 // One optimiser step on `batch` of epoch `epoch` (0-based), index `batch_index`: dropout seeded by
 // (train.seed, 2, epoch, batch_index), forward, loss, backward, Adam, then the moving average.
 // std::runtime_error on a non-finite loss.
-StepLosses TrainStep(TrainModel& model,
-                     const Batch& batch,
-                     const ScheduleOptions& schedule,
-                     int epoch,
-                     int batch_index);
+StepLosses TrainStep(
+    TrainModel& model, const Batch& batch, const ScheduleOptions& schedule, int epoch, int batch_index);
 
 // The learning rate of epoch `epoch` (0-based): lr * lr_gamma^(epoch / lr_step_epochs).
 double EpochLr(const ScheduleOptions& schedule, int epoch);

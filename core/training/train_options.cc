@@ -76,7 +76,7 @@ void TrainOptions::Check() const {
   train.Check();
   PPC_CHECK_MSG(model.mismatch_head == (train.mismatch_weight > 0),
                 "model.mismatch_head and train.mismatch_weight > 0 go together (got " << model.mismatch_head << ", "
-                                                                                        << train.mismatch_weight << ")");
+                                                                                      << train.mismatch_weight << ")");
 }
 
 }  // namespace ppc

@@ -46,10 +46,10 @@ struct ProposalOptions {
 
 // How one training sample is built (sec. 3 Part I and II).
 struct SampleOptions {
-  double zoom_scale = 1.2;          // patch side / projected diameter
-  int reference_patch = 512;        // eq. (1) is measured in pixels of this patch size
-  double target_saturation_px = 50; // the regression target is min(error, this)
-  int model_points = 1000;          // model vertices used for eq. (1) (evenly subsampled)
+  double zoom_scale = 1.2;           // patch side / projected diameter
+  int reference_patch = 512;         // eq. (1) is measured in pixels of this patch size
+  double target_saturation_px = 50;  // the regression target is min(error, this)
+  int model_points = 1000;           // model vertices used for eq. (1) (evenly subsampled)
   // Not in the paper (which trains on plain eq. (1)): for an object with symmetries in
   // models_info.json, the target is the smallest eq. (1) error over the ground truth's symmetric
   // equivalents (continuous symmetries sampled every symmetry_step_deg). A truly symmetric object
@@ -70,20 +70,20 @@ struct SampleOptions {
 
 // Where samples come from and how they are produced.
 struct DataOptions {
-  double real_share = 0.0;     // share of samples from --real-split frames (0 = shards only)
-  double val_fraction = 0.1;   // held-out tail of the shard samples used for validation
-  int val_samples = 200;       // validation proposals (fixed seed, drawn once)
-  int workers = 2;             // batch-building threads, each with its own Renderer/EGL context
-  int prefetch_batches = 4;    // batches built ahead of the trainer
-  bool cache_frames = true;    // decode every shard frame once and keep it in memory
-  int render_threads = 1;      // LP_NUM_THREADS for llvmpipe (software GL) unless set; 0 = leave it
+  double real_share = 0.0;    // share of samples from --real-split frames (0 = shards only)
+  double val_fraction = 0.1;  // held-out tail of the shard samples used for validation
+  int val_samples = 200;      // validation proposals (fixed seed, drawn once)
+  int workers = 2;            // batch-building threads, each with its own Renderer/EGL context
+  int prefetch_batches = 4;   // batches built ahead of the trainer
+  bool cache_frames = true;   // decode every shard frame once and keep it in memory
+  int render_threads = 1;     // LP_NUM_THREADS for llvmpipe (software GL) unless set; 0 = leave it
   // Not in the paper: a share of the training samples observe frames generated during training, with
   // ppc_datagen's randomisation (core/synth/frame_generator.h), so that a CPU run of many epochs sees
   // thousands of frames instead of overfitting the few hundred of its shards. Each batch generates
   // up to online_frames_per_batch new frames (seeded by seed, epoch, batch) and draws its online
   // samples among them; validation stays on the shards' held-out tail.
-  double online_share = 0.0;       // share of training samples from online frames (0 = none)
-  int online_frames_per_batch = 2; // new frames per batch (their cost is the render worker's)
+  double online_share = 0.0;          // share of training samples from online frames (0 = none)
+  int online_frames_per_batch = 2;    // new frames per batch (their cost is the render worker's)
   std::string online_datagen_config;  // datagen YAML of the randomisation; "" = SHARDS/resolved_config.yaml
   std::string online_backgrounds;     // photo folder (VOC) for online frames; "" = procedural
   void Check() const;
@@ -108,8 +108,8 @@ struct ScheduleOptions {
   int epochs = 75;
   int batches_per_epoch = 42;
   int batch_size = 12;
-  double lr = 5e-5;             // Adam learning rate
-  double lr_gamma = 0.3;        // lr multiplied by this every lr_step_epochs
+  double lr = 5e-5;       // Adam learning rate
+  double lr_gamma = 0.3;  // lr multiplied by this every lr_step_epochs
   int lr_step_epochs = 10;
   double weight_decay = 5e-4;   // L2 regularisation (Adam weight_decay)
   double reproj_weight = 0.01;  // weight of the L1 reprojection loss
@@ -117,12 +117,12 @@ struct ScheduleOptions {
   // of between e, so a 1 px miss at 3 px weighs as much as a 10 px miss at 40 px (relative accuracy,
   // what ranking small errors needs). 0 = the paper's plain L1.
   double reproj_log_offset_px = 0.0;
-  double seg_weight = 0.3;      // weight of the per-pixel BCE segmentation loss
+  double seg_weight = 0.3;  // weight of the per-pixel BCE segmentation loss
   // Not in the paper: weight of the per-cell BCE loss of the silhouette-mismatch head
   // (model.mismatch_head, which needs this > 0).
   double mismatch_weight = 0.0;
-  uint64_t seed = 1;            // every random choice derives from it
-  std::string pretrained;       // PPCW file of FlowNet2-S weights ("" = random init)
+  uint64_t seed = 1;       // every random choice derives from it
+  std::string pretrained;  // PPCW file of FlowNet2-S weights ("" = random init)
   // A ppc critic to start from (ppc_train --init): "generic" (the shipped object-agnostic critic,
   // configs/critics/generic/), a checkpoint file or a ppc_train output folder; its weights (its
   // moving average when it has one) replace the random init. Its model options (dropout aside)
@@ -182,14 +182,14 @@ struct TrainOptions {
 
 // The command line's paths and ids.
 struct TrainPaths {
-  std::string dataset;     // BOP root (models/, models_info.json, real splits)
-  int obj_id = 0;            // the object of a per-object critic (0 with a pool)
-  std::string objects;       // a pool (core/io/bop/object_pool.h syntax: "1-1150", "all"); "" = obj_id alone
-  std::string val_objects;   // the pool's validation objects, disjoint from `objects`
-  std::string shards;      // shard folder (with manifest.json) or ppc_datagen --out (obj_XXXXXX inside)
-  std::string out;         // output folder
-  std::string real_split;  // "" = shards only
-  std::string real_list;   // "scene_id im_id" per line
+  std::string dataset;      // BOP root (models/, models_info.json, real splits)
+  int obj_id = 0;           // the object of a per-object critic (0 with a pool)
+  std::string objects;      // a pool (core/io/bop/object_pool.h syntax: "1-1150", "all"); "" = obj_id alone
+  std::string val_objects;  // the pool's validation objects, disjoint from `objects`
+  std::string shards;       // shard folder (with manifest.json) or ppc_datagen --out (obj_XXXXXX inside)
+  std::string out;          // output folder
+  std::string real_split;   // "" = shards only
+  std::string real_list;    // "scene_id im_id" per line
   bool resume = false;
   // > 0: stop cleanly after the first epoch that ends this many minutes after the start (a long
   // run split over sessions: the checkpoint of that epoch is written, --resume continues).

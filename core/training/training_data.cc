@@ -1,16 +1,16 @@
 #include "core/training/training_data.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <filesystem>
-#include <fmt/format.h>
 #include <map>
 
 #include "core/io/bop/object_pool.h"
+#include "core/synth/frame_generator.h"
+#include "core/training/batch_loader.h"
 #include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
-#include "core/synth/frame_generator.h"
-#include "core/training/batch_loader.h"
 #include "core/util/progress.h"
 
 namespace ppc {
@@ -21,7 +21,8 @@ namespace {
 std::string OnlineConfigPath(const DataOptions& data, const std::string& shards) {
   namespace fs = std::filesystem;
   if (!data.online_datagen_config.empty()) return data.online_datagen_config;
-  for (const fs::path& p : {fs::path(shards) / "resolved_config.yaml", fs::path(shards).parent_path() / "resolved_config.yaml"}) {
+  for (const fs::path& p :
+       {fs::path(shards) / "resolved_config.yaml", fs::path(shards).parent_path() / "resolved_config.yaml"}) {
     if (fs::is_regular_file(p)) return p.string();
   }
   throw ConfigError("data.online_share > 0 needs the datagen randomisation: no resolved_config.yaml in " + shards +
@@ -47,17 +48,19 @@ TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths)
     if (!paths.shards.empty() || !paths.real_split.empty())
       throw UsageError("a pool (--objects) trains on online frames only: drop --shards / --real-split");
     if (options.data.online_share != 1.0)
-      throw ConfigError(fmt::format("a pool (--objects) needs data.online_share = 1 (every sample observes a frame of "
-                                    "its own object, generated during training), not {}",
-                                    options.data.online_share));
+      throw ConfigError(
+          fmt::format("a pool (--objects) needs data.online_share = 1 (every sample observes a frame of "
+                      "its own object, generated during training), not {}",
+                      options.data.online_share));
     const std::string info_path = dataset_->root() + "/models/models_info.json";
     const std::vector<int> train_ids = ParseObjectPool(paths.objects, ObjectIds(dataset_->models_info()), info_path);
     const std::vector<int> val_ids = ParseObjectPool(paths.val_objects, ObjectIds(dataset_->models_info()), info_path);
     for (int id : val_ids)
       if (std::binary_search(train_ids.begin(), train_ids.end(), id))
-        throw UsageError(fmt::format("object {} is in both --objects and --val-objects: validation objects must be "
-                                     "unseen in training",
-                                     id));
+        throw UsageError(
+            fmt::format("object {} is in both --objects and --val-objects: validation objects must be "
+                        "unseen in training",
+                        id));
     std::vector<int> all = train_ids;
     all.insert(all.end(), val_ids.begin(), val_ids.end());
     std::sort(all.begin(), all.end());
@@ -89,16 +92,18 @@ TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths)
     const std::string path = OnlineConfigPath(options.data, paths.shards);
     YAML::Node node = LoadConfigYaml(path);
     if (node["run"]) {  // a shard folder of ppc before run.yaml: the run record sat in the config
-      PPC_LOG_WARN("{}: a `run` record inside the resolved config (ppc_datagen before run.yaml); ignored for the "
-                   "online frames' randomisation", path);
+      PPC_LOG_WARN(
+          "{}: a `run` record inside the resolved config (ppc_datagen before run.yaml); ignored for the "
+          "online frames' randomisation",
+          path);
       node.remove("run");
     }
     online_options_ = std::make_unique<DatagenOptions>();
     ReadOptions(node, path + ":", online_options_.get());
     online_backgrounds_ = std::make_unique<BackgroundSource>(options.data.online_backgrounds);
-    PPC_LOG_INFO("online frames: {:.0f} % of training samples, {} new frames per batch, randomisation of {}, {} backgrounds",
-                 100.0 * options.data.online_share, options.data.online_frames_per_batch, path,
-                 online_backgrounds_->Describe());
+    PPC_LOG_INFO(
+        "online frames: {:.0f} % of training samples, {} new frames per batch, randomisation of {}, {} backgrounds",
+        100.0 * options.data.online_share, options.data.online_frames_per_batch, path, online_backgrounds_->Describe());
   }
   if (pool_) {
     int symmetric = 0;
@@ -137,8 +142,8 @@ std::unique_ptr<SampleWorker> TrainingData::MakeWorker() const {
   auto worker = std::make_unique<SampleWorker>();
   worker->renderer = MakeRenderer();
   if (online_options_) {
-    worker->generator = std::make_unique<FrameGenerator>(*online_options_, *dataset_, object_ids_,
-                                                         *online_backgrounds_, false, &meshes_);
+    worker->generator = std::make_unique<FrameGenerator>(*online_options_, *dataset_, object_ids_, *online_backgrounds_,
+                                                         false, &meshes_);
   }
   return worker;
 }
@@ -169,8 +174,8 @@ Observation TrainingData::OnlineFrame(SampleWorker& worker, int index, uint64_t 
   }
 }
 
-std::vector<TrainingSample> TrainingData::TrainBatch(SampleWorker& worker, int64_t epoch, int64_t batch, int begin,
-                                                     int end) const {
+std::vector<TrainingSample> TrainingData::TrainBatch(
+    SampleWorker& worker, int64_t epoch, int64_t batch, int begin, int end) const {
   const DataOptions& d = options_.data;
   if (end < 0) end = options_.train.batch_size;
   const uint64_t batch_seed =
@@ -182,8 +187,9 @@ std::vector<TrainingSample> TrainingData::TrainBatch(SampleWorker& worker, int64
     Observation& o = online[static_cast<size_t>(f)];
     if (o.rgb.empty()) {
       if (pool_) {
-        Rng pick(DeriveSeed(DeriveSeed(options_.train.seed, 556, static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch)),
-                            static_cast<uint64_t>(f)));
+        Rng pick(
+            DeriveSeed(DeriveSeed(options_.train.seed, 556, static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch)),
+                       static_cast<uint64_t>(f)));
         online_index[static_cast<size_t>(f)] =
             train_index_[static_cast<size_t>(UniformInt(pick, 0, static_cast<int>(train_index_.size()) - 1))];
       }
@@ -215,30 +221,31 @@ std::vector<std::vector<TrainingSample>> TrainingData::ValidationBatches(int bat
   // A pool's validation: kSamplesPerFrame proposals on each online frame of a validation object,
   // the objects taken in turn.
   constexpr int kSamplesPerFrame = 4;
-  BatchLoader loader(count, options_.data.workers, options_.data.prefetch_batches,
-                     [this] {
-                       if (pool_) return MakeWorker();
-                       auto w = std::make_unique<SampleWorker>();
-                       w->renderer = MakeRenderer();
-                       return w;
-                     },
-                     [this, n, batch_size](SampleWorker& w, int64_t seq) {
-                       std::vector<TrainingSample> out;
-                       std::map<int, Observation> frames;
-                       for (int i = static_cast<int>(seq) * batch_size; i < std::min(n, static_cast<int>(seq + 1) * batch_size); ++i) {
-                         Rng rng(DeriveSeed(options_.train.seed, 7777777, static_cast<uint64_t>(i)));
-                         if (!pool_) {
-                           out.push_back(Make(*w.renderer, *val_, rng));
-                           continue;
-                         }
-                         const int j = i / kSamplesPerFrame;
-                         const int index = val_index_[static_cast<size_t>(j) % val_index_.size()];
-                         if (!frames.count(j))
-                           frames[j] = OnlineFrame(w, index, DeriveSeed(options_.train.seed, 7777778), static_cast<uint64_t>(j));
-                         out.push_back(MakeFrom(*w.renderer, frames[j], index, rng));
-                       }
-                       return out;
-                     });
+  BatchLoader loader(
+      count, options_.data.workers, options_.data.prefetch_batches,
+      [this] {
+        if (pool_) return MakeWorker();
+        auto w = std::make_unique<SampleWorker>();
+        w->renderer = MakeRenderer();
+        return w;
+      },
+      [this, n, batch_size](SampleWorker& w, int64_t seq) {
+        std::vector<TrainingSample> out;
+        std::map<int, Observation> frames;
+        for (int i = static_cast<int>(seq) * batch_size; i < std::min(n, static_cast<int>(seq + 1) * batch_size); ++i) {
+          Rng rng(DeriveSeed(options_.train.seed, 7777777, static_cast<uint64_t>(i)));
+          if (!pool_) {
+            out.push_back(Make(*w.renderer, *val_, rng));
+            continue;
+          }
+          const int j = i / kSamplesPerFrame;
+          const int index = val_index_[static_cast<size_t>(j) % val_index_.size()];
+          if (!frames.count(j))
+            frames[j] = OnlineFrame(w, index, DeriveSeed(options_.train.seed, 7777778), static_cast<uint64_t>(j));
+          out.push_back(MakeFrom(*w.renderer, frames[j], index, rng));
+        }
+        return out;
+      });
   std::vector<std::vector<TrainingSample>> batches;
   for (int64_t b = 0; b < count; ++b) batches.push_back(loader.Next());
   return batches;

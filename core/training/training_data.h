@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "core/io/backgrounds.h"
 #include "core/io/bop/dataset.h"
 #include "core/io/mesh.h"
 #include "core/io/object_bundle.h"
 #include "core/render/renderer.h"
-#include "core/io/backgrounds.h"
 #include "core/synth/datagen_options.h"
 #include "core/training/batch_loader.h"
 #include "core/training/sample_builder.h"
@@ -42,8 +42,8 @@ class TrainingData {
   // the training objects by the same seed), else a training shard sample. Only samples
   // [begin, end) are built (a rank's share of the global batch, train/distributed.h); end = -1:
   // the whole batch.
-  std::vector<TrainingSample> TrainBatch(SampleWorker& worker, int64_t epoch, int64_t batch, int begin = 0,
-                                         int end = -1) const;
+  std::vector<TrainingSample> TrainBatch(
+      SampleWorker& worker, int64_t epoch, int64_t batch, int begin = 0, int end = -1) const;
 
   // The held-out validation set (data.val_samples proposals, fixed seed: on the shards' held-out
   // tail, or in a pool on online frames of the validation objects), built on worker threads, in
@@ -73,9 +73,9 @@ class TrainingData {
 
   TrainOptions options_;
   std::unique_ptr<BopDataset> dataset_;
-  std::map<int, Mesh> meshes_;            // by obj_id (also handed to the workers' frame generators)
-  std::vector<SampleObject> objects_;     // mesh_id = index
-  std::vector<int> object_ids_;           // obj_id of objects_[i]
+  std::map<int, Mesh> meshes_;                // by obj_id (also handed to the workers' frame generators)
+  std::vector<SampleObject> objects_;         // mesh_id = index
+  std::vector<int> object_ids_;               // obj_id of objects_[i]
   std::vector<int> train_index_, val_index_;  // pool: indices into objects_
   bool pool_ = false;
   std::unique_ptr<ObservationSource> train_, val_, real_;

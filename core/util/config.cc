@@ -16,7 +16,8 @@ constexpr int kMaxConfigNodes = 1 << 20;  // a config is a few hundred nodes; al
 // ConfigError naming the file, the key path and both lines if a map of `node` holds a key twice
 // (yaml-cpp keeps both and returns the first, so the second would be ignored without a word).
 void CheckDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& prefix, int* budget) {
-  if (--*budget < 0) throw ConfigError(path + ": more than " + std::to_string(kMaxConfigNodes) + " YAML nodes; not a ppc config");
+  if (--*budget < 0)
+    throw ConfigError(path + ": more than " + std::to_string(kMaxConfigNodes) + " YAML nodes; not a ppc config");
   if (node.IsSequence()) {
     for (size_t i = 0; i < node.size(); ++i)
       CheckDuplicateKeys(node[i], path, prefix + "[" + std::to_string(i) + "].", budget);
@@ -128,14 +129,11 @@ YAML::Node LoadConfigYaml(const std::string& path, const std::vector<std::string
   return root;
 }
 
-void WriteYamlFile(const YAML::Node& node, const std::string& path) {
-  WriteFileAtomic(path, YAML::Dump(node) + "\n");
-}
+void WriteYamlFile(const YAML::Node& node, const std::string& path) { WriteFileAtomic(path, YAML::Dump(node) + "\n"); }
 
 std::string YamlHash(const YAML::Node& node) {
   char buf[17];
-  std::snprintf(buf, sizeof(buf), "%016llx",
-                static_cast<unsigned long long>(HashString(YAML::Dump(node))));
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(HashString(YAML::Dump(node))));
   return buf;
 }
 

@@ -48,8 +48,8 @@ namespace internal {
 template <typename T, typename = void>
 struct HasVisitFields : std::false_type {};
 template <typename T>
-struct HasVisitFields<T, std::void_t<decltype(std::declval<T&>().VisitFields(
-                             std::declval<int&>()))>> : std::true_type {};
+struct HasVisitFields<T, std::void_t<decltype(std::declval<T&>().VisitFields(std::declval<int&>()))>> : std::true_type {
+};
 
 template <typename T>
 struct IsVector : std::false_type {};
@@ -62,10 +62,10 @@ T DecodeScalar(const YAML::Node& node, const std::string& where) {
     return node.as<T>();
   } catch (const YAML::Exception&) {
     throw ConfigError(where + ": expected a value of type " +
-                      (std::is_same_v<T, bool>            ? std::string("bool")
-                       : std::is_integral_v<T>            ? std::string("integer")
-                       : std::is_floating_point_v<T>      ? std::string("number")
-                                                          : std::string("string")) +
+                      (std::is_same_v<T, bool>       ? std::string("bool")
+                       : std::is_integral_v<T>       ? std::string("integer")
+                       : std::is_floating_point_v<T> ? std::string("number")
+                                                     : std::string("string")) +
                       ", got '" + YAML::Dump(node) + "'");
   }
 }

@@ -29,8 +29,7 @@ fs::file_type TypeOf(const std::string& path) {
 
 // IoError for what cannot be replaced by a file: a directory, a socket.
 void RefuseNonFile(const std::string& path, fs::file_type type) {
-  if (type == fs::file_type::directory)
-    throw IoError(path + " is a directory; expected a file name for this output");
+  if (type == fs::file_type::directory) throw IoError(path + " is a directory; expected a file name for this output");
   if (type == fs::file_type::socket) throw IoError(path + " is a socket; ppc cannot write its output there");
 }
 
@@ -202,7 +201,8 @@ void EnsureDirectory(const std::string& dir) {
   if (dir.empty()) return;
   const fs::file_type type = TypeOf(dir);
   if (type == fs::file_type::directory) return;
-  if (type != fs::file_type::not_found) throw IoError("cannot create directory " + dir + ": it exists and is not a directory");
+  if (type != fs::file_type::not_found)
+    throw IoError("cannot create directory " + dir + ": it exists and is not a directory");
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw IoError("cannot create directory " + dir + ": " + ec.message());

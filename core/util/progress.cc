@@ -43,10 +43,10 @@ void Progress::Print(bool force) {
     const double eta = rate > 0 ? (total_ - done_) / rate : 0.0;
     constexpr int kBarWidth = 24;
     const int filled = static_cast<int>(kBarWidth * std::min<int64_t>(done_, total_) / total_);
-    const std::string bar = in_place_ ? "[" + std::string(filled, '#') + std::string(kBarWidth - filled, '.') + "] " : "";
+    const std::string bar =
+        in_place_ ? "[" + std::string(filled, '#') + std::string(kBarWidth - filled, '.') + "] " : "";
     std::fprintf(stderr, "%s%s %s%lld/%lld (%.1f%%) %.2f it/s ETA %.0fs%s", start, label_.c_str(), bar.c_str(),
-                 static_cast<long long>(done_), static_cast<long long>(total_), 100.0 * done_ / total_, rate, eta,
-                 end);
+                 static_cast<long long>(done_), static_cast<long long>(total_), 100.0 * done_ / total_, rate, eta, end);
   } else {
     std::fprintf(stderr, "%s%s %lld %.2f it/s%s", start, label_.c_str(), static_cast<long long>(done_), rate, end);
   }

@@ -53,8 +53,8 @@ TEST_CASE("RunApp.ExitCodes", "[cli]") {
     TestApp t;  // an unknown flag
     const Outcome o = Run(t.app, {"--path", "p", "--cuont", "3"});
     CHECK(o.code == kExitUsageError);
-    CHECK_THAT(o.err, Catch::StartsWith("tool: usage error:") && Catch::Contains("--cuont") &&
-                          Catch::Contains("tool --help"));
+    CHECK_THAT(o.err,
+               Catch::StartsWith("tool: usage error:") && Catch::Contains("--cuont") && Catch::Contains("tool --help"));
   }
   {
     TestApp t;  // a missing required flag

@@ -16,9 +16,9 @@
 #include "core/io/image.h"
 #include "core/io/mesh.h"
 #include "core/render/renderer.h"
+#include "core/synth/frame_generator.h"
 #include "core/util/fs.h"
 #include "datagen/datagen_run.h"
-#include "core/synth/frame_generator.h"
 #include "tests/datagen/datagen_test_support.h"
 #include "tests/support/temp_dir.h"
 
@@ -98,7 +98,9 @@ struct Silhouette {
   int offset_x = 0, offset_y = 0;
 };
 
-Silhouette WholeSilhouette(const RenderOutput& alone, const RenderItem& item, const DatasetCamera& cam,
+Silhouette WholeSilhouette(const RenderOutput& alone,
+                           const RenderItem& item,
+                           const DatasetCamera& cam,
                            Renderer& wide) {
   Silhouette s{alone.depth, alone.depth, alone.depth > 0};
   if (!TouchesBorder(alone.depth > 0)) return s;
@@ -112,7 +114,9 @@ Silhouette WholeSilhouette(const RenderOutput& alone, const RenderItem& item, co
   return s;
 }
 
-ImageRenders RenderImage(const std::vector<GtInstance>& gts, const Intrinsics& k, const DatasetCamera& cam,
+ImageRenders RenderImage(const std::vector<GtInstance>& gts,
+                         const Intrinsics& k,
+                         const DatasetCamera& cam,
                          Renderer& renderer) {
   RenderRequest r;
   r.k = k;
@@ -132,8 +136,14 @@ ImageRenders RenderImage(const std::vector<GtInstance>& gts, const Intrinsics& k
 }
 
 // One instance: masks, boxes and visib_fract against BOP's rules, and the strict test of schema 1.
-void CheckInstance(const cv::Mat& mask, const cv::Mat& visib_file, const GtInfo& info, const Silhouette& model,
-                   const cv::Mat& scene_mm, const Intrinsics& k, int strict_px, SplitFigures* fig) {
+void CheckInstance(const cv::Mat& mask,
+                   const cv::Mat& visib_file,
+                   const GtInfo& info,
+                   const Silhouette& model,
+                   const cv::Mat& scene_mm,
+                   const Intrinsics& k,
+                   int strict_px,
+                   SplitFigures* fig) {
   const cv::Mat visib = ReferenceVisib(model.model_mm, scene_mm, k);
   CHECK(cv::countNonZero(mask != (model.model_mm > 0)) == 0);
   CHECK(cv::countNonZero(visib != visib_file) == 0);
@@ -162,8 +172,13 @@ void CheckInstance(const cv::Mat& mask, const cv::Mat& visib_file, const GtInfo&
 }
 
 // Checks one image against fresh renders of its written poses; writes the model depths as .npy.
-void CheckImage(const BopDataset& ds, const Scene& scene, int im_id, Renderer* renderers, const DatasetCamera& cam,
-                const std::string& npy_dir, SplitFigures* fig) {
+void CheckImage(const BopDataset& ds,
+                const Scene& scene,
+                int im_id,
+                Renderer* renderers,
+                const DatasetCamera& cam,
+                const std::string& npy_dir,
+                SplitFigures* fig) {
   const auto& gts = scene.gt.at(im_id);
   const CameraInfo& c = scene.camera.at(im_id);
   const ImageRenders renders = RenderImage(gts, c.k, cam, renderers[0]);
@@ -182,10 +197,10 @@ void CheckImage(const BopDataset& ds, const Scene& scene, int im_id, Renderer* r
     const Silhouette model =
         WholeSilhouette(renders.alone[i], {gts[i].obj_id - 1, gts[i].cam_from_model, g + 1}, cam, renderers[1]);
     CheckInstance(ReadImageGray(ds.MaskPath("test", scene.scene_id, im_id, g)),
-                  ReadImageGray(ds.MaskVisibPath("test", scene.scene_id, im_id, g)), scene.gt_info.at(im_id)[i],
-                  model, scene_mm, c.k, cv::countNonZero(renders.whole.instance == g + 1), fig);
-    WriteNpy(model.depth_for_npy, npy_dir + "/" + SixDigits(scene.scene_id) + "/" + SixDigits(im_id) + "_" +
-                                         SixDigits(g) + ".npy");
+                  ReadImageGray(ds.MaskVisibPath("test", scene.scene_id, im_id, g)), scene.gt_info.at(im_id)[i], model,
+                  scene_mm, c.k, cv::countNonZero(renders.whole.instance == g + 1), fig);
+    WriteNpy(model.depth_for_npy,
+             npy_dir + "/" + SixDigits(scene.scene_id) + "/" + SixDigits(im_id) + "_" + SixDigits(g) + ".npy");
   }
 }
 
@@ -203,8 +218,8 @@ DatagenArgs SplitArgs(const testing::TempDir& dir) {
 
 int RunPythonCheck(const std::string& root, const std::string& npy_dir) {
   const std::string tool = testing::SourceDir() + "/tools/check_bop_gt_info.py";
-  return std::system(("/usr/bin/python3 " + tool + " --dataset " + root + " --split test --model-depth " + npy_dir)
-                         .c_str());
+  return std::system(
+      ("/usr/bin/python3 " + tool + " --dataset " + root + " --split test --model-depth " + npy_dir).c_str());
 }
 
 TEST_CASE("BopSplit.AsBopToolkitComputesIt", "[datagen]") {
@@ -246,12 +261,12 @@ TEST_CASE("BopSplit.AsBopToolkitComputesIt", "[datagen]") {
       CheckImage(ds, scene, im_id, renderers, cam, dir.File("npy"), &fig);
     }
   }
-  std::printf("BopSplit: %d instances (%d truncated), max box difference to calc_2d_bbox %d px, "
-              "max |visib_fract - BOP rule| %.6f, %d instances more visible than by the strict test "
-              "(largest: %.3f -> %.3f), visible px %lld vs %lld\n",
-              fig.instances, fig.truncated, fig.max_box_diff, fig.max_fract_diff, fig.changed_by_tolerance,
-              fig.change_old, fig.change_new, static_cast<long long>(fig.visib_px),
-              static_cast<long long>(fig.strict_px));
+  std::printf(
+      "BopSplit: %d instances (%d truncated), max box difference to calc_2d_bbox %d px, "
+      "max |visib_fract - BOP rule| %.6f, %d instances more visible than by the strict test "
+      "(largest: %.3f -> %.3f), visible px %lld vs %lld\n",
+      fig.instances, fig.truncated, fig.max_box_diff, fig.max_fract_diff, fig.changed_by_tolerance, fig.change_old,
+      fig.change_new, static_cast<long long>(fig.visib_px), static_cast<long long>(fig.strict_px));
   CHECK(fig.instances > 20);
   CHECK(fig.truncated > 0);  // objects cut by the border: whole silhouette from the 3x canvas
   CHECK(fig.max_box_diff == 0);

@@ -69,11 +69,8 @@ DatagenArgs MakeSource(const testing::TempDir& dir) {
 
 // The extremes of the model's vertices projected with `k` under `pose`: x0, y0, x1, y1 (px). For
 // the test's convex models they bound the silhouette; pixel centres are at integer coordinates.
-std::array<double, 4> ProjectedExtremes(const Mesh& mesh,
-                                        const Rigid3d& pose,
-                                        const Intrinsics& k) {
-  const Eigen::Matrix3Xd in_cam =
-      (pose.rotation * mesh.vertices.cast<double>()).colwise() + pose.translation;
+std::array<double, 4> ProjectedExtremes(const Mesh& mesh, const Rigid3d& pose, const Intrinsics& k) {
+  const Eigen::Matrix3Xd in_cam = (pose.rotation * mesh.vertices.cast<double>()).colwise() + pose.translation;
   const Eigen::Matrix2Xd uv = ProjectPoints(k, in_cam);
   const Eigen::Vector2d lo = uv.rowwise().minCoeff(), hi = uv.rowwise().maxCoeff();
   return {lo.x(), lo.y(), hi.x(), hi.y()};
@@ -84,8 +81,7 @@ std::array<double, 4> ProjectedExtremes(const Mesh& mesh,
 int EdgeDistance(const std::array<int, 4>& box, const std::array<double, 4>& extremes) {
   const int edges[4] = {box[0], box[1], box[0] + box[2], box[1] + box[3]};
   int d = 0;
-  for (int i = 0; i < 4; ++i)
-    d = std::max(d, std::abs(edges[i] - static_cast<int>(std::lround(extremes[i]))));
+  for (int i = 0; i < 4; ++i) d = std::max(d, std::abs(edges[i] - static_cast<int>(std::lround(extremes[i]))));
   return d;
 }
 
@@ -155,8 +151,7 @@ void CheckImage(const BopDataset& src,
     const cv::Mat mask = ReadImageGray(twin.MaskPath(split, scene_id, im_id, i));
     const cv::Mat visib = ReadImageGray(twin.MaskVisibPath(split, scene_id, im_id, i));
     const Mesh mesh = LoadMesh(twin.ModelPath(gts[i].obj_id));
-    CheckInstance(mask, visib, depth, t.gt_info.at(im_id)[i],
-                  ProjectedExtremes(mesh, gts[i].cam_from_model, k), fig);
+    CheckInstance(mask, visib, depth, t.gt_info.at(im_id)[i], ProjectedExtremes(mesh, gts[i].cam_from_model, k), fig);
     any_mask |= mask;
     any_visib |= visib;
   }
@@ -204,10 +199,8 @@ TEST_CASE("BopTwin.SameInstancesOtherPixels", "[datagen]") {
   const auto twin_targets = ReadTargets(dir.File("twin/test_phong_targets_bop19.json"));
   REQUIRE(twin_targets.size() == src_targets.size());
   for (size_t i = 0; i < src_targets.size(); ++i) {
-    CHECK((twin_targets[i].scene_id == src_targets[i].scene_id &&
-           twin_targets[i].im_id == src_targets[i].im_id &&
-           twin_targets[i].obj_id == src_targets[i].obj_id &&
-           twin_targets[i].inst_count == src_targets[i].inst_count));
+    CHECK((twin_targets[i].scene_id == src_targets[i].scene_id && twin_targets[i].im_id == src_targets[i].im_id &&
+           twin_targets[i].obj_id == src_targets[i].obj_id && twin_targets[i].inst_count == src_targets[i].inst_count));
   }
 }
 
@@ -227,8 +220,8 @@ TEST_CASE("BopTwin.SameSeedSameBytesAndResumable", "[datagen]") {
   // Killed after 4 images (scene 0 finished, scene 1 half-built in a temporary folder), then run
   // again: scene 0 is not rewritten, scene 1 is rebuilt, the whole equals the uninterrupted run.
   const std::string killed = dir.File("twin/killed");
-  const std::string exe_args = "--config " + args.config + " --dataset " + dir.path() +
-                               " --format bop --like " + args.like + " --seed 5 --out " + killed;
+  const std::string exe_args = "--config " + args.config + " --dataset " + dir.path() + " --format bop --like " +
+                               args.like + " --seed 5 --out " + killed;
   CHECK(testing::RunDatagenExe(exe_args, "PPC_DATAGEN_ABORT_AFTER_FRAMES=4") == 75);
   REQUIRE(fs::exists(killed + "/000000/scene_gt.json"));
   CHECK_FALSE(fs::exists(killed + "/000001"));
@@ -257,26 +250,23 @@ TEST_CASE("BopTwin.UsageAndInputErrors", "[datagen]") {
     edit(&bad);
     CHECK_THROWS_AS(RunDatagen(bad), UsageError);
   }
-  CHECK(testing::RunDatagenExe("--config " + args.config + " --dataset " + dir.path() +
-                               " --format hdf5 --like " + args.like + " --out " + dir.File("x")) ==
-        2);
+  CHECK(testing::RunDatagenExe("--config " + args.config + " --dataset " + dir.path() + " --format hdf5 --like " +
+                               args.like + " --out " + dir.File("x")) == 2);
   // A target the split does not have (one instance more than the image holds): named likewise.
   const std::string targets_path = dir.File("test_targets_bop19.json");
   const std::string targets_bytes = ReadFile(targets_path);
   std::vector<Target> targets = ReadTargets(targets_path);
   targets[1].inst_count += 1;
   WriteTargets(targets, targets_path);
-  CHECK_THROWS_WITH(RunDatagen(args),
-                    Catch::Contains(targets_path) && Catch::Contains("record 1") &&
-                        Catch::Contains("inst_count " + std::to_string(targets[1].inst_count)));
+  CHECK_THROWS_WITH(RunDatagen(args), Catch::Contains(targets_path) && Catch::Contains("record 1") &&
+                                          Catch::Contains("inst_count " + std::to_string(targets[1].inst_count)));
   WriteFileAtomic(targets_path, targets_bytes);
   // An object the models do not have: the file and the record are named, nothing is written.
   Scene scene = ReadScene(dir.File("test/000001"), 1);
   scene.gt.at(2)[1].obj_id = 9;
   WriteSceneGt(scene, dir.File("test/000001/scene_gt.json"));
   CHECK_THROWS_WITH(RunDatagen(args), Catch::Contains(dir.File("test/000001/scene_gt.json")) &&
-                                          Catch::Contains("image 2, instance 1") &&
-                                          Catch::Contains("obj_id"));
+                                          Catch::Contains("image 2, instance 1") && Catch::Contains("obj_id"));
   CHECK_FALSE(fs::exists(args.out));
 }
 
@@ -301,16 +291,14 @@ TEST_CASE("BopTwin.PhotorealSplit", "[datagen]") {
       for (size_t i = 0; i < gts.size(); ++i) {
         CHECK(t.gt.at(im_id)[i].cam_from_model.rotation == gts[i].cam_from_model.rotation);
         const GtInfo& a = s.gt_info.at(im_id)[i];
-        if (a.visib_fract < 1.0)
-          continue;  // the Blender scene's unannotated occluders are not in the twin
-        max_box_diff =
-            std::max(max_box_diff, MaxDifference(a.bbox_obj, t.gt_info.at(im_id)[i].bbox_obj));
+        if (a.visib_fract < 1.0) continue;  // the Blender scene's unannotated occluders are not in the twin
+        max_box_diff = std::max(max_box_diff, MaxDifference(a.bbox_obj, t.gt_info.at(im_id)[i].bbox_obj));
         ++instances;
       }
     }
   }
-  std::printf("BopTwin.PhotorealSplit: %d unoccluded instances, max bbox_obj difference %d px\n",
-              instances, max_box_diff);
+  std::printf("BopTwin.PhotorealSplit: %d unoccluded instances, max bbox_obj difference %d px\n", instances,
+              max_box_diff);
   CHECK(instances >= 25);
   CHECK(max_box_diff <= 1);
   CHECK(ReadTargets(dir.File("test_photoreal_phong_targets_bop19.json")).size() ==

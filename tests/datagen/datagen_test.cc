@@ -87,7 +87,8 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
         const cv::Mat mask = ReadImageGray(dataset.MaskPath("test_synth", scene_id, im_id, static_cast<int>(i)));
         const cv::Mat visib = ReadImageGray(dataset.MaskVisibPath("test_synth", scene_id, im_id, static_cast<int>(i)));
         const GtInfo& info = scene.gt_info.at(im_id)[i];
-        const cv::Mat hull = HullMask(meshes[gts[i].obj_id], gts[i].cam_from_model, scene.camera.at(im_id).k, rgb.size());
+        const cv::Mat hull =
+            HullMask(meshes[gts[i].obj_id], gts[i].cam_from_model, scene.camera.at(im_id).k, rgb.size());
         INFO("scene " << scene_id << " im " << im_id << " gt " << i);
         if (cv::countNonZero(hull) > 500) CHECK(IoU(mask > 0, hull > 0) >= 0.95);
         // Objects cut by the border count their whole silhouette (calc_gt_info's 3x canvas).

@@ -91,8 +91,8 @@ TEST_CASE("Shards.RoundTrip", "[datagen]") {
 void MakeSchema1(const std::string& path) {
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   REQUIRE(f >= 0);
-  for (const auto& [name, value] : std::vector<std::pair<std::string, std::string>>{{"config_hash", "abc123"},
-                                                                                      {"rgb_format", ".png"}}) {
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, std::string>>{{"config_hash", "abc123"}, {"rgb_format", ".png"}}) {
     H5Adelete(f, name.c_str());
     const hid_t type = H5Tcopy(H5T_C_S1);
     H5Tset_size(type, value.size());

@@ -16,8 +16,9 @@ namespace {
 
 // A tiny critic (64 px, width 1/8) so the refine section costs well under a second per iteration.
 std::string WriteTinyTrainConfig(const std::string& path) {
-  WriteFileAtomic(path, "model: {backbone: flownets, input_size: 64, width: 0.125, fc_hidden: 16}\n"
-                        "train: {device: cpu}\n");
+  WriteFileAtomic(path,
+                  "model: {backbone: flownets, input_size: 64, width: 0.125, fc_hidden: 16}\n"
+                  "train: {device: cpu}\n");
   return path;
 }
 

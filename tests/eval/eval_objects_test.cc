@@ -23,8 +23,8 @@ TEST_CASE("EvalObjects.CriticOfEachObject", "[eval]") {
   // An object without a critic is an error naming it, the folder and the way out ...
   REQUIRE_THROWS_AS(CriticCheckpointFor(critics, "", 2), IoError);
   REQUIRE_THROWS_WITH(CriticCheckpointFor(critics, "", 2), Catch::Contains("no critic for object 2") &&
-                                                              Catch::Contains(critics) &&
-                                                              Catch::Contains("--fallback generic"));
+                                                               Catch::Contains(critics) &&
+                                                               Catch::Contains("--fallback generic"));
   // ... unless a fallback is given; objects that have their own keep it.
   CHECK(CriticCheckpointFor(critics, dir.File("one.pt"), 2) == dir.File("one.pt"));
   CHECK(CriticCheckpointFor(critics, dir.File("one.pt"), 1) == dir.File("critics/obj_000001/critic.pt"));

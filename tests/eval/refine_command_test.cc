@@ -35,7 +35,8 @@ std::vector<Rigid3d> MakeDataset(const std::string& root, int frames, Rng& rng) 
   scene.scene_id = 1;
   std::vector<Rigid3d> gts;
   for (int im = 0; im < frames; ++im) {
-    gts.emplace_back(RandomRotation(rng), kCam.Backproject({Uniform(rng, 200, 440), Uniform(rng, 150, 330)}, Uniform(rng, 600, 1000)));
+    gts.emplace_back(RandomRotation(rng),
+                     kCam.Backproject({Uniform(rng, 200, 440), Uniform(rng, 150, 330)}, Uniform(rng, 600, 1000)));
     scene.camera[im].k = kCam;
     scene.gt[im] = {GtInstance{1, gts.back()}};
     WriteImage(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0)), root + "/test/000001/rgb/" + SixDigits(im) + ".png");
@@ -99,7 +100,7 @@ TEST_CASE("RefineCommand.OracleOneRowPerInputRow", "[eval]") {
   }
   proposals[2].cam_from_model.translation = Eigen::Vector3d(9000, 0, 500);  // outside the image
   proposals[4].cam_from_model.rotation = Eigen::Vector3d(-1, -1, 1).asDiagonal() * proposals[4].cam_from_model.rotation;
-  proposals[4].cam_from_model.translation *= -1.0;                          // negative depth
+  proposals[4].cam_from_model.translation *= -1.0;  // negative depth
   WriteResultsCsv(proposals, tmp.File("proposals.csv"));
 
   RefineCommandOptions o;
@@ -134,7 +135,8 @@ TEST_CASE("RefineCommand.TimeIsTheWholeMethodPerImage", "[eval]") {
   testing::TempDir tmp;
   Rng rng = testing::SeededRng("RefineCommand.TimeIsTheWholeMethodPerImage");
   const std::vector<Rigid3d> gts = MakeDataset(tmp.File("ds"), 2, rng);
-  std::vector<PoseEstimate> proposals{PoseEstimate{1, 0, 1, 1.0, gts[0], 0.5}, PoseEstimate{1, 1, 1, 1.0, gts[1], -1.0}};
+  std::vector<PoseEstimate> proposals{PoseEstimate{1, 0, 1, 1.0, gts[0], 0.5},
+                                      PoseEstimate{1, 1, 1, 1.0, gts[1], -1.0}};
   for (PoseEstimate& p : proposals) p.cam_from_model.translation *= 1.03;
   WriteResultsCsv(proposals, tmp.File("proposals.csv"));
   RefineCommandOptions o;

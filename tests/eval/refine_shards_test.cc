@@ -31,8 +31,7 @@ const Intrinsics kCam{572.4, 573.6, 325.3, 242.0};
 // order.
 std::string MakeDatasetAndProposals(const std::string& root, Rng& rng) {
   EnsureDirectory(root + "/models");
-  WritePly(MakeGeodesicSphere(3, 50.0, Eigen::Vector3f(-1, -1, -1)),
-           root + "/models/obj_000001.ply");
+  WritePly(MakeGeodesicSphere(3, 50.0, Eigen::Vector3f(-1, -1, -1)), root + "/models/obj_000001.ply");
   ObjectInfo info;
   info.obj_id = 1;
   info.diameter_mm = 100.0;
@@ -44,8 +43,7 @@ std::string MakeDatasetAndProposals(const std::string& root, Rng& rng) {
     for (int im = scene_id == 1 ? 3 : 2; im >= 0; --im) {
       scene.camera[im].k = kCam;
       for (double u : {230.0, 410.0}) {
-        const Rigid3d gt(RandomRotation(rng),
-                         kCam.Backproject({u, Uniform(rng, 180, 300)}, Uniform(rng, 700, 900)));
+        const Rigid3d gt(RandomRotation(rng), kCam.Backproject({u, Uniform(rng, 180, 300)}, Uniform(rng, 700, 900)));
         scene.gt[im].push_back(GtInstance{1, gt});
         PoseEstimate p{scene_id, im, 1, 1.0, gt, 0.25};
         p.cam_from_model.rotation = ExpSO3(Eigen::Vector3d(0.08, -0.06, 0.04)) * gt.rotation;
@@ -95,8 +93,7 @@ std::vector<std::string> RunShards(RefineCommandOptions o, const std::string& di
 
 TEST_CASE("RefineShards.RoundRobinOverSortedFramesNeverSplitsAFrame", "[eval]") {
   std::vector<PoseEstimate> p;
-  for (const auto& [scene, im] :
-       std::vector<std::pair<int, int>>{{2, 0}, {1, 5}, {1, 2}, {2, 0}, {1, 5}, {3, 1}}) {
+  for (const auto& [scene, im] : std::vector<std::pair<int, int>>{{2, 0}, {1, 5}, {1, 2}, {2, 0}, {1, 5}, {3, 1}}) {
     PoseEstimate e;
     e.scene_id = scene;
     e.im_id = im;
@@ -157,8 +154,7 @@ TEST_CASE("RefineShards.MergeRefusesMissingDuplicateAndForeignShards", "[eval]")
   o.shard_index = 1;
   REQUIRE(RunRefine(o) == 0);
   mo.shards = {s[0], o.out, s[2]};
-  REQUIRE_THROWS_WITH(RunMerge(mo),
-                      Catch::Contains(o.out + ": a foreign shard: field 'proposals_hash'"));
+  REQUIRE_THROWS_WITH(RunMerge(mo), Catch::Contains(o.out + ": a foreign shard: field 'proposals_hash'"));
   // Another configuration of the same proposals.
   o = Options(root, tmp.File("c/shard_1.csv"));
   o.overrides = {"refine.iterations=9"};
@@ -168,8 +164,7 @@ TEST_CASE("RefineShards.MergeRefusesMissingDuplicateAndForeignShards", "[eval]")
   mo.shards = {s[0], o.out, s[2]};
   REQUIRE_THROWS_WITH(RunMerge(mo), Catch::Contains(o.out + ": a foreign shard: field 'run_hash'"));
   // A CSV changed after refine wrote it, and a CSV without its sidecar.
-  WriteFileAtomic(tmp.File("c/shard_1.csv"),
-                  ReadFile(s[1]) + ReadFile(s[1]).substr(ReadFile(s[1]).find('\n') + 1));
+  WriteFileAtomic(tmp.File("c/shard_1.csv"), ReadFile(s[1]) + ReadFile(s[1]).substr(ReadFile(s[1]).find('\n') + 1));
   REQUIRE_THROWS_WITH(RunMerge(mo), Catch::Contains("do not match field 'csv_hash'"));
   fs::remove(SidecarPath(o.out));
   REQUIRE_THROWS_WITH(RunMerge(mo), Catch::Contains(o.out + ": no shard sidecar"));

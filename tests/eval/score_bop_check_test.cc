@@ -93,8 +93,12 @@ std::map<int, Mesh> MakeModels(Rng& rng, const std::string& root, ModelsInfo* in
 
 // The frame's depth PNG: the GT instances rendered together before a wall at 900 mm, 0.3 mm noise,
 // 3 % holes, stored as uint16 in units of depth_scale = 0.1 mm.
-void WriteDepth(Rng& rng, Renderer& renderer, const std::map<int, int>& mesh_ids, const std::vector<GtInstance>& gts,
-                const Intrinsics& k, const std::string& path) {
+void WriteDepth(Rng& rng,
+                Renderer& renderer,
+                const std::map<int, int>& mesh_ids,
+                const std::vector<GtInstance>& gts,
+                const Intrinsics& k,
+                const std::string& path) {
   RenderRequest r;
   for (const GtInstance& g : gts) r.items.push_back({mesh_ids.at(g.obj_id), g.cam_from_model, 1});
   r.k = k;
@@ -142,22 +146,24 @@ void MakeRandomDataset(Rng& rng, const std::string& root, const std::string& res
       for (int i = UniformInt(rng, 2, 4); i > 0; --i) {
         GtInstance g;
         g.obj_id = UniformInt(rng, 1, 3);
-        g.cam_from_model = Rigid3d(RandomRotation(rng), Eigen::Vector3d(Uniform(rng, -90, 90), Uniform(rng, -60, 60),
-                                                                         Uniform(rng, 450, 700)));
+        g.cam_from_model = Rigid3d(
+            RandomRotation(rng), Eigen::Vector3d(Uniform(rng, -90, 90), Uniform(rng, -60, 60), Uniform(rng, 450, 700)));
         scene.gt[im_id].push_back(g);
         GtInfo gi;
         gi.visib_fract = Bernoulli(rng, 0.2) ? Uniform(rng, 0, 0.099) : Uniform(rng, 0.1, 1);
         scene.gt_info[im_id].push_back(gi);
         for (int e = UniformInt(rng, 0, 2); e > 0; --e) {
           const double score = Bernoulli(rng, 0.2) ? 0.5 : Uniform(rng, 0, 1);  // some ties
-          estimates.push_back({scene_id, im_id, g.obj_id, score, RandomEstimate(rng, info.at(g.obj_id), g.cam_from_model), -1});
+          estimates.push_back(
+              {scene_id, im_id, g.obj_id, score, RandomEstimate(rng, info.at(g.obj_id), g.cam_from_model), -1});
         }
       }
       WriteDepth(rng, renderer, mesh_ids, scene.gt[im_id], k, DepthPath(root + "/test/" + SixDigits(scene_id), im_id));
     }
     WriteScene(scene, root + "/test/" + SixDigits(scene_id));
   }
-  for (size_t i = estimates.size(); i > 1; --i) std::swap(estimates[i - 1], estimates[UniformInt(rng, 0, static_cast<int>(i) - 1)]);
+  for (size_t i = estimates.size(); i > 1; --i)
+    std::swap(estimates[i - 1], estimates[UniformInt(rng, 0, static_cast<int>(i) - 1)]);
   WriteResultsCsv(estimates, results);
 }
 
@@ -180,8 +186,8 @@ std::string Python() {
 
 int RunChecker(const std::string& root, const std::string& results, const std::string& json, const std::string& extra) {
   const std::string cmd = Python() + " " + Quote(testing::SourceDir() + "/tools/check_bop_metrics.py") + " --dataset " +
-                          Quote(root) + " --split test --results " + Quote(results) + " --compare " + Quote(json) + " " +
-                          extra;
+                          Quote(root) + " --split test --results " + Quote(results) + " --compare " + Quote(json) +
+                          " " + extra;
   return std::system(cmd.c_str());
 }
 
@@ -231,7 +237,8 @@ TEST_CASE("ScoreCommand.BopMetricsUnavailable", "[eval]") {
   CHECK(RunChecker(root, results, json, "") == 0);  // MSSD / MSPD agree without VSD too
   // No depth folder: VSD null (with a warning), the rest scored.
   std::filesystem::rename(root + "/test/000002/depth", root + "/depth_away");
-  RunCli({"score", "--dataset", root, "--split", "test", "--results", results, "--json", json, "--out", dir.File("out")});
+  RunCli(
+      {"score", "--dataset", root, "--split", "test", "--results", results, "--json", json, "--out", dir.File("out")});
   j = nlohmann::json::parse(std::ifstream(json));
   CHECK(j["mean"]["ar_vsd"].is_null());
   CHECK(j["1"]["ar_mspd"].is_number());
@@ -242,9 +249,9 @@ TEST_CASE("ScoreCommand.BopMetricsUnavailable", "[eval]") {
   // A missing depth image in an existing depth/ folder is an error naming it; nothing is written.
   std::filesystem::rename(root + "/depth_away", root + "/test/000002/depth");
   std::filesystem::remove(root + "/test/000002/depth/000001.png");
-  REQUIRE_THROWS_WITH(RunCli({"score", "--dataset", root, "--split", "test", "--results", results, "--json",
-                              dir.File("never.json")}),
-                      Contains("000002/depth/000001.png"));
+  REQUIRE_THROWS_WITH(
+      RunCli({"score", "--dataset", root, "--split", "test", "--results", results, "--json", dir.File("never.json")}),
+      Contains("000002/depth/000001.png"));
   CHECK_FALSE(std::filesystem::exists(dir.File("never.json")));
   // --bop on without scene_gt_info.json: an error naming the file; auto: null.
   std::filesystem::remove(root + "/test/000001/scene_gt_info.json");
@@ -254,8 +261,9 @@ TEST_CASE("ScoreCommand.BopMetricsUnavailable", "[eval]") {
   CHECK_FALSE(std::filesystem::exists(dir.File("never.json")));
   RunCli({"score", "--dataset", root, "--split", "test", "--results", results, "--json", json, "--no-vsd"});
   CHECK(nlohmann::json::parse(std::ifstream(json))["mean"]["ar_mssd"].is_null());
-  REQUIRE_THROWS_WITH(RunCli({"score", "--dataset", root, "--split", "test", "--results", results, "--mssd-th", "0.1,-1"}),
-                      Contains("positive"));
+  REQUIRE_THROWS_WITH(
+      RunCli({"score", "--dataset", root, "--split", "test", "--results", results, "--mssd-th", "0.1,-1"}),
+      Contains("positive"));
 }
 
 }  // namespace

@@ -65,8 +65,8 @@ double Bisect(F f, double target, double hi) {
 }
 
 // An estimate of `gt` whose error for a randomly chosen metric lies 0.3-5 % off its threshold.
-Rigid3d NearThreshold(Rng& rng, const ObjectInfo& info, const Eigen::Matrix3Xd& pts, const Intrinsics& k,
-                      const Rigid3d& gt) {
+Rigid3d NearThreshold(
+    Rng& rng, const ObjectInfo& info, const Eigen::Matrix3Xd& pts, const Intrinsics& k, const Rigid3d& gt) {
   const std::vector<Rigid3d> syms = info.SymmetryTransforms(1.0);
   const Rigid3d base = gt * syms[UniformInt(rng, 0, static_cast<int>(syms.size()) - 1)];
   const double side = Bernoulli(rng, 0.5) ? 1.0 : -1.0;
@@ -80,7 +80,8 @@ Rigid3d NearThreshold(Rng& rng, const ObjectInfo& info, const Eigen::Matrix3Xd& 
     case 0:  // ADD (pure translation: ADD = |offset|) or ADD-S
       if (info.IsSymmetric()) {
         const PointKdTree tree(pts);
-        return pose(Bisect([&](double s) { return AddSError(tree, pts, pose(s), gt); }, 0.1 * info.diameter_mm * factor, 90));
+        return pose(
+            Bisect([&](double s) { return AddSError(tree, pts, pose(s), gt); }, 0.1 * info.diameter_mm * factor, 90));
       }
       return Rigid3d(base.rotation, base.translation + 0.1 * info.diameter_mm * factor * u);
     case 1:  // reproj(-s)
@@ -115,8 +116,9 @@ Generated MakeRandomDataset(Rng& rng, const std::string& root) {
       for (int i = 0; i < count; ++i) {
         GtInstance g;
         g.obj_id = UniformInt(rng, 1, 3);
-        g.cam_from_model = Rigid3d(RandomRotation(rng), Eigen::Vector3d(Uniform(rng, -150, 150), Uniform(rng, -100, 100),
-                                                                         Uniform(rng, 500, 1000)));
+        g.cam_from_model =
+            Rigid3d(RandomRotation(rng),
+                    Eigen::Vector3d(Uniform(rng, -150, 150), Uniform(rng, -100, 100), Uniform(rng, 500, 1000)));
         scene.gt[im_id].push_back(g);
         ++per_object[g.obj_id];
         if (!Bernoulli(rng, 0.85)) continue;  // this instance may get no estimate
@@ -133,7 +135,8 @@ Generated MakeRandomDataset(Rng& rng, const std::string& root) {
     WriteScene(scene, root + "/test/" + SixDigits(scene_id));
   }
   // Shuffle the file order so scores, not positions, decide.
-  for (size_t i = estimates.size(); i > 1; --i) std::swap(estimates[i - 1], estimates[UniformInt(rng, 0, static_cast<int>(i) - 1)]);
+  for (size_t i = estimates.size(); i > 1; --i)
+    std::swap(estimates[i - 1], estimates[UniformInt(rng, 0, static_cast<int>(i) - 1)]);
   Generated g{root, root + "/results.csv", root + "/targets.json"};
   WriteResultsCsv(estimates, g.results);
   WriteTargets(targets, g.targets);
@@ -185,11 +188,11 @@ TEST_CASE("ScoreCommand.AgreesWithIndependentChecker", "[eval]") {
     j["mean"]["reproj_s_5px"] = j["mean"]["reproj_s_5px"].get<double>() + 1e-9;
     std::ofstream(dir.File("tampered.json")) << j.dump();
     CHECK(RunChecker(g, dir.File("tampered.json"), "") != 0);
-    RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--targets", g.targets,
-            "--json", json, "--table", "csv"});
+    RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--targets", g.targets, "--json",
+            json, "--table", "csv"});
     CHECK(RunChecker(g, json, "--targets " + Quote(g.targets)) == 0);
-    RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--obj", "1,3",
-            "--symmetric", "1", "--json", json, "--table", "latex"});
+    RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--obj", "1,3", "--symmetric", "1",
+            "--json", json, "--table", "latex"});
     CHECK(RunChecker(g, json, "--objects 1,3 --symmetric 1") == 0);
   }
   // Recalls are mixed (estimates straddle the thresholds), neither all 0 nor all 100.
@@ -227,8 +230,9 @@ TEST_CASE("ScoreCommand.OutputsAndBadInput", "[eval]") {
   CHECK(a.contains("2"));
   REQUIRE_THROWS_WITH(RunCli({"score", "--dataset", g.root, "--split", "val", "--results", g.results}),
                       Contains("no split folder"));
-  REQUIRE_THROWS_WITH(RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--table", "html"}),
-                      Contains("expected md, latex or csv"));
+  REQUIRE_THROWS_WITH(
+      RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--table", "html"}),
+      Contains("expected md, latex or csv"));
 }
 
 }  // namespace

@@ -11,8 +11,8 @@ namespace {
 TEST_CASE("SO3.ExpLogNearZero", "[geometry]") {
   Rng rng = testing::SeededRng("SO3.ExpLogNearZero");
   for (int i = 0; i < 200; ++i) {
-    const Eigen::Vector3d w = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)) *
-                              std::pow(10.0, Uniform(rng, -9, -1));
+    const Eigen::Vector3d w =
+        Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)) * std::pow(10.0, Uniform(rng, -9, -1));
     const Eigen::Matrix3d r = ExpSO3(w);
     CHECK((r * r.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-12);
     CHECK((LogSO3(r) - w).norm() < 1e-12 + 1e-9 * w.norm());
@@ -22,8 +22,7 @@ TEST_CASE("SO3.ExpLogNearZero", "[geometry]") {
 TEST_CASE("SO3.ExpLogNearPi", "[geometry]") {
   Rng rng = testing::SeededRng("SO3.ExpLogNearPi");
   for (int i = 0; i < 200; ++i) {
-    const Eigen::Vector3d axis =
-        Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
+    const Eigen::Vector3d axis = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
     const double angle = M_PI - std::pow(10.0, Uniform(rng, -8, -1));
     const Eigen::Matrix3d r = ExpSO3(axis * angle);
     // Closed form: Rodrigues' rotation about `axis`.

@@ -23,8 +23,9 @@ TEST_CASE("ZoomIn.WindowClosedForm", "[geometry]") {
   const Eigen::Vector2d c = pk.Project(pose.translation);
   CHECK(c.x() == Approx(63.5));
   CHECK(c.y() == Approx(63.5));
-  REQUIRE_THROWS_WITH(ComputeZoomWindow(kCam, Rigid3d(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, -5)), 100, 1.2),
-                      Catch::Contains("not in front of the camera"));
+  REQUIRE_THROWS_WITH(
+      ComputeZoomWindow(kCam, Rigid3d(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, -5)), 100, 1.2),
+      Catch::Contains("not in front of the camera"));
 }
 
 TEST_CASE("ZoomIn.PatchOfPointLandsWherePatchIntrinsicsSay", "[geometry]") {

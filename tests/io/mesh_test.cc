@@ -102,7 +102,7 @@ TEST_CASE("Mesh.Obj", "[io]") {
   CHECK(m.NumFaces() == 2);  // the quad is triangulated
   CHECK(m.vertices.colwise().maxCoeff().maxCoeff() == 1.0f);
   CHECK(m.colors.col(0).isApprox(Eigen::Vector3f::Constant(0.5f)));  // no colours: mid grey
-  CHECK(std::abs(m.normals.col(0).z()) == Approx(1.0f));              // computed from the face
+  CHECK(std::abs(m.normals.col(0).z()) == Approx(1.0f));             // computed from the face
 }
 
 TEST_CASE("Mesh.TruncatedPlyFails", "[io]") {
@@ -166,7 +166,8 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   std::string two_formats = ascii_header + "3 0 1 2\n";  // assimp freed what it had not allocated
   two_formats.replace(two_formats.find("element face"), 0, "format ascii 1.0\n");
   WriteFileAtomic(dir.File("two_formats.ply"), two_formats);
-  REQUIRE_THROWS_WITH(LoadMesh(dir.File("two_formats.ply")), Contains("header line 7") && Contains("second format line"));
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("two_formats.ply")),
+                      Contains("header line 7") && Contains("second format line"));
   std::string extra = ascii_header + "3 0 1 2\n";
   extra.replace(extra.find("vertex_indices"), 14, "vertex_indices more");
   WriteFileAtomic(dir.File("extra.ply"), extra);

@@ -83,7 +83,8 @@ TEST_CASE("ModelsInfo.Errors", "[io]") {
   WriteText(path, R"({"1": {"min_x": 0}})");
   REQUIRE_THROWS_WITH(ReadModelsInfo(path), Contains(path) && Contains("object 1") && Contains("'diameter': missing"));
   WriteText(path, R"({"2": {"diameter": 5, "symmetries_discrete": [[1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0]]}})");
-  REQUIRE_THROWS_WITH(ReadModelsInfo(path), Contains("object 2, symmetry 0") && Contains("expected 16 numbers, got 15"));
+  REQUIRE_THROWS_WITH(ReadModelsInfo(path),
+                      Contains("object 2, symmetry 0") && Contains("expected 16 numbers, got 15"));
   WriteText(path, R"({"2": {"diameter": 5, "symmetries_discrete": [[2,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]]}})");
   REQUIRE_THROWS_WITH(ReadModelsInfo(path), Contains("not a rigid 4x4"));
   WriteText(path, R"({"3": {"diameter": 5, "symmetries_continuous": [{"axis": [0,0,0], "offset": [0,0,0]}]}})");

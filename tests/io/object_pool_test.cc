@@ -24,7 +24,8 @@ TEST_CASE("ObjectPool.Nominal", "[io]") {
 
 TEST_CASE("ObjectPool.Errors", "[io]") {
   CHECK_THROWS_AS(ParseObjectPool("6", kIds, "m.json"), ConfigError);
-  CHECK_THROWS_WITH(ParseObjectPool("6", kIds, "m.json"), Contains("obj_id 6 is not in m.json") && Contains("ids 1..12"));
+  CHECK_THROWS_WITH(ParseObjectPool("6", kIds, "m.json"),
+                    Contains("obj_id 6 is not in m.json") && Contains("ids 1..12"));
   CHECK_THROWS_WITH(ParseObjectPool("4-7", kIds, "m.json"), Contains("obj_id 6 (from '4-7')"));
   CHECK_THROWS_WITH(ParseObjectPool("", kIds, "m.json"), Contains("empty selection"));
   CHECK_THROWS_WITH(ParseObjectPool("  ", kIds, "m.json"), Contains("empty selection"));

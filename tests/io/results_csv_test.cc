@@ -46,8 +46,9 @@ TEST_CASE("ResultsCsv.RoundTrip", "[io]") {
 
 TEST_CASE("ResultsCsv.ReadsBopToolkitOutput", "[io]") {
   testing::TempDir dir;
-  WriteFileAtomic(dir.File("r.csv"), std::string(kHeader) +
-                                         "48,1,1,0.95,1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0,10.5 -3.25 800.0,0.123\r\n\n");
+  WriteFileAtomic(
+      dir.File("r.csv"),
+      std::string(kHeader) + "48,1,1,0.95,1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0,10.5 -3.25 800.0,0.123\r\n\n");
   const std::vector<PoseEstimate> back = ReadResultsCsv(dir.File("r.csv"));
   REQUIRE(back.size() == 1);
   CHECK(back[0].scene_id == 48);
@@ -65,8 +66,8 @@ TEST_CASE("ResultsCsv.Errors", "[io]") {
   REQUIRE_THROWS_WITH(ReadResultsCsv(path), Contains(path) && Contains("line 2 (scene 1, image 2, object 3)") &&
                                                 Contains("'R': expected 9 numbers (row-major 3x3), got 8"));
   write_line("1,2,3,0.5," + ok_r + ",0 nan 500,-1");
-  REQUIRE_THROWS_WITH(ReadResultsCsv(path), Contains("line 2 (scene 1, image 2, object 3)") &&
-                                                Contains("'t': 'nan' is not a finite number"));
+  REQUIRE_THROWS_WITH(ReadResultsCsv(path),
+                      Contains("line 2 (scene 1, image 2, object 3)") && Contains("'t': 'nan' is not a finite number"));
   write_line("1,2,3,0.5," + ok_r + ",0 0,-1");
   REQUIRE_THROWS_WITH(ReadResultsCsv(path), Contains("'t': expected 3 numbers (mm), got 2"));
   write_line("1,2,3,0.5," + ok_r + ",0 0 1x,-1");
@@ -80,7 +81,8 @@ TEST_CASE("ResultsCsv.Errors", "[io]") {
   write_line("1,2,3,0.5," + ok_r + ",0 0 1");
   REQUIRE_THROWS_WITH(ReadResultsCsv(path), Contains("line 2") && Contains("expected 7 comma-separated fields"));
   WriteFileAtomic(path, std::string(kHeader) + "1,2,3,0.5," + ok_r + ",0 0 1,-1\n1,2,3,0.5," + ok_r + ",0 0");
-  REQUIRE_THROWS_WITH(ReadResultsCsv(path), Contains("line 3") && Contains("expected 7 comma-separated fields") && Contains("got 6"));
+  REQUIRE_THROWS_WITH(ReadResultsCsv(path),
+                      Contains("line 3") && Contains("expected 7 comma-separated fields") && Contains("got 6"));
   WriteFileAtomic(path, "scene_id,im_id,obj_id,score,R,t\n");
   REQUIRE_THROWS_WITH(ReadResultsCsv(path), Contains("line 1: expected the header"));
   WriteFileAtomic(path, "");

@@ -84,8 +84,8 @@ TEST_CASE("Scene.Errors", "[io]") {
   REQUIRE_THROWS_WITH(ReadSceneGt(gt, 2), Contains(gt) && Contains("truncated or garbled"));
 
   WriteFileAtomic(cam, R"({"5": {"depth_scale": 1.0}})");
-  REQUIRE_THROWS_WITH(ReadSceneCamera(cam, 2), Contains(cam) && Contains("scene 2, image 5") &&
-                                                   Contains("'cam_K': missing"));
+  REQUIRE_THROWS_WITH(ReadSceneCamera(cam, 2),
+                      Contains(cam) && Contains("scene 2, image 5") && Contains("'cam_K': missing"));
   WriteFileAtomic(cam, R"({"5": {"cam_K": [500, 1, 320, 0, 500, 240, 0, 0, 1]}})");
   REQUIRE_THROWS_WITH(ReadSceneCamera(cam, 2), Contains("'cam_K': expected [fx, 0, cx"));
   // An image of scene_gt without a camera.
@@ -110,7 +110,8 @@ TEST_CASE("Targets.RoundTripAndErrors", "[io]") {
   CHECK((back[1].scene_id == 2 && back[1].im_id == 0 && back[1].obj_id == 1 && back[1].inst_count == 1));
   WriteFileAtomic(dir.File("t.json"), R"([{"scene_id": 1, "im_id": 3, "obj_id": 5, "inst_count": 2},
                                           {"scene_id": 1, "im_id": 3.5, "obj_id": 5, "inst_count": 2}])");
-  REQUIRE_THROWS_WITH(ReadTargets(dir.File("t.json")), Contains("target 1") && Contains("'im_id': expected an integer"));
+  REQUIRE_THROWS_WITH(ReadTargets(dir.File("t.json")),
+                      Contains("target 1") && Contains("'im_id': expected an integer"));
   WriteFileAtomic(dir.File("t.json"), R"([{"scene_id": 1, "im_id": 3, "obj_id": 5}])");
   REQUIRE_THROWS_WITH(ReadTargets(dir.File("t.json")), Contains("target 0") && Contains("'inst_count': missing"));
   WriteFileAtomic(dir.File("t.json"), R"([{"scene_id": 1, "im_id": 3, "obj_id": 5, "inst_count": 2})");

@@ -51,7 +51,8 @@ TEST_CASE("BopSymmetryTransforms.SamplesAsBop", "[metrics]") {
   CHECK(syms[0].rotation.isApprox(Eigen::Matrix3d::Identity()));
   CHECK(RotationAngleDeg(syms[1].rotation) == Approx(360.0 / 315));
   // Every sample fixes the axis point (0, 0, 5) of the continuous symmetry.
-  for (size_t i = 0; i < 315; ++i) CHECK((syms[i] * Eigen::Vector3d(0, 0, 5) - Eigen::Vector3d(0, 0, 5)).norm() < 1e-12);
+  for (size_t i = 0; i < 315; ++i)
+    CHECK((syms[i] * Eigen::Vector3d(0, 0, 5) - Eigen::Vector3d(0, 0, 5)).norm() < 1e-12);
 }
 
 // A depth map of `size` with constant depth z in the block [x0, x0 + w) x [y0, y0 + h), 0 elsewhere

@@ -97,7 +97,7 @@ TEST_CASE("BopCounts.AverageRecall", "[metrics]") {
   CHECK(*both.Ar() == Approx((25.0 + 50.0 + 100.0) / 3));
   CHECK_FALSE(BopCounts().Ar().has_value());  // no valid instance: null, not 0
   // Pooling two objects weighs them by their instances (BOP's dataset figure), unlike the mean.
-  BopCounts pooled = both;                     // 4 targets, MSSD 6 of 12
+  BopCounts pooled = both;  // 4 targets, MSSD 6 of 12
   BopCounts small;
   BopGroupResult one;
   one.targets = 1;

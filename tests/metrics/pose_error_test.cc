@@ -55,7 +55,7 @@ TEST_CASE("PoseError.AddKnownValues", "[metrics]") {
   const Rigid3d gt(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 500));
   CHECK(AddError(pts, Rigid3d(gt.rotation, gt.translation + Eigen::Vector3d(3, 4, 0)), gt) == Approx(5.0));
   // 180 deg about z swaps the two points: ADD = 20 mm, ADD-S = 0.
-  const Rigid3d flip(ExpSO3(Eigen::Vector3d(0, 0, M_PI)) , gt.translation);
+  const Rigid3d flip(ExpSO3(Eigen::Vector3d(0, 0, M_PI)), gt.translation);
   CHECK(AddError(pts, flip, gt) == Approx(20.0));
   const PointKdTree tree(pts);
   CHECK(AddSError(tree, pts, flip, gt) == Approx(0.0).margin(1e-9));
@@ -87,7 +87,8 @@ TEST_CASE("PoseError.SymmetricVariants", "[metrics]") {
   CHECK_FALSE(DegMmCheck({Rigid3d()}, twin, gt, 5, 50).pass);
   CHECK(DegMmCheck(set, twin, gt, 5, 50).pass);
   // 5cm/5deg-s needs one symmetry passing both limits: 4 deg off the identity branch but 60 mm away.
-  const Rigid3d est(ExpSO3(Eigen::Vector3d(0, 0, DegToRad(4))) * gt.rotation, gt.translation + Eigen::Vector3d(60, 0, 0));
+  const Rigid3d est(ExpSO3(Eigen::Vector3d(0, 0, DegToRad(4))) * gt.rotation,
+                    gt.translation + Eigen::Vector3d(60, 0, 0));
   const DegMmVerdict v = DegMmCheck(set, est, gt, 5, 50);
   CHECK_FALSE(v.pass);
   CHECK(v.score == Approx(60.0 / 50.0));

@@ -37,7 +37,8 @@ void MakeDataset(const std::string& root) {
   s.scene_id = 1;
   s.camera[0] = s.camera[1] = CameraInfo{Intrinsics{600, 600, 320, 240}, 1.0};
   const Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-  s.gt[0] = {GtInstance{1, Rigid3d(r, Eigen::Vector3d(-100, 0, 800))}, GtInstance{1, Rigid3d(r, Eigen::Vector3d(100, 0, 800))},
+  s.gt[0] = {GtInstance{1, Rigid3d(r, Eigen::Vector3d(-100, 0, 800))},
+             GtInstance{1, Rigid3d(r, Eigen::Vector3d(100, 0, 800))},
              GtInstance{2, Rigid3d(r, Eigen::Vector3d(0, 100, 800))}};
   s.gt[1] = {GtInstance{1, Rigid3d(r, Eigen::Vector3d(0, 0, 600))}};
   WriteScene(s, root + "/test/000001");
@@ -106,8 +107,8 @@ TEST_CASE("Recall.RegressionsCountInstancesLostBetweenFiles", "[metrics]") {
   // Before: instance 0 of image 0 (x = -100) and image 1's instance pass ADD; after: image 1's
   // estimate moved 200 mm away (lost), image 0's second instance gained.
   const RecallTable before = f.Score({Est(0, 1, 0.9, {-100, 0, 801}), Est(1, 1, 0.9, {0, 0, 600})});
-  const RecallTable after = f.Score({Est(0, 1, 0.9, {-100, 0, 801}), Est(0, 1, 0.8, {100, 0, 800}),
-                                     Est(1, 1, 0.9, {0, 0, 800})});
+  const RecallTable after =
+      f.Score({Est(0, 1, 0.9, {-100, 0, 801}), Est(0, 1, 0.8, {100, 0, 800}), Est(1, 1, 0.9, {0, 0, 800})});
   CHECK(before.instance_passed.size() == 4);
   CHECK(before.instance_passed.at({1, 0, 1, 0})[static_cast<int>(Metric::kAdd)]);
   CHECK_FALSE(before.instance_passed.at({1, 0, 1, 1})[static_cast<int>(Metric::kAdd)]);
@@ -153,7 +154,8 @@ TEST_CASE("Tables.Layout", "[metrics]") {
   const std::string tex = FormatTables({t}, {"my_run"}, TableFormat::kLatex);
   CHECK_THAT(tex, Contains("\\begin{tabular}{lr}") && Contains("Object & my\\_run") && Contains("2$^*$ & 0.0"));
   const std::string csv = FormatTables({t}, {"a,b"}, TableFormat::kCsv);
-  CHECK_THAT(csv, Contains("metric,object,\"a,b\"\n") && Contains("add_0.1d,1,33.3\n") && Contains("cm5_deg5_s,Mean,16.7\n"));
+  CHECK_THAT(
+      csv, Contains("metric,object,\"a,b\"\n") && Contains("add_0.1d,1,33.3\n") && Contains("cm5_deg5_s,Mean,16.7\n"));
   const nlohmann::json j = ScoresJson({t}, {"x"});
   CHECK(j["1"]["instances"] == 3);
   CHECK(j["mean"]["instances"] == 4);

@@ -91,9 +91,9 @@ TEST_CASE("CheckpointCompat.NoGeometryAnywhereSaysHowToConvert", "[model]") {
   root.write("config_yaml", c10::IValue(std::string("train: {epochs: 1}")));
   root.write("critic_options_yaml", c10::IValue(YAML::Dump(OptionsToYaml(o))));
   root.save_to(dir.File("bare.pt"));
-  REQUIRE_THROWS_WITH(ReadCriticContract(dir.File("bare.pt")),
-                      Catch::Contains("bare.pt") && Catch::Contains("ppc_eval upgrade-critic") &&
-                          Catch::Contains("--zoom-scale"));
+  REQUIRE_THROWS_WITH(ReadCriticContract(dir.File("bare.pt")), Catch::Contains("bare.pt") &&
+                                                                   Catch::Contains("ppc_eval upgrade-critic") &&
+                                                                   Catch::Contains("--zoom-scale"));
   REQUIRE_THROWS_AS(LoadCriticForInference(dir.File("bare.pt")), IoError);
   // Given the geometry, it converts.
   const CriticContract c = UpgradeCheckpoint(dir.File("bare.pt"), dir.File("fixed.pt"), 1.2, 512);

@@ -1,6 +1,5 @@
 #include "core/model/critic.h"
 
-
 #include "core/util/config.h"
 #include "tests/support/temp_dir.h"
 

@@ -26,8 +26,7 @@ CriticOptions WidthOneOptions() {
 // decoder levels the critic does not use.
 NamedTensors FlowNet2SLikeTensors(Critic& critic) {
   NamedTensors t;
-  for (const auto& item : critic->FlowNetParameters())
-    t.emplace_back(item.key(), torch::randn(item.value().sizes()));
+  for (const auto& item : critic->FlowNetParameters()) t.emplace_back(item.key(), torch::randn(item.value().sizes()));
   t.emplace_back("deconv3.0.weight", torch::randn({770, 128, 4, 4}));
   t.emplace_back("predict_flow2.weight", torch::randn({2, 194, 3, 3}));
   return t;
@@ -64,8 +63,7 @@ TEST_CASE("Weights.ReportsMissingUnexpectedAndMismatched", "[model]") {
   WriteWeightFile(t, dir.File("bad.ppcw"));
   REQUIRE_THROWS_AS(ImportFlowNet2SWeights(dir.File("bad.ppcw"), critic), IoError);
   REQUIRE_THROWS_WITH(ImportFlowNet2SWeights(dir.File("bad.ppcw"), critic),
-                      Catch::Contains("missing: conv2.0.bias;") &&
-                          Catch::Contains("unexpected: fc_extra.weight;") &&
+                      Catch::Contains("missing: conv2.0.bias;") && Catch::Contains("unexpected: fc_extra.weight;") &&
                           Catch::Contains("shape mismatch: conv1.0.weight (file [64, 6, 5, 5], model [64, 6, 7, 7])"));
   // Nothing was copied.
   CHECK(torch::equal(critic->FlowNetParameters()["conv3.0.weight"], before));
@@ -116,7 +114,8 @@ TEST_CASE("Checkpoint.RoundTripWithOptimizer", "[model]") {
   }
   adam_a.step();
   adam_b.step();
-  for (const auto& item : a->named_parameters()) CHECK(torch::allclose(item.value(), b->named_parameters()[item.key()]));
+  for (const auto& item : a->named_parameters())
+    CHECK(torch::allclose(item.value(), b->named_parameters()[item.key()]));
 
   CHECK(s.patch == state.patch);
   CriticContract got;

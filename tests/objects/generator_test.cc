@@ -1,10 +1,10 @@
 #include "core/objects/generator.h"
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <map>
 #include <set>
-#include <fmt/format.h>
 
 #include "core/io/bop/models_info.h"
 #include "core/objects/colors.h"
@@ -80,7 +80,7 @@ TEST_CASE("Generator.SizesAndModelsInfoExact", "[objects]") {
     CHECK(o.info.size_mm == hi - lo);
   }
   CHECK(families.size() == FamilyNames().size());  // 150 draws reach every family
-  CHECK(smallest < 60);  // log-uniform over 40..400: both ends are reached
+  CHECK(smallest < 60);                            // log-uniform over 40..400: both ends are reached
   CHECK(largest > 300);
 }
 

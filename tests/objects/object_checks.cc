@@ -24,14 +24,15 @@ int UnmatchedUnder(const Mesh& mesh, const Rigid3d& s, double tol_mm, double* ma
     // Nearest: widen the x window until it cannot hold anything nearer.
     double nearest = std::numeric_limits<double>::infinity();
     bool matched = false;
-    for (double w = tol_mm; ; w *= 4) {
+    for (double w = tol_mm;; w *= 4) {
       const auto lo = std::lower_bound(xs.begin(), xs.end(), q.x() - w) - xs.begin();
       const auto hi = std::upper_bound(xs.begin(), xs.end(), q.x() + w) - xs.begin();
       for (auto k = lo; k < hi; ++k) {
         const int j = order[k];
         const double d = (mesh.vertices.col(j).cast<double>() - q).norm();
         nearest = std::min(nearest, d);
-        if (d <= tol_mm && mesh.colors.col(j) == mesh.colors.col(i) && mesh.normals.col(j).cast<double>().dot(nq) > 0.99)
+        if (d <= tol_mm && mesh.colors.col(j) == mesh.colors.col(i) &&
+            mesh.normals.col(j).cast<double>().dot(nq) > 0.99)
           matched = true;
       }
       if (nearest <= w || (lo == 0 && hi == n)) break;

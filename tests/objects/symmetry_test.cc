@@ -57,7 +57,8 @@ TEST_CASE("Symmetry.DeclaredSymmetriesHold", "[objects]") {
     }
     if (o.info.IsSymmetric()) {
       const std::string pattern = o.record["color"]["pattern"];
-      symmetric_patterns_plain += pattern == "uniform" || pattern == "parts" || pattern == "bands" || pattern == "gradient";
+      symmetric_patterns_plain +=
+          pattern == "uniform" || pattern == "parts" || pattern == "bands" || pattern == "gradient";
     }
   }
   CHECK(discrete >= 20);
@@ -79,7 +80,8 @@ TEST_CASE("Symmetry.AsymmetricColourDeclaresNothing", "[objects]") {
   const ObjectSetOptions lathes = Options(17, 8, {"lathe"}, "uniform");
   for (int id = 1; id <= lathes.count; ++id) CHECK(GenerateObject(lathes, id).info.symmetries_continuous.size() == 1);
   const ObjectSetOptions quadrics = Options(17, 8, {"superquadric"}, "uniform");
-  for (int id = 1; id <= quadrics.count; ++id) CHECK_FALSE(GenerateObject(quadrics, id).info.symmetries_discrete.empty());
+  for (int id = 1; id <= quadrics.count; ++id)
+    CHECK_FALSE(GenerateObject(quadrics, id).info.symmetries_discrete.empty());
 }
 
 TEST_CASE("Symmetry.ChecksRejectNonSymmetries", "[objects]") {
@@ -98,8 +100,10 @@ TEST_CASE("Symmetry.ChecksRejectNonSymmetries", "[objects]") {
 // Renders of pose and pose * S with the real renderer: the fraction of pixels that differ by more
 // than 16 levels (any channel).
 double DifferingPixels(Renderer& renderer, int mesh_id, double diameter, const Rigid3d& s) {
-  const Eigen::Matrix3d r = (Eigen::AngleAxisd(2.0, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  const Eigen::Matrix3d r =
+      (Eigen::AngleAxisd(2.0, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
   const double f = 400, z = f * diameter / (0.8 * 256);
   const Rigid3d pose(r, Eigen::Vector3d(0, 0, z));
   std::vector<cv::Mat> images;
@@ -133,7 +137,8 @@ TEST_CASE("Symmetry.RendersUnderPoseAndPoseTimesSymmetryAgree", "[objects][rende
     const int mesh_id = renderer.AddMesh(o.mesh);
     if (!o.info.symmetries_discrete.empty() && discrete < 6) {
       ++discrete;
-      for (const Rigid3d& s : o.info.symmetries_discrete) CHECK(DifferingPixels(renderer, mesh_id, o.info.diameter_mm, s) < 0.003);
+      for (const Rigid3d& s : o.info.symmetries_discrete)
+        CHECK(DifferingPixels(renderer, mesh_id, o.info.diameter_mm, s) < 0.003);
     }
     if (!o.info.symmetries_continuous.empty() && continuous < 3) {
       ++continuous;
@@ -171,8 +176,10 @@ TEST_CASE("Montage.RendersEveryCell", "[objects][render]") {
     for (int y = 16; y < 64; ++y)  // below the label
       for (int x = 0; x < 64; ++x) object_pixels += roi.at<cv::Vec3b>(y, x) != cv::Vec3b(90, 90, 90);
     INFO("cell " << cell);
-    if (cell < 10) CHECK(object_pixels > 40);
-    else CHECK(object_pixels == 0);
+    if (cell < 10)
+      CHECK(object_pixels > 40);
+    else
+      CHECK(object_pixels == 0);
   }
 }
 

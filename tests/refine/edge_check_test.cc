@@ -13,8 +13,14 @@
 namespace ppc {
 namespace {
 
-double Distance(Renderer& renderer, int id, const cv::Mat& rgb, const Intrinsics& k, double diameter,
-                const Rigid3d& window_pose, const Rigid3d& pose, const EdgeCheckOptions& o) {
+double Distance(Renderer& renderer,
+                int id,
+                const cv::Mat& rgb,
+                const Intrinsics& k,
+                double diameter,
+                const Rigid3d& window_pose,
+                const Rigid3d& pose,
+                const EdgeCheckOptions& o) {
   return ContourEdgeDistances(renderer, id, rgb, k, diameter, window_pose, {pose}, o).at(0);
 }
 

@@ -17,7 +17,8 @@ using testing::kLmCam;
 TEST_CASE("Proposal.NegativeDepthCorrectionClosedForm", "[refine]") {
   Rng rng = testing::SeededRng("Proposal.NegativeDepthCorrectionClosedForm");
   for (int trial = 0; trial < 50; ++trial) {
-    const Rigid3d bad(RandomRotation(rng), Eigen::Vector3d(Uniform(rng, -80, 80), Uniform(rng, -60, 60), -Uniform(rng, 500, 1500)));
+    const Rigid3d bad(RandomRotation(rng),
+                      Eigen::Vector3d(Uniform(rng, -80, 80), Uniform(rng, -60, 60), -Uniform(rng, 500, 1500)));
     const Rigid3d fixed = CorrectNegativeDepth(bad);
     // t -> -t, R -> diag(-1, -1, 1) R.
     CHECK((fixed.translation + bad.translation).norm() < 1e-12);

@@ -31,7 +31,8 @@ Rigid3d RandomGtPose(Rng& rng) {
   return {RandomRotation(rng), kLmCam.Backproject(uv, z)};
 }
 
-Rigid3d PerturbPose(Rng& rng, const Rigid3d& gt, double diameter, double rot_deg, double lateral_frac, double depth_frac) {
+Rigid3d PerturbPose(
+    Rng& rng, const Rigid3d& gt, double diameter, double rot_deg, double lateral_frac, double depth_frac) {
   const Eigen::Vector3d axis = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
   const double phi = Uniform(rng, 0, 2 * M_PI);
   Rigid3d p = gt;

@@ -24,7 +24,8 @@ Rigid3d RandomGtPose(Rng& rng);
 
 // The proposal: gt rotated by `rot_deg` about a random axis, moved laterally (x/y) by
 // `lateral_frac` * diameter in a random direction, depth scaled by 1 +- depth_frac (random sign).
-Rigid3d PerturbPose(Rng& rng, const Rigid3d& gt, double diameter, double rot_deg, double lateral_frac, double depth_frac);
+Rigid3d PerturbPose(
+    Rng& rng, const Rigid3d& gt, double diameter, double rot_deg, double lateral_frac, double depth_frac);
 
 // True when the pose passes 5cm/5deg and the full-image reproj-5px test.
 bool Passes5cm5deg(const Rigid3d& est, const Rigid3d& gt);

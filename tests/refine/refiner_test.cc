@@ -72,7 +72,7 @@ TEST_CASE("Refiner.StatsAndBatching", "[refine]") {
   const Rigid3d proposal = testing::PerturbPose(rng, gt, testing::Diameter(points), 8.0, 0.03, 0.06);
   const RefineResult r =
       RefinePose(proposal, kLmCam, kWidth, kHeight, ObjectModel{testing::Diameter(points), {}}, oracle, options);
-  CHECK(oracle.calls() == 31);              // one batch per iteration + the final iterate
+  CHECK(oracle.calls() == 31);  // one batch per iteration + the final iterate
   CHECK(oracle.poses_evaluated() == 30 * 7 + 1);
   CHECK(r.stats.iterations == 30);
   CHECK(r.stats.errors.size() == 30);

@@ -4,8 +4,8 @@
 
 namespace ppc::testing {
 
-cv::Mat RaycastSphereMask(const Intrinsics& k, int width, int height, const Eigen::Vector3d& centre_in_cam,
-                          double radius_mm) {
+cv::Mat RaycastSphereMask(
+    const Intrinsics& k, int width, int height, const Eigen::Vector3d& centre_in_cam, double radius_mm) {
   cv::Mat mask(height, width, CV_8UC1, cv::Scalar(0));
   for (int v = 0; v < height; ++v)
     for (int u = 0; u < width; ++u) {

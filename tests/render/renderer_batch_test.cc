@@ -128,8 +128,8 @@ TEST_CASE("Renderer.PatchIntrinsicsEqualWarpedFullFrame", "[render]") {
   renderer.AddMesh(MakeGeodesicSphere(24, 50.0, Eigen::Vector3f(-1, -1, -1)));  // smooth colours
   Rng rng = testing::SeededRng("Renderer.PatchIntrinsicsEqualWarpedFullFrame");
   for (int trial = 0; trial < 3; ++trial) {
-    const Rigid3d pose(RandomRotation(rng), Eigen::Vector3d(Uniform(rng, -150, 150), Uniform(rng, -100, 100),
-                                                            Uniform(rng, 600, 900)));
+    const Rigid3d pose(RandomRotation(rng),
+                       Eigen::Vector3d(Uniform(rng, -150, 150), Uniform(rng, -100, 100), Uniform(rng, 600, 900)));
     RenderRequest full;
     full.items = {{0, pose, 1}};
     full.k = kCam;

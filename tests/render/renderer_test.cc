@@ -5,8 +5,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/geometry/so3.h"
-#include "core/render/egl_context.h"
 #include "core/io/mesh.h"
+#include "core/render/egl_context.h"
 #include "core/render/primitive_meshes.h"
 #include "tests/render/render_test_util.h"
 #include "tests/support/temp_dir.h"
@@ -40,8 +40,8 @@ TEST_CASE("Renderer.SphereSilhouetteMatchesProjection", "[render]") {
   const int id = renderer.AddMesh(sphere);
   Rng rng = testing::SeededRng("Renderer.SphereSilhouetteMatchesProjection");
   for (int trial = 0; trial < 3; ++trial) {
-    const Rigid3d pose(RandomRotation(rng), Eigen::Vector3d(Uniform(rng, -80, 80), Uniform(rng, -60, 60),
-                                                            Uniform(rng, 500, 900)));
+    const Rigid3d pose(RandomRotation(rng),
+                       Eigen::Vector3d(Uniform(rng, -80, 80), Uniform(rng, -60, 60), Uniform(rng, 500, 900)));
     const RenderOutput out = renderer.Render(MakeRequest({{id, pose, 7}}));
     const cv::Mat silhouette = out.instance == 7;
     REQUIRE(cv::countNonZero(out.instance != 0) == cv::countNonZero(silhouette));
@@ -99,7 +99,9 @@ TEST_CASE("Renderer.DepthOfFrontoParallelPlane", "[render]") {
 }
 
 // Expected instance id by ray casting two squares (facing the camera), exact away from edges.
-uint16_t ExpectedInstance(const Eigen::Vector2d& uv, double half_size, const Eigen::Vector3d& occluder,
+uint16_t ExpectedInstance(const Eigen::Vector2d& uv,
+                          double half_size,
+                          const Eigen::Vector3d& occluder,
                           const Eigen::Vector3d& target) {
   const Eigen::Vector3d ray = kCam.Backproject(uv, 1.0);
   for (const auto& [centre, id] : {std::pair(occluder, 2), std::pair(target, 1)}) {
@@ -138,13 +140,13 @@ TEST_CASE("Renderer.LambertianSphereCentreShowsAlbedo", "[render]") {
   Renderer& renderer = SharedRenderer();
   const Eigen::Vector3f albedo(0.6f, 0.3f, 0.9f);
   const int id = renderer.AddMesh(MakeGeodesicSphere(16, 50.0, albedo));
-  RenderRequest request = MakeRequest({{id, Rigid3d(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 500)), 1}},
-                                      129, 129);
+  RenderRequest request =
+      MakeRequest({{id, Rigid3d(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 500)), 1}}, 129, 129);
   request.k = Intrinsics{600, 600, 64, 64};
   const RenderOutput out = renderer.Render(request);
   const cv::Vec3b centre = out.rgb.at<cv::Vec3b>(64, 64);
   for (int c = 0; c < 3; ++c) CHECK(std::abs(centre[c] - 255.0 * albedo[c]) <= 1.0);  // RGB order
-  CHECK(out.rgb.at<cv::Vec3b>(0, 0) == cv::Vec3b(0, 0, 0));  // black background
+  CHECK(out.rgb.at<cv::Vec3b>(0, 0) == cv::Vec3b(0, 0, 0));                           // black background
   // Shading falls off toward the limb (n.l -> 0).
   const int edge_u = 64 + static_cast<int>(0.95 * 600 * 50 / std::sqrt(500.0 * 500 - 50 * 50));
   CHECK(out.rgb.at<cv::Vec3b>(64, edge_u)[0] < centre[0] * 0.6);
@@ -168,8 +170,8 @@ TEST_CASE("Renderer.TintedAndExtraLightsAddUp", "[render]") {
   Renderer& renderer = SharedRenderer();
   const Eigen::Vector3f albedo(0.5f, 0.4f, 0.3f);
   const int id = renderer.AddMesh(MakeGeodesicSphere(16, 50.0, albedo));
-  RenderRequest request = MakeRequest({{id, Rigid3d(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 500)), 1}},
-                                      129, 129);
+  RenderRequest request =
+      MakeRequest({{id, Rigid3d(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 500)), 1}}, 129, 129);
   request.k = Intrinsics{600, 600, 64, 64};
   request.shading = Shading::kPhong;
   request.phong.ambient = 0.4f;
@@ -229,7 +231,8 @@ TEST_CASE("Renderer.BackFaceCullingKeepsClosedMeshImages", "[render]") {
   Renderer& plain = SharedRenderer();
   Rng rng = testing::SeededRng("Renderer.BackFaceCulling");
   for (int obj = 1; obj <= 4; ++obj) {
-    const Mesh mesh = LoadMesh(testing::SourceDir() + "/tools/demo_assets/models/obj_00000" + std::to_string(obj) + ".ply");
+    const Mesh mesh =
+        LoadMesh(testing::SourceDir() + "/tools/demo_assets/models/obj_00000" + std::to_string(obj) + ".ply");
     const int a = plain.AddMesh(mesh), b = culled.AddMesh(mesh);
     for (int i = 0; i < 4; ++i) {
       INFO("object " << obj << ", pose " << i);

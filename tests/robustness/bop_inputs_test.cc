@@ -50,7 +50,8 @@ std::vector<BadInput> JsonCases(const std::string& d) {
   const auto read_targets = [](const std::string& p) { ReadTargets(p); };
   const auto read_camera = [](const std::string& p) { ReadDatasetCamera(p); };
   return {
-      gt_case("Truncated", SceneGt(std::string(R"({"obj_id": 1, "cam_R_m2c": [)") + kR), {"scene_gt.json", "invalid JSON"}),
+      gt_case("Truncated", SceneGt(std::string(R"({"obj_id": 1, "cam_R_m2c": [)") + kR),
+              {"scene_gt.json", "invalid JSON"}),
       gt_case("Empty", "", {"scene_gt.json", "invalid JSON"}),
       gt_case("RWith8Numbers", SceneGt(R"({"obj_id": 1, "cam_R_m2c": [1,0,0,0,1,0,0,0], "cam_t_m2c": [0,0,500]})"),
               {"scene_gt.json", "cam_R_m2c"}),
@@ -76,7 +77,8 @@ std::vector<BadInput> JsonCases(const std::string& d) {
       json_case("models_info.NegativeDiameter", models,
                 R"({"1": {"diameter": -3, "min_x": 0, "min_y": 0, "min_z": 0, "size_x": 1, "size_y": 1, "size_z": 1}})",
                 {"models_info.json", "diameter"}, read_models),
-      json_case("models_info.KeyNotAnId", models, R"({"abc": {"diameter": 3}})", {"models_info.json", "abc"}, read_models),
+      json_case("models_info.KeyNotAnId", models, R"({"abc": {"diameter": 3}})", {"models_info.json", "abc"},
+                read_models),
       json_case("targets.NoInstCount", targets, R"([{"scene_id": 1, "im_id": 3, "obj_id": 5}])",
                 {"targets.json", "inst_count"}, read_targets),
       json_case("targets.Truncated", targets, R"([{"scene_id": 1, "im_id": 3, "obj_id": 5, "inst_count": 2})",
@@ -85,15 +87,22 @@ std::vector<BadInput> JsonCases(const std::string& d) {
                 {"camera.json", "height"}, read_camera),
       json_case("camera.NegativeWidth", camera, R"({"cx": 1, "cy": 2, "fx": 3, "fy": 4, "width": -10, "height": 5})",
                 {"camera.json", "width"}, read_camera),
-      BadInput{"scene_gt.IsADirectory", 1, {"scene_gt.json", "is a directory"}, [d] {
+      BadInput{"scene_gt.IsADirectory",
+               1,
+               {"scene_gt.json", "is a directory"},
+               [d] {
                  EnsureDirectory(d + "/dir/scene_gt.json");
                  ReadSceneGt(d + "/dir/scene_gt.json", 3);
                }},
-      BadInput{"scene.GtImageWithoutCamera", 1, {"scene_camera.json", "6"}, [d] {
+      BadInput{"scene.GtImageWithoutCamera",
+               1,
+               {"scene_camera.json", "6"},
+               [d] {
                  const std::string s = d + "/scene";
                  EnsureDirectory(s);
                  WriteBytes(s + "/scene_camera.json", R"({"5": {"cam_K": [500, 0, 320, 0, 500, 240, 0, 0, 1]}})");
-                 WriteBytes(s + "/scene_gt.json", R"({"6": [{"obj_id": 1, "cam_R_m2c": [1,0,0,0,1,0,0,0,1], "cam_t_m2c": [0,0,1]}]})");
+                 WriteBytes(s + "/scene_gt.json",
+                            R"({"6": [{"obj_id": 1, "cam_R_m2c": [1,0,0,0,1,0,0,0,1], "cam_t_m2c": [0,0,1]}]})");
                  ReadScene(s, 3);
                }},
   };
@@ -120,14 +129,19 @@ std::vector<BadInput> CsvCases(const std::string& d) {
       csv("WrongHeader", "scene,im,obj\n", {"WrongHeader.csv", "line 1", "header"}),
       csv("SixFields", row("1,2,3,0.5," + r + "," + t), {"SixFields.csv", "line 2", "7 comma-separated"}),
       csv("RWith8", row("1,2,3,0.5,1 0 0 0 1 0 0 0," + t + ",-1"), {"RWith8.csv", "line 2", "'R'", "9 numbers"}),
-      csv("RNotARotation", row("1,2,3,0.5,2 0 0 0 1 0 0 0 1," + t + ",-1"), {"RNotARotation.csv", "'R'", "not a rotation"}),
+      csv("RNotARotation", row("1,2,3,0.5,2 0 0 0 1 0 0 0 1," + t + ",-1"),
+          {"RNotARotation.csv", "'R'", "not a rotation"}),
       csv("TInfinite", row("1,2,3,0.5," + r + ",0 0 inf,-1"), {"TInfinite.csv", "'t'", "finite"}),
-      csv("NegativeSceneId", row("-1,2,3,0.5," + r + "," + t + ",-1"), {"NegativeSceneId.csv", "scene_id", "non-negative"}),
+      csv("NegativeSceneId", row("-1,2,3,0.5," + r + "," + t + ",-1"),
+          {"NegativeSceneId.csv", "scene_id", "non-negative"}),
       csv("FractionalImId", row("1,2.5,3,0.5," + r + "," + t + ",-1"), {"FractionalImId.csv", "im_id"}),
       csv("ScoreNotANumber", row("1,2,3,abc," + r + "," + t + ",-1"), {"ScoreNotANumber.csv", "score", "'abc'"}),
       csv("TruncatedRow", row("1,2,3,0.5," + r + "," + t + ",-1") + "1,2,3,0.5," + r + ",0 0",
           {"TruncatedRow.csv", "line 3"}),
-      BadInput{"results_csv.IsADirectory", 1, {"is a directory"}, [d] {
+      BadInput{"results_csv.IsADirectory",
+               1,
+               {"is a directory"},
+               [d] {
                  EnsureDirectory(d + "/results_dir.csv");
                  ReadResultsCsv(d + "/results_dir.csv");
                }},
@@ -166,28 +180,45 @@ std::vector<BadInput> FrameCases(const std::string& d) {
     return e;
   };
   return {
-      BadInput{"frame.RgbSmallerThanCamera", 1, {"000000.png", "320 x 240", "expected 640 x 480", "camera.json"}, [=] {
+      BadInput{"frame.RgbSmallerThanCamera",
+               1,
+               {"000000.png", "320 x 240", "expected 640 x 480", "camera.json"},
+               [=] {
                  WriteImage(cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(9)), d + "/000000.png");
                  ReadFrameRgb(d + "/000000.png", k, DatasetImageSize(root));
                }},
-      BadInput{"frame.PrincipalPointOutsideImage", 1, {"small.png", "principal point", "640 x 484"}, [=] {
+      BadInput{"frame.PrincipalPointOutsideImage",
+               1,
+               {"small.png", "principal point", "640 x 484"},
+               [=] {
                  WriteImage(cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(9)), d + "/small.png");
                  ReadFrameRgb(d + "/small.png", Intrinsics{500, 500, 320, 242}, std::nullopt);
                }},
-      BadInput{"frame.MaskVisibOfAnotherSize", 1, {"000000_000000.png", "320 x 240", "expected 640 x 480", "rgb/000000.png"},
+      BadInput{"frame.MaskVisibOfAnotherSize",
+               1,
+               {"000000_000000.png", "320 x 240", "expected 640 x 480", "rgb/000000.png"},
                [=] {
                  WriteImage(cv::Mat(240, 320, CV_8UC1, cv::Scalar::all(0)), scene + "/mask_visib/000000_000000.png");
                  ReadFrameMask(scene + "/mask_visib/000000_000000.png", cv::Size(640, 480), scene + "/rgb/000000.png");
                }},
-      BadInput{"frame.ImageNotInSplit", 1, {"p.csv: line 4", "scene 1", "image 7", "no image 7"}, [=] {
+      BadInput{"frame.ImageNotInSplit",
+               1,
+               {"p.csv: line 4", "scene 1", "image 7", "no image 7"},
+               [=] {
                  const BopDataset ds(root);
                  CheckEstimatesInSplit(ds, "test", {estimate(1, 0), estimate(1, 7)}, "p.csv");
                }},
-      BadInput{"frame.SceneNotInSplit", 1, {"p.csv: line 4", "scene 9", "no scene 9"}, [=] {
+      BadInput{"frame.SceneNotInSplit",
+               1,
+               {"p.csv: line 4", "scene 9", "no scene 9"},
+               [=] {
                  const BopDataset ds(root);
                  CheckEstimatesInSplit(ds, "test", {estimate(9, 0)}, "p.csv");
                }},
-      BadInput{"frame.CameraWidthNotAnInteger", 1, {"camera.json", "width"}, [=] {
+      BadInput{"frame.CameraWidthNotAnInteger",
+               1,
+               {"camera.json", "width"},
+               [=] {
                  WriteBytes(d + "/cam/camera.json", R"({"width": "wide", "height": 480})");
                  DatasetImageSize(d + "/cam");
                }},

@@ -11,12 +11,12 @@
 #include "core/io/image.h"
 #include "core/io/mesh.h"
 #include "core/io/shards/shard_reader.h"
+#include "core/training/train_options.h"
 #include "core/util/config.h"
 #include "core/util/fs.h"
 #include "eval/sweep_command.h"
 #include "tests/robustness/robustness_support.h"
 #include "tests/support/temp_dir.h"
-#include "core/training/train_options.h"
 
 namespace ppc {
 namespace {
@@ -45,20 +45,25 @@ std::vector<BadInput> PlyCases(const std::string& d) {
           {"PLY header", "999999999999", "more than ppc reads"}),
       ply("CountNotANumber", kPlyHead + "element face lots\n" + kFaceProps + "end_header\n", {"'face'", "'lots'"}),
       ply("NoEndHeader", kPlyHead + "element vertex 3\n" + kVertexProps, {"no end_header"}),
-      ply("UnknownFormat", "ply\nformat binary_middle_endian 1.0\nend_header\n", {"unknown format", "binary_middle_endian"}),
+      ply("UnknownFormat", "ply\nformat binary_middle_endian 1.0\nend_header\n",
+          {"unknown format", "binary_middle_endian"}),
       ply("UnknownType", kPlyHead + "element vertex 3\nproperty quad x\nend_header\n", {"unknown property type"}),
       ply("PropertyBeforeElement", kPlyHead + "property float x\nend_header\n", {"property before any element"}),
       ply("UnknownKeyword", kPlyHead + "elephant vertex 3\nend_header\n", {"unknown keyword 'elephant'"}),
-      ply("TruncatedBody", kPlyHead + "element vertex 3\n" + kVertexProps + "element face 1\n" + kFaceProps +
-                               "end_header\n" + body.substr(0, 20),
+      ply("TruncatedBody",
+          kPlyHead + "element vertex 3\n" + kVertexProps + "element face 1\n" + kFaceProps + "end_header\n" +
+              body.substr(0, 20),
           {"truncated PLY", "20 body bytes"}),
-      ply("AsciiTooFewValues",
-          "ply\nformat ascii 1.0\nelement vertex 1000\n" + kVertexProps + "end_header\n0 0 0\n", {"truncated PLY"}),
+      ply("AsciiTooFewValues", "ply\nformat ascii 1.0\nelement vertex 1000\n" + kVertexProps + "end_header\n0 0 0\n",
+          {"truncated PLY"}),
       ply("FaceIndexOutOfRange",
           "ply\nformat ascii 1.0\nelement vertex 3\n" + kVertexProps + "element face 1\n" + kFaceProps +
               "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
           {}),
-      BadInput{"ply.IsADirectory", 1, {"obj_dir.ply", "is a directory"}, [d] {
+      BadInput{"ply.IsADirectory",
+               1,
+               {"obj_dir.ply", "is a directory"},
+               [d] {
                  EnsureDirectory(d + "/obj_dir.ply");
                  LoadMesh(d + "/obj_dir.ply");
                }},
@@ -100,11 +105,17 @@ std::vector<BadInput> ImageCases(const std::string& d) {
       image("empty.png", "", {"empty file"}),
       image("random.png", std::string("\x13\x37 random bytes, not an image"), {"not a PNG or JPEG"}),
       image("huge.png", huge_png, {"100000 x 100000", "more than ppc reads"}),
-      BadInput{"image.IsADirectory", 1, {"rgb_dir.png", "is a directory"}, [d] {
+      BadInput{"image.IsADirectory",
+               1,
+               {"rgb_dir.png", "is a directory"},
+               [d] {
                  EnsureDirectory(d + "/rgb_dir.png");
                  ReadImageRgb(d + "/rgb_dir.png");
                }},
-      BadInput{"image.GrayTruncated", 1, {"mask.png", "truncated PNG"}, [d, png] {
+      BadInput{"image.GrayTruncated",
+               1,
+               {"mask.png", "truncated PNG"},
+               [d, png] {
                  WriteBytes(d + "/mask.png", png.substr(0, png.size() - 20));
                  ReadImageGray(d + "/mask.png");
                }},
@@ -138,11 +149,16 @@ std::vector<BadInput> YamlCases(const std::string& d) {
       train_yaml("TopLevelList", "- train\n- lr\n", {"TopLevelList.yaml", "top level must be a map"}),
       train_yaml("BatchTooLarge", "train: {batch_size: 100000000}\n", {"BatchTooLarge.yaml", "batch_size <= 65536"}),
       train_yaml("NegativeEpochs", "train: {epochs: -3}\n", {"epochs >= 1"}),
-      BadInput{"yaml.IsADirectory", 1, {"conf_dir.yaml", "is a directory"}, [d] {
+      BadInput{"yaml.IsADirectory",
+               1,
+               {"conf_dir.yaml", "is a directory"},
+               [d] {
                  EnsureDirectory(d + "/conf_dir.yaml");
                  LoadConfigYaml(d + "/conf_dir.yaml");
                }},
-      BadInput{"yaml.OverrideWithoutEquals", 1, {"override 'train.lr'", "key.path=value"},
+      BadInput{"yaml.OverrideWithoutEquals",
+               1,
+               {"override 'train.lr'", "key.path=value"},
                [] { LoadConfigYaml("", {"train.lr"}); }},
   };
 }
@@ -183,7 +199,10 @@ std::vector<BadInput> CheckpointCases(const std::string& d) {
       load("tail_cut.pt", bytes.substr(0, bytes.size() - 100), {"truncated or corrupt checkpoint"}),
       load("random.pt", std::string(4096, '\x5a'), {"truncated or corrupt checkpoint"}),
       load("empty.pt", "", {"truncated or corrupt checkpoint"}),
-      BadInput{"checkpoint.IsADirectory", 1, {"ckpt_dir.pt", "is a directory"}, [d] {
+      BadInput{"checkpoint.IsADirectory",
+               1,
+               {"ckpt_dir.pt", "is a directory"},
+               [d] {
                  EnsureDirectory(d + "/ckpt_dir.pt");
                  LoadCriticForInference(d + "/ckpt_dir.pt");
                }},

@@ -180,7 +180,9 @@ TEST_CASE("Outputs.KilledCheckpointWriteIsNotKept", "[robustness]") {
   CriticOptions o;
   o.input_size = 64, o.width = 0.125, o.fc_hidden = 8;
   Critic critic(o);
-  const auto state = [&o](int64_t epoch) { return CheckpointState{epoch, 10 * epoch, "rng", "cfg", o.Patches(1.2, 512)}; };
+  const auto state = [&o](int64_t epoch) {
+    return CheckpointState{epoch, 10 * epoch, "rng", "cfg", o.Patches(1.2, 512)};
+  };
   SaveCheckpoint(dir.File("first/last.pt"), critic, nullptr, state(3));
   // A run killed while writing its next checkpoint left a partial temporary beside last.pt; this
   // process has not written into that folder yet, as a new run would not have.

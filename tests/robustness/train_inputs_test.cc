@@ -70,7 +70,10 @@ std::vector<BadInput> ShardListCases(const std::string& d) {
       listed("Missing", [](const std::string& p) { std::filesystem::remove(p); }, {"the file is missing"}),
       listed("ForeignObject", [](const std::string& p) { WriteTestShard(p, 7, 2); }, {"object 7, not 1"}),
       listed("OtherCount", [](const std::string& p) { WriteTestShard(p, 1, 3); }, {"3 samples", "says 2"}),
-      BadInput{"shards.ForeignManifestEntry", 1, {"shard_00003.h5", "object 5", "foreign"}, [d] {
+      BadInput{"shards.ForeignManifestEntry",
+               1,
+               {"shard_00003.h5", "object 5", "foreign"},
+               [d] {
                  ShardFolder(d + "/entry", [](const std::string&) {});
                  const std::string dir = ShardDirForObject(d + "/entry", 1);
                  WriteTestShard(dir + "/" + ShardFileName(3), 5, 2);
@@ -94,15 +97,19 @@ std::vector<BadInput> RealFrameCases(const std::string& d) {
                     }};
   };
   return {
-      frames("MaskVisibSmaller", [](const std::string& s) {
+      frames("MaskVisibSmaller",
+             [](const std::string& s) {
                WriteImage(cv::Mat(240, 320, CV_8UC1, cv::Scalar(0)), s + "/mask_visib/000001_000000.png");
-             }, {"000001_000000.png", "320 x 240", "expected 640 x 480", "rgb/000001.png"}),
-      frames("RgbSmaller", [](const std::string& s) {
-               WriteImage(cv::Mat(240, 320, CV_8UC3, cv::Scalar(0)), s + "/rgb/000000.png");
-             }, {"rgb/000000.png", "320 x 240", "expected 640 x 480", "camera.json"}),
-      frames("RgbTruncated", [](const std::string& s) {
+             },
+             {"000001_000000.png", "320 x 240", "expected 640 x 480", "rgb/000001.png"}),
+      frames("RgbSmaller",
+             [](const std::string& s) { WriteImage(cv::Mat(240, 320, CV_8UC3, cv::Scalar(0)), s + "/rgb/000000.png"); },
+             {"rgb/000000.png", "320 x 240", "expected 640 x 480", "camera.json"}),
+      frames("RgbTruncated",
+             [](const std::string& s) {
                WriteBytes(s + "/rgb/000001.png", ReadFile(s + "/rgb/000001.png").substr(0, 100));
-             }, {"rgb/000001.png", "truncated PNG"}),
+             },
+             {"rgb/000001.png", "truncated PNG"}),
   };
 }
 
@@ -124,8 +131,8 @@ TEST_CASE("Robustness.ShardsContactSheetWarns", "[robustness]") {
   testing::LogCapture warnings;
   const std::vector<std::string> shards = ListCompleteShards(folder, BadShards::kWarn);
   CHECK(shards.size() == 2);
-  CHECK_THAT(warnings.text(), Catch::Contains("warning") && Catch::Contains("shard_00002.h5: skipped") &&
-                                  Catch::Contains("0 bytes"));
+  CHECK_THAT(warnings.text(),
+             Catch::Contains("warning") && Catch::Contains("shard_00002.h5: skipped") && Catch::Contains("0 bytes"));
   CHECK_THAT(warnings.text(), Catch::Contains("shard_00004.h5 is not in manifest.json"));
 }
 
@@ -151,9 +158,14 @@ TEST_CASE("Robustness.Resume", "[robustness]") {
   SaveCheckpoint(last, critic, nullptr, CheckpointState{1, 2, "", TrainYaml(1e-3, 1), small.Patches(1.2, 512)});
   CHECK(CheckResume(last, TrainYaml(1e-3, 0), false));  // stop_after_epochs is run-only
   const std::vector<BadInput> cases = {
-      {"resume.ChangedLr", 1, {"last.pt", "train.lr: 0.001 -> 0.01", "--resume-changed-config"},
+      {"resume.ChangedLr",
+       1,
+       {"last.pt", "train.lr: 0.001 -> 0.01", "--resume-changed-config"},
        [&] { CheckResume(last, TrainYaml(1e-2, 0), false); }},
-      {"resume.TruncatedCheckpoint", 1, {"truncated or corrupt checkpoint"}, [&] {
+      {"resume.TruncatedCheckpoint",
+       1,
+       {"truncated or corrupt checkpoint"},
+       [&] {
          WriteBytes(dir.File("cut.pt"), ReadFile(last).substr(0, 500));
          CheckResume(dir.File("cut.pt"), TrainYaml(1e-3, 0), false);
        }},
@@ -182,7 +194,7 @@ TEST_CASE("Robustness.BopSplitOfAnotherSeed", "[robustness]") {
   CHECK(second.exit_code == 1);
   CHECK_THAT(second.err, Catch::Contains("another configuration or seed") && Catch::Contains("run.yaml") &&
                              Catch::Contains("seed: 1 -> 2"));
-  CHECK(ReadFile(dir.File("synth/test/000000/rgb/000000.png")) == image);     // left as it was
+  CHECK(ReadFile(dir.File("synth/test/000000/rgb/000000.png")) == image);  // left as it was
   CHECK(ReadFile(dir.File("synth/test/resolved_config.yaml")) == config);  // and still describes it
   const testing::ExeRun again = testing::RunExe("datagen/ppc_datagen", args + "--seed 1", dir.path());
   CHECK(again.exit_code == 0);  // the same seed: finished, skipped

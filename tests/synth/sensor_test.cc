@@ -64,7 +64,7 @@ TEST_CASE("Sensor.WhiteBalanceGainsHaveMeanOne", "[synth]") {
   ApplySensor(o, rng, &grey);
   const cv::Vec3b p = grey.at<cv::Vec3b>(3, 3);
   CHECK(std::abs((p[0] + p[1] + p[2]) / 3.0 - 100.0) <= 1.0);  // the gains are normalised
-  CHECK((p[0] != p[1] || p[1] != p[2]));                         // and not all equal
+  CHECK((p[0] != p[1] || p[1] != p[2]));                       // and not all equal
   // Every pixel gets the same gains.
   int others = 0;
   for (int y = 0; y < 8; ++y)

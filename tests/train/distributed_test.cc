@@ -16,12 +16,16 @@ namespace {
 
 // Sets the given variables (nullptr = unset) for the scope, restoring nothing: each test case sets
 // every variable DistributedEnvFromEnvironment reads.
-void SetEnv(const char* rank, const char* world, const char* procid, const char* ntasks, const char* nnodes,
-            const char* addr, const char* port) {
-  const std::pair<const char*, const char*> vars[] = {{"RANK", rank},           {"WORLD_SIZE", world},
-                                                      {"SLURM_PROCID", procid}, {"SLURM_NTASKS", ntasks},
-                                                      {"SLURM_NNODES", nnodes}, {"MASTER_ADDR", addr},
-                                                      {"MASTER_PORT", port}};
+void SetEnv(const char* rank,
+            const char* world,
+            const char* procid,
+            const char* ntasks,
+            const char* nnodes,
+            const char* addr,
+            const char* port) {
+  const std::pair<const char*, const char*> vars[] = {
+      {"RANK", rank},           {"WORLD_SIZE", world}, {"SLURM_PROCID", procid}, {"SLURM_NTASKS", ntasks},
+      {"SLURM_NNODES", nnodes}, {"MASTER_ADDR", addr}, {"MASTER_PORT", port}};
   for (const auto& [name, value] : vars) {
     if (value) {
       ::setenv(name, value, 1);

@@ -1,11 +1,11 @@
 // The whole ppc_train pipeline on tiny data: a shard of Phong renders of a demo object, a few steps,
 // resume equality, and the output files.
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "core/geometry/so3.h"
 #include "core/geometry/zoom_in.h"
@@ -16,16 +16,16 @@
 #include "core/model/checkpoint.h"
 #include "core/render/renderer.h"
 #include "core/synth/datagen_options.h"
-#include "core/util/fs.h"
-#include "tests/support/log_capture.h"
-#include "tests/support/temp_dir.h"
-#include "core/util/config.h"
-#include "train/distributed.h"
-#include "train/resume_check.h"
-#include "train/trainer.h"
 #include "core/training/train_loop.h"
 #include "core/training/training_data.h"
 #include "core/training/val_metrics.h"
+#include "core/util/config.h"
+#include "core/util/fs.h"
+#include "tests/support/log_capture.h"
+#include "tests/support/temp_dir.h"
+#include "train/distributed.h"
+#include "train/resume_check.h"
+#include "train/trainer.h"
 
 // glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
 #undef CHECK
@@ -49,7 +49,8 @@ void WriteTinyShard(const std::string& dir, int n) {
   ShardWriter writer(dir + "/" + ShardFileName(0), ShardHeader{});
   for (int i = 0; i < n; ++i) {
     RenderRequest req;
-    const Rigid3d pose(RandomRotation(rng), Eigen::Vector3d(Uniform(rng, -20, 20), Uniform(rng, -20, 20), 3.0 * diameter));
+    const Rigid3d pose(RandomRotation(rng),
+                       Eigen::Vector3d(Uniform(rng, -20, 20), Uniform(rng, -20, 20), 3.0 * diameter));
     req.items.push_back({0, pose, 1});
     req.k = k;
     req.width = 320;
@@ -106,8 +107,8 @@ TEST_CASE("TrainPipeline.RunsAndResumesToTheSameWeights", "[train]") {
   const TrainSummary straight = RunTraining(TinyOptions(), paths);
   CHECK(straight.completed);
   CHECK(straight.steps_done == 6);
-  for (const char* f : {"resolved_config.yaml", "train_log.csv", "epochs.csv", "training_curves.png",
-                        "summary.json", "critic.pt", "checkpoints/last.pt"})
+  for (const char* f : {"resolved_config.yaml", "train_log.csv", "epochs.csv", "training_curves.png", "summary.json",
+                        "critic.pt", "checkpoints/last.pt"})
     CHECK(std::filesystem::exists(paths.out + "/" + f));
   const auto summary = nlohmann::json::parse(ReadFile(paths.out + "/summary.json"));
   for (const char* key : {"val_mae_px", "val_spearman", "val_spearman_near", "samples_per_s", "data_wait_share"})
@@ -295,10 +296,12 @@ TEST_CASE("TrainPipeline.TwoProcessesTrainAsOne", "[train]") {
   WriteYamlFile(OptionsToYaml(o), dir.File("tiny.yaml"));
   const char* bin = std::getenv("PPC_BINARY_DIR");
   const std::string exe = std::string(bin ? bin : ".") + "/train/ppc_train";
-  const std::string common = exe + " --config " + dir.File("tiny.yaml") + " --dataset " + DemoRoot() +
-                             " --obj 1 --shards " + paths.shards;
-  REQUIRE(std::system((common + " --out " + dir.File("single") + " > " + dir.File("single.log") + " 2>&1").c_str()) == 0);
-  const std::string world = "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" + std::to_string(20000 + getpid() % 20000);
+  const std::string common =
+      exe + " --config " + dir.File("tiny.yaml") + " --dataset " + DemoRoot() + " --obj 1 --shards " + paths.shards;
+  REQUIRE(std::system((common + " --out " + dir.File("single") + " > " + dir.File("single.log") + " 2>&1").c_str()) ==
+          0);
+  const std::string world =
+      "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" + std::to_string(20000 + getpid() % 20000);
   const auto rank = [&](int r) {
     return "RANK=" + std::to_string(r) + " " + world + " " + common + " --out " + dir.File("multi") + " > " +
            dir.File("rank" + std::to_string(r) + ".log") + " 2>&1";
@@ -332,7 +335,8 @@ TEST_CASE("TrainPipeline.TwoProcessesTrainAsOne", "[train]") {
     }
     return out;
   };
-  const std::vector<double> single = losses(dir.File("single/epochs.csv")), multi = losses(dir.File("multi/epochs.csv"));
+  const std::vector<double> single = losses(dir.File("single/epochs.csv")),
+                            multi = losses(dir.File("multi/epochs.csv"));
   REQUIRE(single.size() == 3);
   REQUIRE(multi.size() == 3);
   for (int e = 0; e < 3; ++e) CHECK(multi[e] == Approx(single[e]).epsilon(1e-4));
@@ -350,7 +354,8 @@ TEST_CASE("TrainPipeline.OnlineFramesWeightAverageResume", "[train]") {
   LoadCheckpoint(last_pt, last, nullptr);  // the last weights themselves
   bool differs = false;
   const auto pl = last->named_parameters();
-  for (const auto& item : averaged->named_parameters()) differs = differs || !torch::equal(item.value(), pl[item.key()]);
+  for (const auto& item : averaged->named_parameters())
+    differs = differs || !torch::equal(item.value(), pl[item.key()]);
   CHECK(differs);
   // A last.pt is used with its average (LoadCriticWeights): what critic.pt holds.
   Critic used = LoadCriticForInference(last_pt);

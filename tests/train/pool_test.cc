@@ -5,10 +5,10 @@
 #include <set>
 
 #include "core/objects/generator.h"
+#include "core/training/training_data.h"
 #include "core/util/errors.h"
 #include "tests/support/temp_dir.h"
 #include "train/trainer.h"
-#include "core/training/training_data.h"
 
 // glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
 #undef CHECK

@@ -6,8 +6,8 @@
 #include "core/geometry/reprojection.h"
 #include "core/geometry/so3.h"
 #include "core/geometry/zoom_in.h"
-#include "tests/support/temp_dir.h"
 #include "core/training/val_metrics.h"
+#include "tests/support/temp_dir.h"
 
 namespace ppc {
 namespace {
@@ -28,7 +28,9 @@ TEST_CASE("ProposalSampler.SharesAndSpreads", "[train]") {
         ++counts[0];
         angle2 += p.magnitude * p.magnitude;
         CHECK(dt.norm() < 1e-9);  // about the object centre
-        CHECK(angle == Approx(std::min(std::abs(std::fmod(p.magnitude, 360.0)), 360 - std::abs(std::fmod(p.magnitude, 360.0)))).margin(1e-4));
+        CHECK(angle ==
+              Approx(std::min(std::abs(std::fmod(p.magnitude, 360.0)), 360 - std::abs(std::fmod(p.magnitude, 360.0))))
+                  .margin(1e-4));
         break;
       case ProposalKind::kLateral:
         ++counts[1];

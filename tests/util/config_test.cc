@@ -68,8 +68,7 @@ TEST_CASE("Config.Errors", "[util]") {
                       Catch::Contains("f.yaml: inner.stepp: unknown key"));
   REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("iterations: many"), "f.yaml:", &o),
                       Catch::Contains("f.yaml: iterations: expected a value of type integer"));
-  REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("inner: {step: -1}"), "f.yaml:", &o),
-                      Catch::Contains("step > 0.0"));
+  REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("inner: {step: -1}"), "f.yaml:", &o), Catch::Contains("step > 0.0"));
   REQUIRE_THROWS_AS(LoadConfigYaml("/nonexistent.yaml"), IoError);
   REQUIRE_THROWS_AS(LoadConfigYaml("", {"novalue"}), ConfigError);
 }
@@ -86,7 +85,8 @@ TEST_CASE("Config.KeyBelowAValueAndNonScalarKeys", "[util]") {
   CHECK(LoadConfigYaml(dir.File("c.yaml"), {"inner.new.x=1"})["inner"]["new"]["x"].as<int>() == 1);
   OuterOptions o;
   REQUIRE_THROWS_AS(ReadOptions(YAML::Load("{[1, 2]: 3}"), "f.yaml:", &o), ConfigError);
-  REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("{[1, 2]: 3}"), "f.yaml:", &o), Catch::Contains("f.yaml: a key is not a name"));
+  REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("{[1, 2]: 3}"), "f.yaml:", &o),
+                      Catch::Contains("f.yaml: a key is not a name"));
   REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("inner: {{a: 1}: 2}"), "f.yaml:", &o),
                       Catch::Contains("f.yaml: inner: a key is not a name"));
 }

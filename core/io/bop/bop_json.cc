@@ -26,8 +26,7 @@ nlohmann::json ReadJsonFile(const std::string& path, const std::string& hint) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw IoError(path + ": invalid JSON (truncated or garbled?) at byte " + std::to_string(e.byte) +
-                  ": " + e.what());
+    throw IoError(path + ": invalid JSON (truncated or garbled?) at byte " + std::to_string(e.byte) + ": " + e.what());
   } catch (const nlohmann::json::exception& e) {
     throw IoError(path + ": invalid JSON value: " + e.what());
   }
@@ -81,10 +80,7 @@ double GetNumber(const nlohmann::json& obj,
   return CheckedNumber(Field(obj, key, file, record), key, file, record);
 }
 
-int GetInt(const nlohmann::json& obj,
-           const std::string& key,
-           const std::string& file,
-           const std::string& record) {
+int GetInt(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& record) {
   const double x = GetNumber(obj, key, file, record);
   if (x != std::floor(x) || std::abs(x) > 2e9) {
     ThrowFieldError(file, record, key, "expected an integer, got " + Field(obj, key, file, record).dump());

@@ -26,16 +26,10 @@ std::vector<double> GetNumbers(const nlohmann::json& obj,
                                const std::string& record);
 
 // One finite number at obj[key]; IoError if missing or not a number.
-double GetNumber(const nlohmann::json& obj,
-                 const std::string& key,
-                 const std::string& file,
-                 const std::string& record);
+double GetNumber(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& record);
 
 // One integer at obj[key]; IoError if missing, not a number or not integral.
-int GetInt(const nlohmann::json& obj,
-           const std::string& key,
-           const std::string& file,
-           const std::string& record);
+int GetInt(const nlohmann::json& obj, const std::string& key, const std::string& file, const std::string& record);
 
 // An id stored as a JSON object key ("12" -> 12); IoError if it is not a non-negative integer.
 int ParseIdKey(const std::string& key, const std::string& file, const std::string& what);

@@ -27,8 +27,8 @@ DatasetCamera ReadDatasetCamera(const std::string& path) {
 }
 
 void WriteDatasetCamera(const DatasetCamera& c, const std::string& path) {
-  const nlohmann::json j = {{"cx", c.k.cx},     {"cy", c.k.cy},         {"depth_scale", c.depth_scale},
-                            {"fx", c.k.fx},     {"fy", c.k.fy},         {"height", c.height},
+  const nlohmann::json j = {{"cx", c.k.cx},    {"cy", c.k.cy}, {"depth_scale", c.depth_scale},
+                            {"fx", c.k.fx},    {"fy", c.k.fy}, {"height", c.height},
                             {"width", c.width}};
   bop_internal::WriteJsonAtomic(j, path);
 }

@@ -12,9 +12,9 @@
 namespace ppc {
 
 struct DatasetCamera {
-  Intrinsics k;              // fx, fy, cx, cy in pixels
+  Intrinsics k;               // fx, fy, cx, cy in pixels
   int width = 0, height = 0;  // image size, pixels
-  double depth_scale = 1.0;  // depth image value * depth_scale = depth in mm
+  double depth_scale = 1.0;   // depth image value * depth_scale = depth in mm
 };
 
 // Reads ROOT/camera.json; IoError naming the file and the field if one is missing or invalid.

@@ -23,7 +23,9 @@ BopDataset::BopDataset(const std::string& root, const std::string& models_subdir
     throw IoError("BOP dataset root " + root + " is not a directory; is --dataset right?");
   }
   std::string sub = models_subdir;
-  if (sub.empty()) sub = fs::exists(root + "/models/models_info.json") || !fs::exists(root + "/models_eval") ? "models" : "models_eval";
+  if (sub.empty())
+    sub =
+        fs::exists(root + "/models/models_info.json") || !fs::exists(root + "/models_eval") ? "models" : "models_eval";
   models_dir_ = root + "/" + sub;
   models_info_ = ReadModelsInfo(models_dir_ + "/models_info.json");
 }
@@ -79,9 +81,9 @@ const Scene& BopDataset::LoadScene(const std::string& split, int scene_id) const
     for (size_t i = 0; i < gts.size(); ++i) {
       if (!models_info_.count(gts[i].obj_id)) {
         cache_.erase({split, scene_id});
-        throw IoError(dir + "/scene_gt.json: scene " + std::to_string(scene_id) + ", image " +
-                      std::to_string(im_id) + ", instance " + std::to_string(i) + ": field 'obj_id': object " +
-                      std::to_string(gts[i].obj_id) + " has no model in " + models_dir_ + "/models_info.json");
+        throw IoError(dir + "/scene_gt.json: scene " + std::to_string(scene_id) + ", image " + std::to_string(im_id) +
+                      ", instance " + std::to_string(i) + ": field 'obj_id': object " + std::to_string(gts[i].obj_id) +
+                      " has no model in " + models_dir_ + "/models_info.json");
       }
     }
   }
@@ -102,8 +104,8 @@ std::string FindImagePath(const std::string& base, int scene_id, int im_id) {
       tried += (tried.empty() ? "" : ", ") + path;
     }
   }
-  throw IoError("no image for scene " + std::to_string(scene_id) + ", image " + std::to_string(im_id) +
-                " (tried " + tried + ")");
+  throw IoError("no image for scene " + std::to_string(scene_id) + ", image " + std::to_string(im_id) + " (tried " +
+                tried + ")");
 }
 
 std::string BopDataset::MaskPath(const std::string& split, int scene_id, int im_id, int gt_index) const {
@@ -124,11 +126,13 @@ std::string BopDataset::TargetsPath(const std::string& split) const {
   const std::string found = FindTargetsPath(root_, split);
   if (!found.empty()) return found;
   throw IoError("no targets file for split " + split + ": neither " + root_ + "/" + TargetsFileName(split) + " nor " +
-                root_ + "/" + split + "/test_targets_bop19.json exists; is --split right, or pass the targets file itself?");
+                root_ + "/" + split +
+                "/test_targets_bop19.json exists; is --split right, or pass the targets file itself?");
 }
 
 std::string FindTargetsPath(const std::string& root, const std::string& split) {
-  for (const std::string& path : {root + "/" + TargetsFileName(split), root + "/" + split + "/test_targets_bop19.json"}) {
+  for (const std::string& path :
+       {root + "/" + TargetsFileName(split), root + "/" + split + "/test_targets_bop19.json"}) {
     if (fs::exists(path)) return path;
   }
   return "";

@@ -37,9 +37,11 @@ cv::Mat DepthToBop(const cv::Mat& depth_mm, double depth_scale, const std::strin
   double max_mm = 0.0;
   cv::minMaxLoc(depth_mm, nullptr, &max_mm);
   if (std::round(max_mm / depth_scale) > 65535.0) {
-    throw std::runtime_error(what + ": depth " + std::to_string(max_mm) + " mm does not fit a 16-bit depth image "
-                             "with depth_scale " + std::to_string(depth_scale) + " (at most " +
-                             std::to_string(65535.0 * depth_scale) + " mm); raise output.depth_scale");
+    throw std::runtime_error(what + ": depth " + std::to_string(max_mm) +
+                             " mm does not fit a 16-bit depth image "
+                             "with depth_scale " +
+                             std::to_string(depth_scale) + " (at most " + std::to_string(65535.0 * depth_scale) +
+                             " mm); raise output.depth_scale");
   }
   cv::Mat out(depth_mm.size(), CV_16UC1);
   for (int v = 0; v < depth_mm.rows; ++v) {
@@ -63,6 +65,5 @@ cv::Mat DepthFromBop(const cv::Mat& depth_png, double depth_scale) {
   }
   return out;
 }
-
 
 }  // namespace ppc

@@ -17,7 +17,8 @@ std::optional<cv::Size> DatasetImageSize(const std::string& root) {
   const int width = bop_internal::GetInt(j, "width", path, "");
   const int height = bop_internal::GetInt(j, "height", path, "");
   if (width <= 0 || width > kMaxImageSide) bop_internal::ThrowFieldError(path, "", "width", "must be in [1, 32768] px");
-  if (height <= 0 || height > kMaxImageSide) bop_internal::ThrowFieldError(path, "", "height", "must be in [1, 32768] px");
+  if (height <= 0 || height > kMaxImageSide)
+    bop_internal::ThrowFieldError(path, "", "height", "must be in [1, 32768] px");
   return cv::Size(width, height);
 }
 
@@ -54,7 +55,10 @@ void CheckEstimatesInSplit(const BopDataset& dataset,
 
 namespace {
 
-void CheckFrameSize(cv::Size size, const std::string& path, const Intrinsics& k, const std::optional<cv::Size>& expected) {
+void CheckFrameSize(cv::Size size,
+                    const std::string& path,
+                    const Intrinsics& k,
+                    const std::optional<cv::Size>& expected) {
   if (expected && size != *expected) {
     throw IoError(path + ": image is " + std::to_string(size.width) + " x " + std::to_string(size.height) +
                   " px, expected " + std::to_string(expected->width) + " x " + std::to_string(expected->height) +

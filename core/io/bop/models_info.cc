@@ -55,9 +55,7 @@ Rigid3d ParseDiscrete(const nlohmann::json& sym, const std::string& file, const 
   return s;
 }
 
-ContinuousSymmetry ParseContinuous(const nlohmann::json& sym,
-                                   const std::string& file,
-                                   const std::string& record) {
+ContinuousSymmetry ParseContinuous(const nlohmann::json& sym, const std::string& file, const std::string& record) {
   const std::vector<double> a = GetNumbers(sym, "axis", 3, file, record);
   const std::vector<double> o = GetNumbers(sym, "offset", 3, file, record);
   ContinuousSymmetry c;
@@ -76,8 +74,10 @@ ObjectInfo ParseObject(int obj_id, const nlohmann::json& j, const std::string& f
   if (info.diameter_mm <= 0) ThrowFieldError(file, record, "diameter", "must be positive");
   const char* axes[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
-    if (j.contains(std::string("min_") + axes[i])) info.min_mm(i) = GetNumber(j, std::string("min_") + axes[i], file, record);
-    if (j.contains(std::string("size_") + axes[i])) info.size_mm(i) = GetNumber(j, std::string("size_") + axes[i], file, record);
+    if (j.contains(std::string("min_") + axes[i]))
+      info.min_mm(i) = GetNumber(j, std::string("min_") + axes[i], file, record);
+    if (j.contains(std::string("size_") + axes[i]))
+      info.size_mm(i) = GetNumber(j, std::string("size_") + axes[i], file, record);
   }
   if (j.contains("symmetries_discrete")) {
     const auto& list = j["symmetries_discrete"];
@@ -115,9 +115,9 @@ ModelsInfo ReadModelsInfo(const std::string& path) {
 void WriteModelsInfo(const ModelsInfo& info, const std::string& path) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [obj_id, o] : info) {
-    nlohmann::json e = {{"diameter", o.diameter_mm},
-                        {"min_x", o.min_mm.x()}, {"min_y", o.min_mm.y()}, {"min_z", o.min_mm.z()},
-                        {"size_x", o.size_mm.x()}, {"size_y", o.size_mm.y()}, {"size_z", o.size_mm.z()}};
+    nlohmann::json e = {{"diameter", o.diameter_mm}, {"min_x", o.min_mm.x()},   {"min_y", o.min_mm.y()},
+                        {"min_z", o.min_mm.z()},     {"size_x", o.size_mm.x()}, {"size_y", o.size_mm.y()},
+                        {"size_z", o.size_mm.z()}};
     if (!o.symmetries_discrete.empty()) {
       nlohmann::json list = nlohmann::json::array();
       for (const Rigid3d& s : o.symmetries_discrete) {

@@ -31,7 +31,9 @@ long long ParseId(const std::string& s) {
 
 }  // namespace
 
-std::vector<int> ParseObjectPool(const std::string& spec, const std::vector<int>& available, const std::string& source) {
+std::vector<int> ParseObjectPool(const std::string& spec,
+                                 const std::vector<int>& available,
+                                 const std::string& source) {
   const std::set<int> known(available.begin(), available.end());
   if (Trim(spec).empty()) Fail(spec, "empty selection");
   std::vector<std::string> items;
@@ -63,9 +65,10 @@ std::vector<int> ParseObjectPool(const std::string& spec, const std::vector<int>
     }
     for (long long id = lo; id <= hi; ++id) {
       if (!known.count(static_cast<int>(id))) {
-        const std::string range = known.empty() ? "none" : std::to_string(*known.begin()) + ".." + std::to_string(*known.rbegin());
-        Fail(spec, "obj_id " + std::to_string(id) + (lo == hi ? "" : " (from '" + item + "')") + " is not in " + source +
-                       " (" + std::to_string(known.size()) + " objects, ids " + range + ")");
+        const std::string range =
+            known.empty() ? "none" : std::to_string(*known.begin()) + ".." + std::to_string(*known.rbegin());
+        Fail(spec, "obj_id " + std::to_string(id) + (lo == hi ? "" : " (from '" + item + "')") + " is not in " +
+                       source + " (" + std::to_string(known.size()) + " objects, ids " + range + ")");
       }
       ids.insert(static_cast<int>(id));
     }

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
 #include <Eigen/LU>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -77,8 +77,7 @@ PoseEstimate ParseLine(const std::string& path, int line_no, const std::string& 
   LineParser p(path, line_no);
   const std::vector<std::string> f = SplitCommas(line);
   if (f.size() != 7) {
-    p.Fail("line", "expected 7 comma-separated fields (" + std::string(kHeader) + "), got " +
-                       std::to_string(f.size()));
+    p.Fail("line", "expected 7 comma-separated fields (" + std::string(kHeader) + "), got " + std::to_string(f.size()));
   }
   PoseEstimate e;
   e.scene_id = p.Int("scene_id", f[0]);
@@ -128,9 +127,9 @@ void WriteResultsCsv(const std::vector<PoseEstimate>& estimates, const std::stri
   for (const PoseEstimate& e : estimates) {
     const Eigen::Matrix3d& r = e.cam_from_model.rotation;
     const Eigen::Vector3d& t = e.cam_from_model.translation;
-    text += fmt::format("{},{},{},{},{} {} {} {} {} {} {} {} {},{} {} {},{}\n", e.scene_id, e.im_id, e.obj_id,
-                        e.score, r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1),
-                        r(2, 2), t.x(), t.y(), t.z(), e.time_s);
+    text += fmt::format("{},{},{},{},{} {} {} {} {} {} {} {} {},{} {} {},{}\n", e.scene_id, e.im_id, e.obj_id, e.score,
+                        r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2), t.x(), t.y(),
+                        t.z(), e.time_s);
   }
   WriteOutput(path, text);
 }

@@ -44,7 +44,9 @@ Rigid3d ParsePose(const nlohmann::json& e, const std::string& path, const std::s
   return pose;
 }
 
-std::array<int, 4> ParseBox(const nlohmann::json& e, const char* key, const std::string& path,
+std::array<int, 4> ParseBox(const nlohmann::json& e,
+                            const char* key,
+                            const std::string& path,
                             const std::string& record) {
   const std::vector<double> b = GetNumbers(e, key, 4, path, record);
   std::array<int, 4> out{};
@@ -72,8 +74,7 @@ std::map<int, CameraInfo> ReadSceneCamera(const std::string& path, int scene_id)
     const std::string record = Record(scene_id, im_id);
     const std::vector<double> k = GetNumbers(e, "cam_K", 9, path, record);
     if (k[1] != 0 || k[3] != 0 || k[6] != 0 || k[7] != 0 || k[8] != 1 || k[0] <= 0 || k[4] <= 0) {
-      ThrowFieldError(path, record, "cam_K",
-                      "expected [fx, 0, cx, 0, fy, cy, 0, 0, 1] with fx, fy > 0 (no skew)");
+      ThrowFieldError(path, record, "cam_K", "expected [fx, 0, cx, 0, fy, cy, 0, 0, 1] with fx, fy > 0 (no skew)");
     }
     CameraInfo cam;
     cam.k = Intrinsics{k[0], k[4], k[2], k[5]};
@@ -140,16 +141,15 @@ Scene ReadScene(const std::string& scene_dir, int scene_id) {
   if (std::filesystem::exists(info_path)) scene.gt_info = ReadSceneGtInfo(info_path, scene_id);
   for (const auto& [im_id, gts] : scene.gt) {
     if (!scene.camera.count(im_id)) {
-      throw IoError(camera_path + ": scene " + std::to_string(scene_id) + ", image " +
-                    std::to_string(im_id) + ": field 'cam_K': missing (image listed in " + gt_path + ")");
+      throw IoError(camera_path + ": scene " + std::to_string(scene_id) + ", image " + std::to_string(im_id) +
+                    ": field 'cam_K': missing (image listed in " + gt_path + ")");
     }
     if (!scene.gt_info.empty()) {
       const auto it = scene.gt_info.find(im_id);
       const size_t n = it == scene.gt_info.end() ? 0 : it->second.size();
       if (n != gts.size()) {
         throw IoError(info_path + ": scene " + std::to_string(scene_id) + ", image " + std::to_string(im_id) +
-                      ": lists " + std::to_string(n) + " instances, scene_gt.json lists " +
-                      std::to_string(gts.size()));
+                      ": lists " + std::to_string(n) + " instances, scene_gt.json lists " + std::to_string(gts.size()));
       }
     }
   }
@@ -181,9 +181,12 @@ void WriteSceneGtInfo(const Scene& scene, const std::string& path) {
   for (const auto& [im_id, infos] : scene.gt_info) {
     nlohmann::json list = nlohmann::json::array();
     for (const GtInfo& g : infos) {
-      list.push_back({{"bbox_obj", g.bbox_obj}, {"bbox_visib", g.bbox_visib},
-                      {"px_count_all", g.px_count_all}, {"px_count_valid", g.px_count_valid},
-                      {"px_count_visib", g.px_count_visib}, {"visib_fract", g.visib_fract}});
+      list.push_back({{"bbox_obj", g.bbox_obj},
+                      {"bbox_visib", g.bbox_visib},
+                      {"px_count_all", g.px_count_all},
+                      {"px_count_valid", g.px_count_valid},
+                      {"px_count_visib", g.px_count_visib},
+                      {"visib_fract", g.visib_fract}});
     }
     j[std::to_string(im_id)] = list;
   }

@@ -27,9 +27,9 @@ struct GtInstance {
 struct GtInfo {
   std::array<int, 4> bbox_obj{{-1, -1, -1, -1}};    // x, y, w, h of the full silhouette (px)
   std::array<int, 4> bbox_visib{{-1, -1, -1, -1}};  // x, y, w, h of the visible part (px)
-  int px_count_all = 0;    // silhouette pixels
-  int px_count_valid = 0;  // silhouette pixels with valid depth
-  int px_count_visib = 0;  // visible silhouette pixels
+  int px_count_all = 0;                             // silhouette pixels
+  int px_count_valid = 0;                           // silhouette pixels with valid depth
+  int px_count_visib = 0;                           // visible silhouette pixels
   double visib_fract = 0.0;
 };
 

@@ -21,8 +21,8 @@ std::vector<FrameId> ReadImageList(const std::string& path) {
     FrameId f;
     std::string rest;
     if (!(fields >> f.scene_id)) {
-      throw IoError(path + ": line " + std::to_string(line_no) + ": field 'scene_id': expected an integer in '" +
-                    line + "'");
+      throw IoError(path + ": line " + std::to_string(line_no) + ": field 'scene_id': expected an integer in '" + line +
+                    "'");
     }
     if (!(fields >> f.im_id) || (fields >> rest)) {
       throw IoError(path + ": line " + std::to_string(line_no) +

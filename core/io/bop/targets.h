@@ -10,9 +10,7 @@ namespace ppc {
 struct FrameId {
   int scene_id = 0;
   int im_id = 0;
-  bool operator<(const FrameId& o) const {
-    return scene_id != o.scene_id ? scene_id < o.scene_id : im_id < o.im_id;
-  }
+  bool operator<(const FrameId& o) const { return scene_id != o.scene_id ? scene_id < o.scene_id : im_id < o.im_id; }
   bool operator==(const FrameId& o) const { return scene_id == o.scene_id && im_id == o.im_id; }
 };
 

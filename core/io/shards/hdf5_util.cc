@@ -35,8 +35,8 @@ void WriteArray(hid_t file,
                 const std::vector<hsize_t>& dims,
                 const void* data,
                 const std::string& path) {
-  Handle space = Checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
-                         H5Sclose, "H5Screate_simple " + name, path);
+  Handle space = Checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
+                         "H5Screate_simple " + name, path);
   Handle dcpl = NoTimesDcpl(path);
   if (dims[0] > 0) {
     std::vector<hsize_t> chunk = dims;
@@ -44,8 +44,8 @@ void WriteArray(hid_t file,
     Check(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()), "H5Pset_chunk", path);
     Check(H5Pset_deflate(dcpl.get(), 4), "H5Pset_deflate", path);
   }
-  Handle ds = Checked(H5Dcreate2(file, name.c_str(), type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                      H5Dclose, "H5Dcreate2 " + name, path);
+  Handle ds = Checked(H5Dcreate2(file, name.c_str(), type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose,
+                      "H5Dcreate2 " + name, path);
   if (dims[0] > 0) {
     Check(H5Dwrite(ds.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "H5Dwrite " + name, path);
   }
@@ -59,8 +59,7 @@ void WriteVlenBytes(hid_t file,
   const hsize_t n = items.size();
   Handle space = Checked(H5Screate_simple(1, &n, nullptr), H5Sclose, "H5Screate_simple " + name, path);
   Handle dcpl = NoTimesDcpl(path);
-  Handle ds = Checked(H5Dcreate2(file, name.c_str(), type.get(), space.get(), H5P_DEFAULT, dcpl.get(),
-                                 H5P_DEFAULT),
+  Handle ds = Checked(H5Dcreate2(file, name.c_str(), type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
                       H5Dclose, "H5Dcreate2 " + name, path);
   std::vector<hvl_t> vl(n);
   for (size_t i = 0; i < n; ++i) {
@@ -74,8 +73,8 @@ namespace {
 
 void WriteAttr(hid_t obj, const std::string& name, hid_t type, const void* value, const std::string& path) {
   Handle space = Checked(H5Screate(H5S_SCALAR), H5Sclose, "H5Screate", path);
-  Handle attr = Checked(H5Acreate2(obj, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                        H5Aclose, "H5Acreate2 " + name, path);
+  Handle attr = Checked(H5Acreate2(obj, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                        "H5Acreate2 " + name, path);
   Check(H5Awrite(attr.get(), type, value), "H5Awrite " + name, path);
 }
 
@@ -151,12 +150,8 @@ std::string ReadAttrString(hid_t obj, const std::string& name, const std::string
   return value;
 }
 
-void ReadArray(hid_t file,
-               const std::string& name,
-               hid_t type,
-               size_t expected_elems,
-               void* out,
-               const std::string& path) {
+void ReadArray(
+    hid_t file, const std::string& name, hid_t type, size_t expected_elems, void* out, const std::string& path) {
   Handle ds = Checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose, "opening dataset " + name, path);
   Handle space = Checked(H5Dget_space(ds.get()), H5Sclose, "H5Dget_space " + name, path);
   const hssize_t elems = H5Sget_simple_extent_npoints(space.get());
@@ -169,8 +164,7 @@ void ReadArray(hid_t file,
   }
 }
 
-std::vector<unsigned char> ReadVlenBytes(hid_t file, const std::string& name, hsize_t index,
-                                         const std::string& path) {
+std::vector<unsigned char> ReadVlenBytes(hid_t file, const std::string& name, hsize_t index, const std::string& path) {
   Handle ds = Checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose, "opening dataset " + name, path);
   Handle space = Checked(H5Dget_space(ds.get()), H5Sclose, "H5Dget_space " + name, path);
   const hsize_t one = 1;

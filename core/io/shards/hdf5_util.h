@@ -66,12 +66,8 @@ uint64_t ReadAttrUint(hid_t obj, const std::string& name, const std::string& pat
 std::string ReadAttrString(hid_t obj, const std::string& name, const std::string& path);
 
 // Reads a whole fixed-shape dataset of `type`, checking that it has `expected_elems` elements.
-void ReadArray(hid_t file,
-               const std::string& name,
-               hid_t type,
-               size_t expected_elems,
-               void* out,
-               const std::string& path);
+void ReadArray(
+    hid_t file, const std::string& name, hid_t type, size_t expected_elems, void* out, const std::string& path);
 // Reads element `index` of a 1-D vlen uint8 dataset.
 std::vector<unsigned char> ReadVlenBytes(hid_t file, const std::string& name, hsize_t index, const std::string& path);
 

@@ -40,7 +40,8 @@ class DirLock {
         if (fd_ >= 0) ::close(fd_);
         throw IoError("cannot lock " + path_ + " (" + std::strerror(errno) + "); is the shard directory writable?");
       }
-      struct stat locked {}, named {};
+      struct stat locked {
+      }, named{};
       if (::fstat(fd_, &locked) == 0 && ::stat(path_.c_str(), &named) == 0 && locked.st_dev == named.st_dev &&
           locked.st_ino == named.st_ino) {
         return;  // the path names the locked inode: ours
@@ -88,17 +89,21 @@ void AddToManifest(const std::string& dir, const ManifestEntry& entry) {
   EnsureDirectory(dir);
   DirLock lock(ManifestPath(dir) + ".lock");
   std::vector<ManifestEntry> entries = ReadManifest(dir);
-  entries.erase(std::remove_if(entries.begin(), entries.end(),
-                               [&](const ManifestEntry& e) { return e.file == entry.file; }),
-                entries.end());
+  entries.erase(
+      std::remove_if(entries.begin(), entries.end(), [&](const ManifestEntry& e) { return e.file == entry.file; }),
+      entries.end());
   entries.push_back(entry);
   std::sort(entries.begin(), entries.end(), [](const ManifestEntry& a, const ManifestEntry& b) {
     return a.shard_index != b.shard_index ? a.shard_index < b.shard_index : a.file < b.file;
   });
   nlohmann::json shards = nlohmann::json::array();
   for (const ManifestEntry& e : entries) {
-    shards.push_back({{"file", e.file}, {"shard_index", e.shard_index}, {"count", e.count},
-                      {"obj_id", e.obj_id}, {"config_hash", e.config_hash}, {"base_seed", e.base_seed}});
+    shards.push_back({{"file", e.file},
+                      {"shard_index", e.shard_index},
+                      {"count", e.count},
+                      {"obj_id", e.obj_id},
+                      {"config_hash", e.config_hash},
+                      {"base_seed", e.base_seed}});
   }
   const nlohmann::json j = {{"schema_version", 1}, {"shards", shards}};
   WriteFileAtomic(ManifestPath(dir), j.dump(2) + "\n");
@@ -113,7 +118,8 @@ std::string ShardProblem(const std::string& path, const ManifestEntry& e, int ob
            std::to_string(obj_id) + " (a foreign shard)";
   }
   if (!std::filesystem::exists(path)) return "the file is missing";
-  if (std::filesystem::is_regular_file(path) && std::filesystem::file_size(path) == 0) return "the file is empty (0 bytes)";
+  if (std::filesystem::is_regular_file(path) && std::filesystem::file_size(path) == 0)
+    return "the file is empty (0 bytes)";
   try {
     const ShardReader reader(path);
     if (reader.size() != e.count) {
@@ -131,9 +137,10 @@ void WarnUnlisted(const std::string& dir, const std::vector<ManifestEntry>& entr
     const std::string name = f.path().filename().string();
     if (name.rfind("shard_", 0) != 0 || f.path().extension() != ".h5") continue;
     if (std::none_of(entries.begin(), entries.end(), [&](const ManifestEntry& e) { return e.file == name; })) {
-      PPC_LOG_WARN("{}/{} is not in manifest.json (its ppc_datagen run did not finish?): not used; rerun ppc_datagen "
-                   "with the same arguments to list it",
-                   dir, name);
+      PPC_LOG_WARN(
+          "{}/{} is not in manifest.json (its ppc_datagen run did not finish?): not used; rerun ppc_datagen "
+          "with the same arguments to list it",
+          dir, name);
     }
   }
 }
@@ -152,8 +159,9 @@ std::vector<std::string> CheckedShards(const std::string& dir,
     if (problem.empty()) {
       paths.push_back(path);
     } else if (bad == BadShards::kError) {
-      throw IoError(path + ": listed in manifest.json but cannot be used: " + problem +
-                    "; rebuild it (delete it, rerun ppc_datagen with the same arguments) or remove it from manifest.json");
+      throw IoError(
+          path + ": listed in manifest.json but cannot be used: " + problem +
+          "; rebuild it (delete it, rerun ppc_datagen with the same arguments) or remove it from manifest.json");
     } else {
       PPC_LOG_WARN("{}: skipped, listed in manifest.json but cannot be used: {}", path, problem);
     }
@@ -166,7 +174,8 @@ std::vector<std::string> CheckedShards(const std::string& dir,
 
 std::vector<std::string> ListCompleteShards(const std::string& dir, BadShards bad, int obj_id) {
   if (!std::filesystem::exists(ManifestPath(dir))) {
-    throw IoError("no manifest.json in " + dir + "; is it a shard folder of ppc_datagen (one per object: "
+    throw IoError("no manifest.json in " + dir +
+                  "; is it a shard folder of ppc_datagen (one per object: "
                   "OUT/obj_000001)?");
   }
   return CheckedShards(dir, ReadManifest(dir), bad, obj_id, [](const ManifestEntry&) { return true; });
@@ -176,9 +185,8 @@ std::vector<std::string> ListCompleteShardsForObject(const std::string& dir, int
   const std::string sub = ShardDirForObject(dir, obj_id);
   if (std::filesystem::exists(ManifestPath(sub))) return ListCompleteShards(sub, bad, obj_id);
   if (!std::filesystem::exists(ManifestPath(dir))) {
-    throw IoError("no shards of object " + std::to_string(obj_id) + " in " + dir + " (neither " +
-                  ManifestPath(sub) + " nor " + ManifestPath(dir) + "); run ppc_datagen --obj " +
-                  std::to_string(obj_id) + " --out " + dir);
+    throw IoError("no shards of object " + std::to_string(obj_id) + " in " + dir + " (neither " + ManifestPath(sub) +
+                  " nor " + ManifestPath(dir) + "); run ppc_datagen --obj " + std::to_string(obj_id) + " --out " + dir);
   }
   return CheckedShards(dir, ReadManifest(dir), bad, 0, [obj_id](const ManifestEntry& e) { return e.obj_id == obj_id; });
 }

@@ -15,10 +15,10 @@
 namespace ppc {
 
 struct ManifestEntry {
-  std::string file;   // file name inside the shard directory
+  std::string file;  // file name inside the shard directory
   int shard_index = 0;
-  int count = 0;      // samples in the shard
-  int obj_id = 0;     // target object of its samples
+  int count = 0;   // samples in the shard
+  int obj_id = 0;  // target object of its samples
   std::string config_hash;
   uint64_t base_seed = 0;
 };
@@ -48,7 +48,8 @@ std::vector<std::string> ListCompleteShards(const std::string& dir, BadShards ba
 // OUT/obj_XXXXXX is used, checked as ListCompleteShards with `obj_id`) or a shard folder of several
 // objects itself (then only the entries with that obj_id, checked). IoError with a hint if neither
 // holds a manifest, and for bad shards as ListCompleteShards.
-std::vector<std::string> ListCompleteShardsForObject(const std::string& dir, int obj_id,
+std::vector<std::string> ListCompleteShardsForObject(const std::string& dir,
+                                                     int obj_id,
                                                      BadShards bad = BadShards::kError);
 
 // The shard folder of one object under a ppc_datagen --out folder: OUT/obj_XXXXXX (six digits).

@@ -62,7 +62,8 @@ ShardReader::ShardReader(const std::string& path) : impl_(std::make_unique<Impl>
   d.file = OpenFile(path);
   const hid_t f = d.file.get();
   if (!h5::HasAttr(f, "complete") || h5::ReadAttrInt(f, "complete", path) != 1) {
-    throw IoError("shard " + path + " is not complete (no 'complete' attribute): its writer was "
+    throw IoError("shard " + path +
+                  " is not complete (no 'complete' attribute): its writer was "
                   "interrupted; rerun ppc_datagen with the same arguments to rebuild it");
   }
   const int64_t version = h5::ReadAttrInt(f, "schema_version", path);

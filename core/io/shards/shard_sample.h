@@ -27,28 +27,28 @@ inline constexpr int kMaxShardOccluders = 4;
 inline constexpr int64_t kMaxShardSamples = 1000000;
 
 struct ShardSample {
-  cv::Mat rgb;         // CV_8UC3, RGB order, the synthetic observation
-  cv::Mat mask;        // CV_8UC1 0/255: the target's full silhouette (occluders ignored)
-  cv::Mat mask_visib;  // CV_8UC1 0/255: the target's visible pixels
-  Intrinsics k;        // camera of `rgb`, pixels
-  int obj_id = 0;      // BOP object id of the target
-  Rigid3d cam_from_model;               // target pose, mm, OpenCV camera
-  std::vector<int> occluder_ids;        // BOP ids of the objects drawn in front (<= kMaxShardOccluders)
-  std::vector<Rigid3d> occluder_poses;  // their cam_from_model, one per id
+  cv::Mat rgb;                                      // CV_8UC3, RGB order, the synthetic observation
+  cv::Mat mask;                                     // CV_8UC1 0/255: the target's full silhouette (occluders ignored)
+  cv::Mat mask_visib;                               // CV_8UC1 0/255: the target's visible pixels
+  Intrinsics k;                                     // camera of `rgb`, pixels
+  int obj_id = 0;                                   // BOP object id of the target
+  Rigid3d cam_from_model;                           // target pose, mm, OpenCV camera
+  std::vector<int> occluder_ids;                    // BOP ids of the objects drawn in front (<= kMaxShardOccluders)
+  std::vector<Rigid3d> occluder_poses;              // their cam_from_model, one per id
   std::array<int, 4> bbox_obj{{-1, -1, -1, -1}};    // x, y, w, h of `mask` (BOP's: w = max - min)
   std::array<int, 4> bbox_visib{{-1, -1, -1, -1}};  // x, y, w, h of `mask_visib` (BOP's)
-  int px_count_all = 0;    // non-zero pixels of `mask`
-  int px_count_visib = 0;  // non-zero pixels of `mask_visib`
-  uint64_t seed = 0;       // the frame's own seed (DeriveSeed of the shard's base seed)
+  int px_count_all = 0;                             // non-zero pixels of `mask`
+  int px_count_visib = 0;                           // non-zero pixels of `mask_visib`
+  uint64_t seed = 0;                                // the frame's own seed (DeriveSeed of the shard's base seed)
 };
 
 // The shard-level attributes.
 struct ShardHeader {
-  int shard_index = 0;       // position of the shard in its set
-  uint64_t base_seed = 0;    // the run's --seed
-  std::string config_hash;   // OptionsHash of the generating configuration
+  int shard_index = 0;              // position of the shard in its set
+  uint64_t base_seed = 0;           // the run's --seed
+  std::string config_hash;          // OptionsHash of the generating configuration
   std::string rgb_format = ".jpg";  // ".jpg" or ".png": how `rgb` is encoded
-  int jpeg_quality = 95;     // JPEG quality when rgb_format is ".jpg"
+  int jpeg_quality = 95;            // JPEG quality when rgb_format is ".jpg"
 };
 
 }  // namespace ppc

@@ -10,8 +10,7 @@
 
 namespace ppc {
 
-ShardWriter::ShardWriter(std::string path, ShardHeader header)
-    : path_(std::move(path)), header_(std::move(header)) {
+ShardWriter::ShardWriter(std::string path, ShardHeader header) : path_(std::move(path)), header_(std::move(header)) {
   PPC_CHECK_MSG(header_.rgb_format == ".jpg" || header_.rgb_format == ".png",
                 "rgb_format must be .jpg or .png, got " << header_.rgb_format);
   PPC_CHECK_GE(header_.shard_index, 0);
