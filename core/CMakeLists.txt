@@ -1,10 +1,11 @@
 # libppc_core: the layers, acyclic:
-#   util <- geometry <- io <- {render, model, metrics} <- {refine, synth} <- training
+#   util <- geometry <- io <- {plot, render, model, metrics} <- {refine, synth} <- training
 # (synth: the synthetic observations of ppc_datagen and ppc_train; training: the critic's training
 # data and loop). The executables' libraries (datagen/, train/, eval/) sit side by side on top.
 add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(io)
+add_subdirectory(plot)
 add_subdirectory(render)
 add_subdirectory(model)
 add_subdirectory(metrics)

@@ -25,10 +25,9 @@ namespace {
 void CheckArgs(const DatagenArgs& a) {
   if (a.dataset.empty()) throw UsageError("--dataset is required (a BOP root with models/models_info.json)");
   if (a.out.empty()) throw UsageError("--out is required");
-  if (a.format != "hdf5" && a.format != "bop") throw UsageError("--format must be hdf5 or bop, got " + a.format);
   if (!a.like.empty()) {
-    if (a.format != "bop")
-      throw UsageError("--like writes a BOP split: it needs --format bop, got --format " + a.format);
+    if (a.format != SynthFormat::kBop)
+      throw UsageError("--like writes a BOP split: it needs --format bop, got --format " + EnumName(a.format));
     if (!a.obj_ids.empty()) throw UsageError("--like renders the split's own instances: drop --obj");
     if (a.frames != 0 || a.num_shards != 0 || a.shard_index >= 0) {
       throw UsageError(
@@ -131,7 +130,7 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
     throw UsageError("--shard-index " + std::to_string(args.shard_index) + " is out of range: there are " +
                      std::to_string(plan.num_shards) + " shards");
   }
-  if (args.format == "bop") CheckSplitMadeAlike(args.out, options, Record(args, plan));
+  if (args.format == SynthFormat::kBop) CheckSplitMadeAlike(args.out, options, Record(args, plan));
   SynthRunRecord record = Record(args, plan);
   OutputContext context;
   context.obj_ids = args.obj_ids;
@@ -141,7 +140,7 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
   }
   context.seed = args.seed;
   context.out = args.out;
-  if (args.format == "hdf5") {
+  if (args.format == SynthFormat::kHdf5) {
     // Before the run files are replaced: which finished shards are this run's, and none that is not.
     const ShardHashes earlier = AcceptedShardHashes(args.out, options, record);
     record.earlier_shard_hashes.assign(earlier.accepted.begin() + 1, earlier.accepted.end());
@@ -152,18 +151,19 @@ DatagenSummary RunDatagen(const DatagenArgs& args) {
   }
   context.config_hash = WriteSynthRunFiles(options, record, args.out);
 
-  FrameGenerator generator(options, dataset, args.obj_ids, backgrounds, args.format == "bop");
+  FrameGenerator generator(options, dataset, args.obj_ids, backgrounds, args.format == SynthFormat::kBop);
   PPC_LOG_INFO("ppc_datagen: GL_RENDERER {}, {}, {} frames in {} shards{}", generator.gl_renderer(),
-               backgrounds.Describe(), plan.frames, plan.num_shards, args.format == "hdf5" ? " per object" : "");
+               backgrounds.Describe(), plan.frames, plan.num_shards,
+               args.format == SynthFormat::kHdf5 ? " per object" : "");
   context.options = &options;
   context.generator = &generator;
   int64_t total = 0;
   for (int s : context.shards) total += plan.End(s) - plan.Begin(s);
-  if (args.format == "hdf5") total *= static_cast<int64_t>(args.obj_ids.size());
+  if (args.format == SynthFormat::kHdf5) total *= static_cast<int64_t>(args.obj_ids.size());
   Progress progress("datagen frames", total);
   context.progress = &progress;
   context.on_frame = AbortHook();
-  const OutputStats stats = args.format == "hdf5" ? WriteHdf5Shards(context) : WriteBopSplit(context);
+  const OutputStats stats = args.format == SynthFormat::kHdf5 ? WriteHdf5Shards(context) : WriteBopSplit(context);
   progress.Finish();
   return Summarise(stats, progress, generator.gl_renderer());
 }

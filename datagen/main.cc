@@ -32,8 +32,7 @@ int main(int argc, char** argv) {
       ->check(ppc::IntInRange(0, 999999));
   app.add_option("--num-shards", args.num_shards, "number of shards (default: frames / output.frames_per_shard)")
       ->check(ppc::IntInRange(1, 999999));
-  app.add_option("--format", args.format, "hdf5 (training shards) or bop (a BOP split)")
-      ->check(CLI::IsMember({"hdf5", "bop"}));
+  ppc::AddEnumOption(&app, "--format", &args.format, "hdf5 (training shards) or bop (a BOP split)");
   app.add_option("--frames", args.frames, "frames (per object for hdf5), overrides output.frames")
       ->check(ppc::IntInRange(1, 100000000));
   app.add_option("--seed", args.seed, "base seed")->check(ppc::SeedValue());

@@ -38,7 +38,7 @@ double ForwardMsPerSample(const CriticOptions& co, int batch, int repeats, const
 nlohmann::json BenchCritic(BenchContext& ctx) {
   const torch::Device device = PickDevice(ctx.eval.critic.device, "critic.device");
   CriticOptions paper;
-  paper.backbone = "flownets";
+  paper.backbone = Backbone::kFlowNetS;
   paper.input_size = 512;
   paper.width = 1.0;
   paper.fc_hidden = 1024;

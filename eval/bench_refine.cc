@@ -68,7 +68,7 @@ nlohmann::json BenchRefine(BenchContext& ctx) {
   const int mesh_id = renderer.AddMesh(mesh);
   RefineOptions ro = ctx.eval.refine;
   ro.iterations = o.iterations;
-  const int per_instance = ro.gradient == "central" ? 13 : 7;
+  const int per_instance = EvaluationsPerIteration(ro.gradient);
 
   // One measurement: `instances` objects refined jointly (as ppc_eval refine does with the objects of
   // --batch-frames frames). Returns {iteration s, forward s, patch s, forward-in-iteration s}.

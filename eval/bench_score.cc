@@ -16,13 +16,13 @@ nlohmann::json BenchScore(BenchContext& ctx) {
   Rng rng(DeriveSeed(7, 2));
   Eigen::Matrix3Xd points(3, num_points);
   for (int i = 0; i < num_points; ++i) {
-    const Eigen::Vector3d d = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
+    const Eigen::Vector3d d = RandomUnitVector(rng);
     points.col(i) = Eigen::Vector3d(60 * d.x(), 40 * d.y(), 25 * d.z());
   }
   std::vector<std::pair<Rigid3d, Rigid3d>> poses;
   for (int i = 0; i < num_estimates; ++i) {
     const Rigid3d gt(RandomRotation(rng), Eigen::Vector3d(0, 0, 800));
-    const Eigen::Vector3d axis = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
+    const Eigen::Vector3d axis = RandomUnitVector(rng);
     const Rigid3d est(ExpSO3(axis * DegToRad(Uniform(rng, 0, 10))) * gt.rotation,
                       gt.translation + Eigen::Vector3d(Normal(rng, 0, 5), Normal(rng, 0, 5), Normal(rng, 0, 5)));
     poses.emplace_back(est, gt);

@@ -20,11 +20,6 @@ namespace {
 
 double Magnitude(double m, bool jitter, Rng& rng) { return jitter ? std::abs(Normal(rng, m, 0.25 * m)) : m; }
 
-Eigen::Vector3d RandomUnitVector(Rng& rng) {
-  Eigen::Vector3d v(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1));
-  return v.normalized();
-}
-
 }  // namespace
 
 void PerturbOptions::Check() const {

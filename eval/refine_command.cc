@@ -422,11 +422,9 @@ void SetupRefine(CLI::App& app) {
       ->check(IntInRange(0, 100000));
   sub->add_option("--shard-index", opt->shard_index, "this run's shard, 0 .. --num-shards - 1")
       ->check(IntInRange(0, 99999));
-  auto time = std::make_shared<std::string>("total");
-  sub->add_option("--time", *time, "the output's time column: total (proposal + refinement per image, BOP) or refine")
-      ->check(CLI::IsMember({"total", "refine"}));
-  sub->callback([opt, time]() {
-    opt->time_mode = *time == "refine" ? RefineTimeMode::kRefine : RefineTimeMode::kTotal;
+  AddEnumOption(sub, "--time", &opt->time_mode,
+                "the output's time column: total (proposal + refinement per image, BOP) or refine");
+  sub->callback([opt]() {
     CheckCommandLine(*opt);
     RunRefine(*opt);
   });

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "core/util/enum_names.h"
+
 namespace ppc {
 
 // What the refined CSV's `time` column holds.
@@ -24,6 +26,12 @@ enum class RefineTimeMode {
   kTotal,   // proposal time + refinement time of the image (BOP: the whole method)
   kRefine,  // refinement time of the image alone
 };
+
+inline const EnumNameTable<RefineTimeMode>& EnumNames(RefineTimeMode) {
+  static const EnumNameTable<RefineTimeMode> names = {{RefineTimeMode::kTotal, "total"},
+                                                      {RefineTimeMode::kRefine, "refine"}};
+  return names;
+}
 
 struct RefineCommandOptions {
   std::string config;                  // configs/eval/*.yaml (empty: defaults)

@@ -24,10 +24,6 @@ void ScoreOptions::Check() const {
   if (dataset.empty()) throw ConfigError("ppc_eval score: --dataset is required");
   if (split.empty()) throw ConfigError("ppc_eval score: --split is required (e.g. test)");
   if (results.empty()) throw ConfigError("ppc_eval score: at least one --results FILE is required");
-  ParseTableFormat(table);
-  if (bop != "auto" && bop != "on" && bop != "off") {
-    throw ConfigError("ppc_eval score: --bop '" + bop + "': expected auto, on or off");
-  }
   if (!instances.empty() && results.size() > 1) {
     throw ConfigError(
         "ppc_eval score: --instances takes one --results file; with several use --out DIR "
@@ -71,12 +67,11 @@ void SetupScore(CLI::App& app) {
                          ->delimiter(',')
                          ->expected(0, 1000);
   sub->add_option("--json", opt->json, "write the recalls as JSON here (- : standard output)");
-  sub->add_option("--table", opt->table, "printed table format: md, latex or csv")->capture_default_str();
+  AddEnumOption(sub, "--table", &opt->table, "printed table format");
   sub->add_option("--out", opt->out, "write scores.{json,md,tex,csv} and instances_<column>.csv into this folder");
   sub->add_option("--instances", opt->instances,
                   "write the per-instance CSV (errors, pass flags) here (- : standard output)");
-  sub->add_option("--bop", opt->bop, "BOP 19 metrics: auto (when scene_gt_info and the image width are there), on, off")
-      ->capture_default_str();
+  AddEnumOption(sub, "--bop", &opt->bop, "BOP 19 metrics: auto when scene_gt_info and the image width are there");
   sub->add_flag("--no-vsd", opt->no_vsd, "skip VSD (no depth reading or rendering)");
   BopOptions& b = opt->bop_metrics;
   sub->add_option("--mssd-th", b.mssd_th, "MSSD thresholds, x diameter")->delimiter(',')->capture_default_str();
@@ -187,7 +182,7 @@ int DatasetImageWidth(const std::string& root) {
 
 // Whether the BOP metrics can be scored; a warning (auto) or an IoError (on) when not.
 std::optional<BopOptions> ResolveBop(const ScoreOptions& o, const BopDataset& dataset, const ScoringSet& set) {
-  if (o.bop == "off") return std::nullopt;
+  if (o.bop == BopMetricsMode::kOff) return std::nullopt;
   std::string why;
   if (!set.scenes_without_gt_info.empty()) {
     const int scene_id = *set.scenes_without_gt_info.begin();
@@ -202,7 +197,7 @@ std::optional<BopOptions> ResolveBop(const ScoreOptions& o, const BopDataset& da
     why = "the image width for MSPD is unknown: no 'width' in " + dataset.root() + "/camera.json; pass --im-width";
   }
   if (why.empty()) return b;
-  if (o.bop == "on") throw IoError("ppc_eval score --bop on: " + why);
+  if (o.bop == BopMetricsMode::kOn) throw IoError("ppc_eval score --bop on: " + why);
   Warn("BOP 19 metrics (ar_vsd, ar_mssd, ar_mspd, ar) not scored, reported null: " + why + "; --bop off silences this");
   return std::nullopt;
 }
@@ -260,7 +255,7 @@ void WarnNoValidInstances(const RecallTable& table, const std::string& source) {
 
 int RunScore(const ScoreOptions& options) {
   options.Check();
-  const TableFormat format = ParseTableFormat(options.table);
+  const TableFormat format = options.table;
   const BopDataset dataset(options.dataset);
   std::vector<Target> targets;
   if (!options.targets.empty()) targets = ReadTargets(options.targets);

@@ -25,29 +25,41 @@
 #include <vector>
 
 #include "core/metrics/recall.h"
+#include "core/metrics/tables.h"
+#include "core/util/enum_names.h"
 
 namespace ppc {
 
+// Whether the BOP 19 metrics are scored: auto (when scene_gt_info and the image width are there,
+// else a warning and null), on (else an error), off.
+enum class BopMetricsMode { kAuto, kOn, kOff };
+
+inline const EnumNameTable<BopMetricsMode>& EnumNames(BopMetricsMode) {
+  static const EnumNameTable<BopMetricsMode> names = {
+      {BopMetricsMode::kAuto, "auto"}, {BopMetricsMode::kOn, "on"}, {BopMetricsMode::kOff, "off"}};
+  return names;
+}
+
 struct ScoreOptions {
-  std::string dataset;               // BOP dataset root (models/ + split folders)
-  std::string split;                 // split folder, e.g. test
-  std::vector<std::string> results;  // BOP results CSVs or folders of shards (merged), one column each
-  std::string targets;               // test_targets_bop19.json-style file; empty: every GT instance
-  std::vector<int> objects;          // --obj: scored objects; empty: every object in the target frames
-  bool symmetric_given = false;      // --symmetric was passed (even empty)
-  std::vector<int> symmetric;        // with symmetric_given: exactly these objects use ADD-S
-  std::string json;                  // output JSON path (optional)
-  std::string table = "md";          // printed table: md, latex or csv
-  std::string out;                   // output folder for scores.{json,md,tex,csv} (optional)
-  std::string instances;             // per-instance CSV path (optional; one results file)
-  std::string bop = "auto";          // BOP 19 metrics: auto, on or off
-  bool no_vsd = false;               // --no-vsd: skip VSD
-  int im_width = 0;                  // px for MSPD; 0: <dataset>/camera.json "width"
-  std::string vsd_dump;              // hidden --vsd-dump DIR: depth arrays for tools/check_bop_metrics.py
-  MetricOptions metrics;             // thresholds (paper values by default)
-  BopOptions bop_metrics;            // BOP 19 thresholds (BOP's values by default; image_width unused)
-  // ConfigError for a missing --dataset/--split/--results, an unknown table format or --bop mode,
-  // a non-positive threshold, or --instances with several results files.
+  std::string dataset;                         // BOP dataset root (models/ + split folders)
+  std::string split;                           // split folder, e.g. test
+  std::vector<std::string> results;            // BOP results CSVs or folders of shards (merged), one column each
+  std::string targets;                         // test_targets_bop19.json-style file; empty: every GT instance
+  std::vector<int> objects;                    // --obj: scored objects; empty: every object in the target frames
+  bool symmetric_given = false;                // --symmetric was passed (even empty)
+  std::vector<int> symmetric;                  // with symmetric_given: exactly these objects use ADD-S
+  std::string json;                            // output JSON path (optional)
+  TableFormat table = TableFormat::kMarkdown;  // printed table: md, latex or csv
+  std::string out;                             // output folder for scores.{json,md,tex,csv} (optional)
+  std::string instances;                       // per-instance CSV path (optional; one results file)
+  BopMetricsMode bop = BopMetricsMode::kAuto;  // BOP 19 metrics: auto, on or off
+  bool no_vsd = false;                         // --no-vsd: skip VSD
+  int im_width = 0;                            // px for MSPD; 0: <dataset>/camera.json "width"
+  std::string vsd_dump;                        // hidden --vsd-dump DIR: depth arrays for tools/check_bop_metrics.py
+  MetricOptions metrics;                       // thresholds (paper values by default)
+  BopOptions bop_metrics;                      // BOP 19 thresholds (BOP's values by default; image_width unused)
+  // ConfigError for a missing --dataset/--split/--results, a non-positive threshold, or --instances with several
+  // results files.
   void Check() const;
 };
 

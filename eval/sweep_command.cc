@@ -12,6 +12,7 @@
 #include "core/io/bop/dataset.h"
 #include "core/io/bop/frame_images.h"
 #include "core/io/image.h"
+#include "core/plot/plot.h"
 #include "core/refine/oracle_error.h"
 #include "core/util/check.h"
 #include "core/util/config.h"
@@ -19,7 +20,6 @@
 #include "core/util/fs.h"
 #include "core/util/logging.h"
 #include "eval/eval_objects.h"
-#include "eval/plot.h"
 
 namespace ppc {
 namespace {
@@ -41,9 +41,9 @@ FrameSpec ParseFrame(const std::string& text) {
   return f;
 }
 
-Eigen::Vector3d Axis(const std::string& name) {
-  if (name == "x") return Eigen::Vector3d::UnitX();
-  if (name == "y") return Eigen::Vector3d::UnitY();
+Eigen::Vector3d Axis(SweepAxis axis) {
+  if (axis == SweepAxis::kX) return Eigen::Vector3d::UnitX();
+  if (axis == SweepAxis::kY) return Eigen::Vector3d::UnitY();
   return Eigen::Vector3d::UnitZ();
 }
 
@@ -69,7 +69,7 @@ void SweepFrame(const SweepCommandOptions& args,
       ReadFrameRgb(dataset.RgbPath(args.split, spec.scene_id, spec.im_id), k, DatasetImageSize(dataset.root()));
   std::vector<double> angles;
   std::vector<Rigid3d> poses;
-  const bool depth = args.axis == "depth";
+  const bool depth = args.axis == SweepAxis::kDepth;
   for (double a = -args.range_deg; a <= args.range_deg + 1e-9; a += args.step_deg) {
     angles.push_back(a);
     if (depth) {  // t scaled by 1 + a %: the centre's projection stays, the object moves along its ray
@@ -99,17 +99,19 @@ void SweepFrame(const SweepCommandOptions& args,
                                        spec.obj_id, depth ? "_depth" : "");
   WriteFileAtomic(stem + ".csv", csv);
   const size_t best = std::min_element(estimated.begin(), estimated.end()) - estimated.begin();
-  const std::vector<PlotCurve> curves = {
-      {args.critics == "oracle" ? "estimated (oracle)" : "estimated (critic)", estimated, cv::Scalar(30, 90, 200)},
-      {"true eq. (1)", truth, cv::Scalar(0, 0, 0)}};
-  const std::vector<PlotMarker> markers = {
-      {angles[best], estimated[best],
-       fmt::format("est. min {:+.{}f} {}", angles[best], depth ? 1 : 0, depth ? "%" : "deg"), cv::Scalar(200, 30, 30)}};
-  const std::string what = depth ? "depth along the ray" : "rotation about camera " + args.axis + " axis";
-  WriteImage(PlotCurves(angles, curves, markers,
-                        fmt::format("scene {} image {} object {}: {}", spec.scene_id, spec.im_id, spec.obj_id, what),
-                        depth ? "depth change (%)" : "rotation (deg)", "error (px, 512 patch)"),
-             stem + ".png");
+  PlotContent plot;
+  plot.series = {{args.critics == "oracle" ? "estimated (oracle)" : "estimated (critic)", angles, estimated,
+                  cv::Scalar(30, 90, 200)},
+                 {"true eq. (1)", angles, truth, cv::Scalar(0, 0, 0)}};
+  plot.markers = {{angles[best], estimated[best],
+                   fmt::format("est. min {:+.{}f} {}", angles[best], depth ? 1 : 0, depth ? "%" : "deg"),
+                   cv::Scalar(200, 30, 30)}};
+  const std::string what = depth ? "depth along the ray" : "rotation about camera " + EnumName(args.axis) + " axis";
+  PlotSpec spec_png;
+  spec_png.title = fmt::format("scene {} image {} object {}: {}", spec.scene_id, spec.im_id, spec.obj_id, what);
+  spec_png.x_label = depth ? "depth change (%)" : "rotation (deg)";
+  spec_png.y_label = fmt::format("error (px, {} patch)", config.refine.reference_patch_size);
+  WritePlotPng({DrawPlot(spec_png, plot)}, stem + ".png");
   std::cout << fmt::format("ppc_eval sweep {}: estimated minimum at {:+.1f} {} ({:.2f} px), true error there {:.2f} px",
                            stem, angles[best], depth ? "%" : "deg", estimated[best], truth[best])
             << std::endl;
@@ -121,15 +123,16 @@ void SweepCommandOptions::Check() const {
   PPC_CHECK_MSG(!dataset.empty(), "--dataset is required");
   PPC_CHECK_MSG(!out.empty(), "--out is required");
   PPC_CHECK_MSG(!frames.empty(), "--frames is required");
-  PPC_CHECK_MSG(axis == "x" || axis == "y" || axis == "z" || axis == "depth", "--axis must be x, y, z or depth");
-  PPC_CHECK_MSG(axis != "depth" || range_deg < 100.0, "--axis depth: --range-deg (in percent) must be below 100");
+  PPC_CHECK_MSG(axis != SweepAxis::kDepth || range_deg < 100.0,
+                "--axis depth: --range-deg (in percent) must be below 100");
   PPC_CHECK_GT(range_deg, 0.0);
   PPC_CHECK_GT(step_deg, 0.0);
   const double points = 2.0 * range_deg / step_deg + 1.0;  // checked before anything is allocated
   PPC_CHECK_MSG(points <= kMaxSweepPoints, fmt::format("--range-deg {:g} and --step-deg {:g} make {:.3g} sweep points, "
                                                        "more than {}; take a larger step",
                                                        range_deg, step_deg, points, kMaxSweepPoints));
-  PPC_CHECK_MSG(axis == "depth" || range_deg <= 180.0, "--range-deg is a half range of rotation: at most 180 degrees");
+  PPC_CHECK_MSG(axis == SweepAxis::kDepth || range_deg <= 180.0,
+                "--range-deg is a half range of rotation: at most 180 degrees");
   for (const std::string& f : frames) ParseFrame(f);
 }
 
@@ -162,7 +165,7 @@ void SetupSweep(CLI::App& app) {
   sub->add_option("--critics", opt->critics,
                   "folder of obj_XXXXXX/ critics, 'generic' (the shipped critic), a checkpoint file, or 'oracle'");
   sub->add_option("--frames", opt->frames, "scene:im:obj (repeatable / comma separated)")->required()->delimiter(',');
-  sub->add_option("--axis", opt->axis, "camera axis x, y or z of the rotation, or depth (along the ray)");
+  AddEnumOption(sub, "--axis", &opt->axis, "camera axis of the rotation, or depth (along the ray)");
   sub->add_option("--range-deg", opt->range_deg, "half range, degrees (depth: percent)");
   sub->add_option("--step-deg", opt->step_deg, "step, degrees (depth: percent)");
   sub->add_option("--out", opt->out, "output folder")->required();

@@ -12,7 +12,18 @@
 #include <string>
 #include <vector>
 
+#include "core/util/enum_names.h"
+
 namespace ppc {
+
+// What a sweep varies: a rotation about the camera's x, y or z axis, or the depth along the ray.
+enum class SweepAxis { kX, kY, kZ, kDepth };
+
+inline const EnumNameTable<SweepAxis>& EnumNames(SweepAxis) {
+  static const EnumNameTable<SweepAxis> names = {
+      {SweepAxis::kX, "x"}, {SweepAxis::kY, "y"}, {SweepAxis::kZ, "z"}, {SweepAxis::kDepth, "depth"}};
+  return names;
+}
 
 struct SweepCommandOptions {
   std::string config;
@@ -21,7 +32,7 @@ struct SweepCommandOptions {
   std::string split = "test";
   std::string critics = "oracle";
   std::vector<std::string> frames;  // "scene:im:obj"
-  std::string axis = "y";           // camera axis of the rotation, or "depth"
+  SweepAxis axis = SweepAxis::kY;   // camera axis of the rotation, or depth
   double range_deg = 30.0;
   double step_deg = 1.0;
   std::string out;  // output folder

@@ -3,11 +3,15 @@ find_package(Catch2 REQUIRED)
 add_library(ppc_test_main STATIC support/test_main.cc support/temp_dir.cc support/log_capture.cc)
 target_include_directories(ppc_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ppc_test_main PUBLIC Catch2::Catch2 ppc_util Eigen3::Eigen)
+# The synthetic BOP datasets of the tests (tests/support/synthetic_bop.h).
+add_library(ppc_test_bop STATIC support/synthetic_bop.cc)
+target_link_libraries(ppc_test_bop PUBLIC ppc_test_main ppc_io)
+ppc_set_warnings(ppc_test_bop)
 
 
 add_subdirectory(util)
 add_subdirectory(geometry)
-foreach(dir io render objects model metrics refine synth datagen train eval cli e2e photoreal tools robustness)
+foreach(dir io plot render objects model metrics refine synth datagen train eval cli e2e photoreal tools robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -17,6 +17,7 @@ PACKAGES=(
   nlohmann-json3-dev
   libspdlog-dev libfmt-dev
   git
+  clang-format  # tools/check_format.sh and its test: the C++ files as .clang-format says
   # The test suite's independent checks: h5py opens the shards, torch writes a FlowNet2-S-shaped
   # checkpoint for the converter round trip, numpy recomputes the metrics.
   python3 python3-numpy python3-h5py python3-torch

@@ -1,5 +1,6 @@
 // The training-curves PNG: training loss and validation MAE (left) and validation Spearman over all
-// samples and near ones (right) against the epoch, drawn with OpenCV (axes, ticks, labels, legend).
+// samples and near ones (right) against the epoch; and the validation scatter. Drawn with ppc's one
+// plotting engine (core/plot/plot.h).
 #pragma once
 
 #include <string>

@@ -83,7 +83,7 @@ void RunFiles::WriteValPredictions(const std::vector<ValPrediction>& predictions
   std::string text = "sample,kind,magnitude,true_px,target_px,predicted_px\n";
   for (size_t i = 0; i < predictions.size(); ++i) {
     const ValPrediction& p = predictions[i];
-    text += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g}\n", i, p.kind, p.magnitude, p.true_px, p.target_px,
+    text += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g}\n", i, EnumName(p.kind), p.magnitude, p.true_px, p.target_px,
                         p.predicted_px);
   }
   WriteFileAtomic(out_ + "/val_predictions.csv", text);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/util/enum_names.h"
 #include "core/util/errors.h"
 
 namespace ppc {
@@ -41,6 +42,27 @@ int RunApp(CLI::App& app, const std::string& tool, int argc, char** argv, const 
 // Each applies to every element of a list option.
 CLI::Validator IntInRange(long long min, long long max);
 CLI::Validator SeedValue();
+
+// An option taking one of an enum's names (core/util/enum_names.h), e.g. `--table md`: --help shows
+// the choices and the default's name; any other value is a usage error (exit 2) naming the flag and
+// the choices: "--table: expected one of md, latex, csv, got 'html'".
+template <typename E>
+CLI::Option* AddEnumOption(CLI::App* app, const std::string& name, E* value, const std::string& description) {
+  CLI::Validator names(
+      [](std::string& input) -> std::string {
+        for (const auto& [e, n] : EnumNames(E{})) {
+          if (n == input) {
+            input = std::to_string(static_cast<long long>(e));
+            return {};
+          }
+        }
+        return "expected one of " + EnumChoices<E>() + ", got '" + input + "'";
+      },
+      EnumChoices<E>(), "");
+  return app->add_option(name, *value, description + " (" + EnumChoices<E>() + ")")
+      ->transform(names)
+      ->default_str(EnumName(*value));
+}
 
 // Where the results table and the one-line summary go: stdout, or stderr when one of `outputs` is
 // "-" (standard output, core/util/fs.h), so that the output stream holds that output alone.

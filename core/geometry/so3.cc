@@ -54,6 +54,14 @@ Eigen::Matrix3d RandomRotation(Rng& rng) {
   return q.toRotationMatrix();
 }
 
+Eigen::Vector3d RandomUnitVector(Rng& rng) {
+  // The draws keep the order of the expressions this function replaced (proposal_sampler.cc,
+  // perturb_command.cc), so every seeded stream gives the bytes it gave before.
+  Eigen::Vector3d v(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1));
+  while (v.norm() < 1e-9) v = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1));
+  return v.normalized();
+}
+
 Eigen::Matrix3d ProjectToRotation(const Eigen::Matrix3d& m) {
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();

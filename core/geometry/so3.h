@@ -26,6 +26,10 @@ double RotationAngleDeg(const Eigen::Matrix3d& rotation);
 // Uniformly distributed rotation over SO(3) (normalised Gaussian quaternion).
 Eigen::Matrix3d RandomRotation(Rng& rng);
 
+// Uniformly distributed unit vector (normalised Gaussian vector, drawn again in the practically
+// impossible case of a norm below 1e-9): a random rotation axis.
+Eigen::Vector3d RandomUnitVector(Rng& rng);
+
 // The nearest rotation to `m` in Frobenius norm (SVD projection), e.g. for R read from text.
 Eigen::Matrix3d ProjectToRotation(const Eigen::Matrix3d& m);
 

@@ -64,10 +64,34 @@ bool IsPlyIntegerType(const std::string& type) {
   return PlyTypeBytes(type) > 0 && type.find("float") == std::string::npos && type != "double";
 }
 
+// Whether the ASCII word `w` is a value of the PLY scalar type `type`: for the integer types an
+// integer in the type's range, for float/float32 a finite number of float range, for
+// double/float64 a finite number; at most 64 characters. (assimp allocated 32 GB on a vertex line
+// whose float x was an 85-digit integer; found by fuzz/ply_mesh.)
+bool FitsPlyType(const std::string& w, const std::string& type) {
+  if (w.empty() || w.size() > 64) return false;
+  if (IsPlyIntegerType(type)) {
+    const size_t digits = w[0] == '-' || w[0] == '+' ? 1 : 0;
+    if (w.size() == digits || w.size() - digits > 10 ||
+        !std::all_of(w.begin() + static_cast<long>(digits), w.end(), ::isdigit))
+      return false;
+    const long long v = std::stoll(w);
+    const int bits = 8 * PlyTypeBytes(type);
+    if (type[0] == 'u') return v >= 0 && v < (1LL << bits);
+    return v >= -(1LL << (bits - 1)) && v < (1LL << (bits - 1));
+  }
+  char* end = nullptr;
+  const double v = std::strtod(w.c_str(), &end);
+  if (end != w.c_str() + w.size() || !std::isfinite(v)) return false;
+  return PlyTypeBytes(type) == 8 || std::abs(v) <= 3.4028234663852886e38;
+}
+
 struct PlyProperty {
   int bytes = 0;        // scalar: its size; list: the size of one item
   int count_bytes = 0;  // list: the size of its count (> 0); scalar: 0
   bool count_signed = false;
+  std::string type;        // scalar: its type; list: the items' type
+  std::string count_type;  // list: the count's type
 };
 struct PlyElement {
   long long count = 0;
@@ -174,6 +198,8 @@ void CheckPlyComplete(const std::string& path) {
       property.bytes = PlyTypeBytes(list ? c : a);
       property.count_bytes = list ? PlyTypeBytes(b) : 0;
       property.count_signed = list && b[0] != 'u';
+      property.type = list ? c : a;
+      property.count_type = list ? b : "";
       elements.back().properties.push_back(property);
     } else if (key == "end_header") {
       // Exactly "end_header": assimp reads past one followed by other bytes.
@@ -189,14 +215,12 @@ void CheckPlyComplete(const std::string& path) {
   if (!ended) fail("truncated PLY header (no end_header)");
   if (!binary) {
     // Walks the body line by line, as PLY writers lay it out and assimp reads it: one element
-    // instance per line, each scalar a number, each list a count and that
-    // many numbers, nothing more. assimp reserves a list before reading it (a 150-byte file with
+    // instance per line, each scalar a value of its declared type, each list a count and that
+    // many values, nothing more. assimp reserves a list before reading it (a 150-byte file with
     // the face line "3000000000 0 1 2" made it allocate 12 GB) and reads a word such as "0/0" as
     // two values, so that a later line's number became a list length (both found by fuzz/ply_mesh).
-    const auto is_number = [](const std::string& w) {
-      char* end = nullptr;
-      std::strtod(w.c_str(), &end);
-      return !w.empty() && end == w.c_str() + w.size();
+    const auto value_error = [](const std::string& w, const std::string& type) {
+      return "'" + w.substr(0, 40) + (w.size() > 40 ? "..." : "") + "' is not a value of type " + type;
     };
     size_t at = pos;
     int line_no = 0;
@@ -220,19 +244,20 @@ void CheckPlyComplete(const std::string& path) {
         for (const PlyProperty& p : elements[e].properties) {
           if (w >= words.size()) bad("fewer values than the header declares");
           if (p.count_bytes == 0) {
-            if (!is_number(words[w])) bad("'" + words[w].substr(0, 40) + "' is not a number");
+            if (!FitsPlyType(words[w], p.type)) bad(value_error(words[w], p.type));
             ++w;
             continue;
           }
           const std::string& count = words[w++];
-          if (count.empty() || count.size() > 18 || !std::all_of(count.begin(), count.end(), ::isdigit))
-            bad("a list length '" + count.substr(0, 40) + "' that is not a count");
+          if (count.empty() || count.size() > 18 || !std::all_of(count.begin(), count.end(), ::isdigit) ||
+              !FitsPlyType(count, p.count_type))
+            bad("a list length '" + count.substr(0, 40) + "' that is not a count of type " + p.count_type);
           const long long n = std::stoll(count);
           if (n > static_cast<long long>(words.size() - w))
             bad("truncated PLY list: a list of " + count + " values where the line has " +
                 std::to_string(words.size() - w));
           for (long long k = 0; k < n; ++k, ++w)
-            if (!is_number(words[w])) bad("'" + words[w].substr(0, 40) + "' is not a number");
+            if (!FitsPlyType(words[w], p.type)) bad(value_error(words[w], p.type));
         }
         if (w < words.size()) bad("more values than the header declares");
       }

@@ -10,13 +10,6 @@
 
 namespace ppc {
 
-TableFormat ParseTableFormat(const std::string& name) {
-  if (name == "md") return TableFormat::kMarkdown;
-  if (name == "latex") return TableFormat::kLatex;
-  if (name == "csv") return TableFormat::kCsv;
-  throw ConfigError("unknown table format '" + name + "'; expected md, latex or csv");
-}
-
 const char* TableExtension(TableFormat format) {
   switch (format) {
     case TableFormat::kMarkdown:

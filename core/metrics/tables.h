@@ -9,13 +9,18 @@
 #include <vector>
 
 #include "core/metrics/recall.h"
+#include "core/util/enum_names.h"
 
 namespace ppc {
 
 enum class TableFormat { kMarkdown, kLatex, kCsv };
 
-// "md" | "latex" | "csv"; ConfigError otherwise.
-TableFormat ParseTableFormat(const std::string& name);
+inline const EnumNameTable<TableFormat>& EnumNames(TableFormat) {
+  static const EnumNameTable<TableFormat> names = {
+      {TableFormat::kMarkdown, "md"}, {TableFormat::kLatex, "latex"}, {TableFormat::kCsv, "csv"}};
+  return names;
+}
+
 // File extension without the dot: md, tex, csv.
 const char* TableExtension(TableFormat format);
 

@@ -128,6 +128,61 @@ void LoadModule(torch::serialize::InputArchive& archive, const std::string& path
   }
 }
 
+// libtorch's Optimizer::save keys the state by each parameter's tensor address, so that the same
+// state gave other bytes in every process (the keys, and with them the order of the records). The
+// Adam state is written under "optimizer_by_index" instead: group g's options as "options_g", the
+// state of its parameter j as "state_g_j". Same state, same bytes; libtorch's "optimizer" record of
+// checkpoints written before is still read.
+constexpr const char* kAdamByIndex = "optimizer_by_index";
+
+std::string StateKey(const torch::Tensor& param) { return c10::guts::to_string(param.unsafeGetTensorImpl()); }
+
+void SaveAdamByIndex(const torch::optim::Adam& adam, torch::serialize::OutputArchive* out) {
+  const auto& groups = adam.param_groups();
+  out->write("groups", c10::IValue(static_cast<int64_t>(groups.size())));
+  for (size_t g = 0; g < groups.size(); ++g) {
+    torch::serialize::OutputArchive options;
+    groups[g].options().serialize(options);
+    out->write(fmt::format("options_{}", g), options);
+    const std::vector<torch::Tensor>& params = groups[g].params();
+    for (size_t j = 0; j < params.size(); ++j) {
+      const auto it = adam.state().find(StateKey(params[j]));
+      if (it == adam.state().end()) continue;  // a parameter without a step yet
+      torch::serialize::OutputArchive state;
+      it->second->serialize(state);
+      out->write(fmt::format("state_{}_{}", g, j), state);
+    }
+  }
+}
+
+void LoadAdamByIndex(torch::serialize::InputArchive& in, const std::string& path, torch::optim::Adam* adam) {
+  auto& groups = adam->param_groups();
+  c10::IValue count;
+  if (!in.try_read("groups", count) || !count.isInt() || count.toInt() != static_cast<int64_t>(groups.size()))
+    throw IoError(path + ": the optimiser state has another number of parameter groups than this run's");
+  adam->state().clear();
+  for (size_t g = 0; g < groups.size(); ++g) {
+    torch::serialize::InputArchive options;
+    in.read(fmt::format("options_{}", g), options);
+    groups[g].options().serialize(options);
+    const std::vector<torch::Tensor>& params = groups[g].params();
+    for (size_t j = 0; j < params.size(); ++j) {
+      torch::serialize::InputArchive archive;
+      if (!in.try_read(fmt::format("state_{}_{}", g, j), archive)) continue;
+      auto state = std::make_unique<torch::optim::AdamParamState>();
+      state->serialize(archive);
+      if (state->exp_avg().sizes() != params[j].sizes())
+        throw IoError(fmt::format("{}: the optimiser state of parameter {} of group {} has another shape", path, j, g));
+      adam->state()[StateKey(params[j])] = std::move(state);
+    }
+  }
+}
+
+bool HasOptimizerState(torch::serialize::InputArchive& root) {
+  torch::serialize::InputArchive probe;
+  return root.try_read(kAdamByIndex, probe) || root.try_read("optimizer", probe);
+}
+
 // Loads weights (and optionally the average and the optimiser) from the opened archive.
 CheckpointState LoadState(torch::serialize::InputArchive& root,
                           const std::string& path,
@@ -146,8 +201,13 @@ CheckpointState LoadState(torch::serialize::InputArchive& root,
     }
     if (optimizer) {
       torch::serialize::InputArchive optimizer_archive;
-      root.read("optimizer", optimizer_archive);
-      optimizer->load(optimizer_archive);
+      auto* adam = dynamic_cast<torch::optim::Adam*>(optimizer);
+      if (adam && root.try_read(kAdamByIndex, optimizer_archive)) {
+        LoadAdamByIndex(optimizer_archive, path, adam);
+      } else {
+        root.read("optimizer", optimizer_archive);  // libtorch's own record (checkpoints before)
+        optimizer->load(optimizer_archive);
+      }
     }
     torch::Tensor rng;
     if (root.try_read("torch_cpu_rng", rng)) {
@@ -185,8 +245,13 @@ void SaveCheckpoint(const std::string& path,
   }
   if (optimizer) {
     torch::serialize::OutputArchive optimizer_archive;
-    optimizer->save(optimizer_archive);
-    root.write("optimizer", optimizer_archive);
+    if (const auto* adam = dynamic_cast<const torch::optim::Adam*>(optimizer)) {
+      SaveAdamByIndex(*adam, &optimizer_archive);
+      root.write(kAdamByIndex, optimizer_archive);
+    } else {
+      optimizer->save(optimizer_archive);
+      root.write("optimizer", optimizer_archive);
+    }
   }
   root.write("epoch", c10::IValue(state.epoch));
   root.write("step", c10::IValue(state.step));
@@ -269,8 +334,7 @@ CriticContract UpgradeCheckpoint(const std::string& in,
                                  std::optional<double> zoom_scale,
                                  std::optional<int> reference_size) {
   torch::serialize::InputArchive root = OpenArchive(in);
-  torch::serialize::InputArchive probe;
-  if (root.try_read("optimizer", probe)) {
+  if (HasOptimizerState(root)) {
     throw IoError(in +
                   ": holds an optimiser state (a last.pt); upgrade the run's critic.pt, or resume the run with "
                   "the current ppc_train, which rewrites last.pt with the patch geometry record");

@@ -14,7 +14,7 @@ torch::Tensor NormalizeCriticInput(const torch::Tensor& obs, const torch::Tensor
 CriticImpl::CriticImpl(const CriticOptions& options) : options_(options) {
   options_.Check();
   int head_channels = 0, seg_channels = 0;
-  if (options_.backbone == "flownets") {
+  if (options_.backbone == Backbone::kFlowNetS) {
     flownets_ = register_module("encoder", FlowNetSEncoder(options_.width, options_.batch_norm, options_.head_level));
     head_channels = flownets_->head_channels();
     seg_channels = flownets_->seg_channels();

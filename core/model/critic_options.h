@@ -6,20 +6,29 @@
 
 #include "core/geometry/patch_geometry.h"
 #include "core/util/check.h"
+#include "core/util/enum_names.h"
 
 namespace ppc {
 
+// The critic's encoder: FlowNetS (the paper) or ResNet-18 (ablation, appendix B.1).
+enum class Backbone { kFlowNetS, kResNet18 };
+
+inline const EnumNameTable<Backbone>& EnumNames(Backbone) {
+  static const EnumNameTable<Backbone> names = {{Backbone::kFlowNetS, "flownets"}, {Backbone::kResNet18, "resnet18"}};
+  return names;
+}
+
 struct CriticOptions {
-  std::string backbone = "flownets";  // "flownets" (paper) or "resnet18" (ablation, appendix B.1)
-  int input_size = 512;               // S: patch side in px fed to the network (multiple of 64)
-  double width = 1.0;                 // channel multiplier; FlowNet2-S weights load only at 1.0
-  int fc_hidden = 1024;               // neurons of the two hidden FC layers (paper: 1024)
-  double dropout = 0.3;               // dropout probability after each hidden FC layer (paper: 0.3)
-  bool batch_norm = false;            // FlowNetS convs as conv(no bias)-BatchNorm-LeakyReLU, as
-                                      // flownet2-pytorch's batchNorm=True; FlowNet2-S weights need false
-  int render_size = 0;                // side of the proposal's rendering before the bilinear resize
-                                      // to S; 0: S/2 (paper). Stored with the checkpoint, so
-                                      // refinement renders as training did.
+  Backbone backbone = Backbone::kFlowNetS;  // flownets (paper) or resnet18 (ablation, appendix B.1)
+  int input_size = 512;                     // S: patch side in px fed to the network (multiple of 64)
+  double width = 1.0;                       // channel multiplier; FlowNet2-S weights load only at 1.0
+  int fc_hidden = 1024;                     // neurons of the two hidden FC layers (paper: 1024)
+  double dropout = 0.3;                     // dropout probability after each hidden FC layer (paper: 0.3)
+  bool batch_norm = false;                  // FlowNetS convs as conv(no bias)-BatchNorm-LeakyReLU, as
+                                            // flownet2-pytorch's batchNorm=True; FlowNet2-S weights need false
+  int render_size = 0;                      // side of the proposal's rendering before the bilinear resize
+                                            // to S; 0: S/2 (paper). Stored with the checkpoint, so
+                                            // refinement renders as training did.
   // Not in the paper: a second 3x3 conv beside the segmentation head predicting, per S/16 cell, the
   // share of pixels where the proposal's silhouette and the true one disagree (trained with
   // train.mismatch_weight): dense supervision of exactly the render-vs-observation comparison that
@@ -47,8 +56,6 @@ struct CriticOptions {
   }
 
   void Check() const {
-    PPC_CHECK_MSG(backbone == "flownets" || backbone == "resnet18",
-                  "model.backbone must be flownets or resnet18, got '" << backbone << "'");
     PPC_CHECK_GE(input_size, 64);
     PPC_CHECK_LE(input_size, 2048);  // resource limit: the paper's 512 and then some
     PPC_CHECK_MSG(input_size % 64 == 0, "model.input_size must be a multiple of 64, got " << input_size);
@@ -60,7 +67,8 @@ struct CriticOptions {
     PPC_CHECK_LT(dropout, 1.0);
     PPC_CHECK_GE(render_size, 0);
     PPC_CHECK_MSG(head_level >= 4 && head_level <= 6, "model.head_level must be 4, 5 or 6, got " << head_level);
-    PPC_CHECK_MSG(head_level == 6 || backbone == "flownets", "model.head_level applies to the flownets backbone");
+    PPC_CHECK_MSG(head_level == 6 || backbone == Backbone::kFlowNetS,
+                  "model.head_level applies to the flownets backbone");
     PPC_CHECK_GE(render_supersample, 1);
     PPC_CHECK_LE(render_supersample, 8);
     PPC_CHECK_MSG(render_size <= input_size,

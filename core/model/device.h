@@ -1,16 +1,16 @@
-// The one device choice of ppc (train.device, critic.device): "cpu", "cuda", or "auto" (CUDA when
-// libtorch sees a device, else the CPU). The names alone are checked by CheckDeviceName
-// (core/util/check.h), without torch.
+// The torch device of ppc's one device choice (core/util/device_choice.h).
 #pragma once
 
 #include <torch/torch.h>
 
 #include <string>
 
+#include "core/util/device_choice.h"
+
 namespace ppc {
 
-// The device `wanted` names. ConfigError naming `key` (e.g. "train.device") if `wanted` is not
-// cpu, cuda or auto, or is cuda and no CUDA device is available.
-torch::Device PickDevice(const std::string& wanted, const std::string& key);
+// The device `wanted` names: the CPU for cpu, CUDA for cuda, CUDA when libtorch sees a device for
+// auto. ConfigError naming `key` (e.g. "train.device") for cuda when no CUDA device is available.
+torch::Device PickDevice(DeviceChoice wanted, const std::string& key);
 
 }  // namespace ppc

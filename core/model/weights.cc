@@ -114,9 +114,9 @@ bool IsUnusedFlowNet2SName(const std::string& name) {
 }
 
 WeightImportStats ImportFlowNet2SWeights(const std::string& path, Critic& critic) {
-  if (critic->options().backbone != "flownets")
+  if (critic->options().backbone != Backbone::kFlowNetS)
     throw ConfigError("pretrained FlowNet2-S weights need model.backbone = flownets, got " +
-                      critic->options().backbone);
+                      EnumName(critic->options().backbone));
   const NamedTensors file = ReadWeightFile(path);
   auto params = critic->FlowNetParameters();
   std::map<std::string, torch::Tensor> in_file;

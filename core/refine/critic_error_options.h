@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "core/util/device_choice.h"
+
 namespace ppc {
 
 // How a trained critic is run. What it is fed (zoom, sizes, supersampling) is its checkpoint's
@@ -12,8 +14,8 @@ struct CriticErrorOptions {
   // > 0: render at this side instead of the checkpoint's render size (an experiment that breaks the
   // critic's contract; a `warning:` line says so). 0: the checkpoint's.
   int render_size = 0;
-  int max_batch = 64;           // candidates per forward pass (larger batches are split)
-  std::string device = "auto";  // "cpu", "cuda" or "auto" (CUDA when available)
+  int max_batch = 64;                         // candidates per forward pass (larger batches are split)
+  DeviceChoice device = DeviceChoice::kAuto;  // cpu, cuda or auto (CUDA when available)
   // Overlap patch making (warps + rendering) with the critic: the candidates of one EvaluateMany
   // call are cut into chunks of at least `pipeline_min_chunk`, and the patches of chunk c+1 are made
   // on a second thread while the critic runs on chunk c. Same estimates up to the float rounding

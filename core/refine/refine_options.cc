@@ -69,15 +69,12 @@ AdamOptions RefineOptions::DefaultDepth() {
 void RefineOptions::Check() const {
   PPC_CHECK_GE(iterations, 0);
   PPC_CHECK_LE(iterations, 100000);
-  PPC_CHECK_MSG(gradient == "forward_random_sign" || gradient == "central",
-                "gradient must be forward_random_sign or central, got '" << gradient << "'");
   PPC_CHECK_GT(fd_step_rotation, 0.0);
   PPC_CHECK_GT(fd_step_lateral_px, 0.0);
   PPC_CHECK_GT(fd_step_log_depth, 0.0);
   rotation.Check();
   lateral.Check();
   depth.Check();
-  PPC_CHECK_MSG(result == "last" || result == "best", "result must be last or best, got '" << result << "'");
   PPC_CHECK_GT(zoom_scale, 0.0);
   PPC_CHECK_GT(reference_patch_size, 0);
   PPC_CHECK_LE(reference_patch_size, 4096);
@@ -88,7 +85,6 @@ void CriticErrorOptions::Check() const {
   PPC_CHECK_GT(max_batch, 0);
   PPC_CHECK_GT(pipeline_min_chunk, 0);
   PPC_CHECK_GE(intra_op_threads, 0);
-  CheckDeviceName(device, "critic.device");
 }
 
 void EdgeCheckOptions::Check() const {

@@ -8,7 +8,35 @@
 #include <string>
 #include <vector>
 
+#include "core/util/enum_names.h"
+
 namespace ppc {
+
+// How the gradient of the estimated error is taken (one batch of critic evaluations per iteration).
+enum class GradientScheme {
+  kForwardRandomSign,  // one-sided differences, a random sign per parameter: 1 + 6 evaluations
+  kCentral,            // central differences: 1 + 12 evaluations
+};
+
+inline const EnumNameTable<GradientScheme>& EnumNames(GradientScheme) {
+  static const EnumNameTable<GradientScheme> names = {{GradientScheme::kForwardRandomSign, "forward_random_sign"},
+                                                      {GradientScheme::kCentral, "central"}};
+  return names;
+}
+
+// Critic evaluations per instance and iteration under `scheme` (7 or 13).
+inline int EvaluationsPerIteration(GradientScheme scheme) { return scheme == GradientScheme::kCentral ? 13 : 7; }
+
+// Which iterate refinement returns.
+enum class ResultIterate {
+  kLast,  // the final iterate (the paper)
+  kBest,  // the iterate of lowest estimated error
+};
+
+inline const EnumNameTable<ResultIterate>& EnumNames(ResultIterate) {
+  static const EnumNameTable<ResultIterate> names = {{ResultIterate::kLast, "last"}, {ResultIterate::kBest, "best"}};
+  return names;
+}
 
 // A step-size multiplier over the iterations: knots (iteration_i, multiplier_i), cosine
 // interpolation between consecutive knots, flat before the first and after the last knot.
@@ -59,23 +87,20 @@ struct MomentumSgdOptions {
 };
 
 struct RefineOptions {
-  int iterations = 100;  // gradient steps (paper: 100)
-  // "forward_random_sign": one-sided differences, a random sign per parameter (1 + 6 evaluations);
-  // "central": central differences (1 + 12 evaluations). Both are one batch per iteration.
-  std::string gradient = "forward_random_sign";
-  double fd_step_rotation = 0.01;    // rad, theta_r
-  double fd_step_lateral_px = 1.0;   // px of the reference patch, theta_l
-  double fd_step_log_depth = 0.005;  // theta_d (log depth ratio)
+  int iterations = 100;                                          // gradient steps (paper: 100)
+  GradientScheme gradient = GradientScheme::kForwardRandomSign;  // forward_random_sign or central
+  double fd_step_rotation = 0.01;                                // rad, theta_r
+  double fd_step_lateral_px = 1.0;                               // px of the reference patch, theta_l
+  double fd_step_log_depth = 0.005;                              // theta_d (log depth ratio)
   AdamOptions rotation = DefaultRotation();
   MomentumSgdOptions lateral;  // step 1 px, momentum 0.5, flat
   AdamOptions depth = DefaultDepth();
-  // "last": the final iterate (the paper); "best": the iterate of lowest estimated error.
-  std::string result = "last";
-  double zoom_scale = 1.2;             // window side / projected diameter
-  int reference_patch_size = 512;      // N of the patch theta_l and errors are measured in
-  bool symmetric_twin = true;          // symmetric objects: refine the twin too, keep the better
-  bool correct_negative_depth = true;  // paper appendix: t -> -t, R -> Rz(180 deg) R
-  uint64_t seed = 0;                   // base seed of the random difference signs
+  ResultIterate result = ResultIterate::kLast;  // last (the paper) or best
+  double zoom_scale = 1.2;                      // window side / projected diameter
+  int reference_patch_size = 512;               // N of the patch theta_l and errors are measured in
+  bool symmetric_twin = true;                   // symmetric objects: refine the twin too, keep the better
+  bool correct_negative_depth = true;           // paper appendix: t -> -t, R -> Rz(180 deg) R
+  uint64_t seed = 0;                            // base seed of the random difference signs
 
   void Check() const;
   static AdamOptions DefaultRotation();

@@ -112,7 +112,7 @@ double Optimise(const RefineOptions& o, const std::vector<RefineProblem>& proble
   Vector6d steps;
   steps << Eigen::Vector3d::Constant(o.fd_step_rotation), Eigen::Vector2d::Constant(o.fd_step_lateral_px),
       o.fd_step_log_depth;
-  const bool central = o.gradient == "central";
+  const bool central = o.gradient == GradientScheme::kCentral;
   double error_time = 0.0;
   for (int it = 0; it < o.iterations; ++it) {
     std::vector<FdStencil> stencils(runs->size());
@@ -204,10 +204,10 @@ std::vector<RefineResult> Refiner::RefineMany(const std::vector<RefineProblem>& 
     }
   }
   const double error_time = Optimise(o, problems, &runs);
-  const bool best = o.result == "best";
+  const bool best = o.result == ResultIterate::kBest;
   std::vector<const Run*> kept(problems.size(), nullptr);
   std::vector<int> evaluations(problems.size(), 0);
-  const int per_iteration = o.gradient == "central" ? 13 : 7;
+  const int per_iteration = EvaluationsPerIteration(o.gradient);
   for (const Run& run : runs) {
     evaluations[run.problem] += static_cast<int>(run.errors.size()) * per_iteration + 1;
     if (run.failed) continue;

@@ -14,7 +14,6 @@ void CameraOptions::Check() const {
 }
 
 void PlacementOptions::Check() const {
-  PPC_CHECK_MSG(rotation == "uniform" || rotation == "split", "placement.rotation: uniform or split");
   PPC_CHECK_GT(depth_min_mm, 0.0);
   PPC_CHECK_LE(depth_min_mm, depth_max_mm);
   PPC_CHECK_MSG(

@@ -7,6 +7,7 @@
 #include "core/geometry/intrinsics.h"
 #include "core/render/renderer.h"
 #include "core/synth/sensor.h"
+#include "core/util/enum_names.h"
 
 namespace ppc {
 
@@ -27,10 +28,19 @@ struct CameraOptions {
   }
 };
 
-// Where the target goes. Rotation: "uniform" over SO(3), or "split": rotations of the object's
-// ground-truth poses in the dataset split `rotation_split` (the training pose distribution).
+// How the target's rotation is drawn: uniform over SO(3), or split: among the rotations of the
+// object's ground-truth poses in the dataset split `rotation_split` (the training pose distribution).
+enum class RotationSampling { kUniform, kSplit };
+
+inline const EnumNameTable<RotationSampling>& EnumNames(RotationSampling) {
+  static const EnumNameTable<RotationSampling> names = {{RotationSampling::kUniform, "uniform"},
+                                                        {RotationSampling::kSplit, "split"}};
+  return names;
+}
+
+// Where the target goes.
 struct PlacementOptions {
-  std::string rotation = "uniform";
+  RotationSampling rotation = RotationSampling::kUniform;
   std::string rotation_split = "train";
   double depth_min_mm = 600.0, depth_max_mm = 1200.0;  // camera z of the model's bounding-box centre
   // > 0: z is instead U(depth_min_diam, depth_max_diam) times the object's diameter, so objects of

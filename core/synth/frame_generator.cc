@@ -100,7 +100,7 @@ FrameGenerator::FrameGenerator(const DatagenOptions& options,
       throw IoError("--obj " + std::to_string(id) + " is not in " + dataset.root() +
                     "/models/models_info.json; check the dataset's object ids");
     }
-    if (options_.placement.rotation != "split") continue;
+    if (options_.placement.rotation != RotationSampling::kSplit) continue;
     auto& rotations = split_rotations_[id];
     for (int scene_id : dataset.SceneIds(options_.placement.rotation_split)) {
       for (const auto& [im_id, gts] : dataset.LoadScene(options_.placement.rotation_split, scene_id).gt) {
@@ -129,7 +129,7 @@ Rigid3d FrameGenerator::SampleTargetPose(int obj_id, Rng& rng) const {
   const PlacementOptions& p = options_.placement;
   const CameraOptions& cam = options_.camera;
   Eigen::Matrix3d rotation;
-  if (p.rotation == "split") {
+  if (p.rotation == RotationSampling::kSplit) {
     const auto& list = split_rotations_.at(obj_id);
     rotation = list[UniformInt(rng, 0, static_cast<int>(list.size()) - 1)];
   } else {

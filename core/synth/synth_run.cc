@@ -12,7 +12,7 @@ namespace ppc {
 
 YAML::Node RecordToYaml(const SynthRunRecord& record) {
   YAML::Node run(YAML::NodeType::Map);
-  run["format"] = record.format;
+  run["format"] = EnumName(record.format);
   run["seed"] = record.seed;
   run["num_shards"] = record.num_shards;
   if (!record.like.empty()) run["like"] = record.like;

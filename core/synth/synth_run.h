@@ -14,8 +14,16 @@
 
 namespace ppc {
 
+// What ppc_datagen writes: HDF5 training shards, one folder per object, or a BOP split.
+enum class SynthFormat { kHdf5, kBop };
+
+inline const EnumNameTable<SynthFormat>& EnumNames(SynthFormat) {
+  static const EnumNameTable<SynthFormat> names = {{SynthFormat::kHdf5, "hdf5"}, {SynthFormat::kBop, "bop"}};
+  return names;
+}
+
 struct SynthRunRecord {
-  std::string format = "hdf5";  // hdf5 | bop
+  SynthFormat format = SynthFormat::kHdf5;
   uint64_t seed = 1;
   int num_shards = 0;
   std::string like;          // the BOP split a Phong twin was made of ("" = none)

@@ -8,19 +8,13 @@ namespace ppc {
 
 namespace {
 
-Eigen::Vector3d RandomAxis(Rng& rng) {
-  Eigen::Vector3d axis(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1));
-  while (axis.norm() < 1e-9) axis = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1));
-  return axis.normalized();
-}
-
 // Rotation about the centre, lateral offset and depth scale together, all scaled by one factor.
 Proposal JointProposal(const Rigid3d& gt, double diameter_mm, const ProposalOptions& o, Rng& rng) {
   Proposal p;
   p.kind = ProposalKind::kJoint;
   p.magnitude = o.joint_log_min > 0 ? std::exp(Uniform(rng, std::log(o.joint_log_min), 0.0)) : Uniform(rng, 0.0, 1.0);
   const double angle = Normal(rng, 0.0, o.joint_rotation_sigma_deg * p.magnitude);
-  p.cam_from_model.rotation = ExpSO3(RandomAxis(rng) * DegToRad(angle)) * gt.rotation;
+  p.cam_from_model.rotation = ExpSO3(RandomUnitVector(rng) * DegToRad(angle)) * gt.rotation;
   const double sigma = o.joint_lateral_sigma_diam * diameter_mm * p.magnitude;
   const Eigen::Vector3d offset(Normal(rng, 0.0, sigma), Normal(rng, 0.0, sigma), 0.0);
   p.cam_from_model.translation =
@@ -29,20 +23,6 @@ Proposal JointProposal(const Rigid3d& gt, double diameter_mm, const ProposalOpti
 }
 
 }  // namespace
-
-const char* ProposalKindName(ProposalKind kind) {
-  switch (kind) {
-    case ProposalKind::kRotation:
-      return "rotation";
-    case ProposalKind::kLateral:
-      return "lateral";
-    case ProposalKind::kDepth:
-      return "depth";
-    case ProposalKind::kJoint:
-      return "joint";
-  }
-  return "?";
-}
 
 Proposal SampleProposal(const Rigid3d& gt, double diameter_mm, const ProposalOptions& options, Rng& rng) {
   PPC_CHECK_GT(diameter_mm, 0.0);
@@ -54,7 +34,7 @@ Proposal SampleProposal(const Rigid3d& gt, double diameter_mm, const ProposalOpt
     u = (u - options.joint_share) / (1.0 - options.joint_share);
   }
   if (u < options.rotation_share) {
-    const Eigen::Vector3d axis = RandomAxis(rng);
+    const Eigen::Vector3d axis = RandomUnitVector(rng);
     p.kind = ProposalKind::kRotation;
     p.magnitude = Normal(rng, 0.0, options.rotation_sigma_deg);
     // Rotation about an axis through the object centre: R' = exp(w) R, t unchanged.

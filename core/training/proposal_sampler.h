@@ -6,12 +6,11 @@
 #pragma once
 
 #include "core/geometry/rigid3.h"
+#include "core/training/proposal_kind.h"
 #include "core/training/train_options.h"
 #include "core/util/rng.h"
 
 namespace ppc {
-
-enum class ProposalKind { kRotation, kLateral, kDepth, kJoint };
 
 struct Proposal {
   Rigid3d cam_from_model;  // the perturbed pose, mm
@@ -19,9 +18,6 @@ struct Proposal {
   double magnitude = 0.0;  // rotation: signed angle in degrees; lateral: |offset| mm; depth: log scale;
                            // joint: the common scale factor in [0, 1)
 };
-
-// "rotation", "lateral", "depth" or "joint".
-const char* ProposalKindName(ProposalKind kind);
 
 // Draws one proposal around `gt` (cam_from_model, mm) for an object of diameter `diameter_mm`.
 Proposal SampleProposal(const Rigid3d& gt, double diameter_mm, const ProposalOptions& options, Rng& rng);

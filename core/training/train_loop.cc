@@ -173,8 +173,8 @@ ValMetrics Evaluate(Critic& critic, const std::vector<Batch>& val, std::vector<V
     const torch::Tensor e = critic->EstimateError(b.obs, b.rend).to(torch::kCPU).to(torch::kDouble).contiguous();
     for (size_t i = 0; i < b.proposals.size(); ++i) {
       const Proposal& p = b.proposals[i];
-      predictions->push_back({ProposalKindName(p.kind), p.magnitude, b.true_px[i], b.target_px[i],
-                              e[static_cast<long>(i)].item<double>()});
+      predictions->push_back(
+          {p.kind, p.magnitude, b.true_px[i], b.target_px[i], e[static_cast<long>(i)].item<double>()});
     }
   }
   critic->train();

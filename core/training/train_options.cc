@@ -58,8 +58,6 @@ void ScheduleOptions::Check() const {
   PPC_CHECK_GT(lr_gamma, 0.0);
   PPC_CHECK_GE(lr_step_epochs, 1);
   PPC_CHECK_GE(weight_decay, 0.0);
-  PPC_CHECK_MSG(device == "auto" || device == "cpu" || device == "cuda",
-                "train.device must be auto, cpu or cuda, got '" << device << "'");
   PPC_CHECK_GE(intra_op_threads, 0);
   PPC_CHECK_GE(stop_after_epochs, 0);
   PPC_CHECK_GE(reproj_log_offset_px, 0.0);

@@ -7,6 +7,7 @@
 
 #include "core/model/critic_options.h"
 #include "core/util/check.h"
+#include "core/util/device_choice.h"
 
 namespace ppc {
 
@@ -128,9 +129,9 @@ struct ScheduleOptions {
   // moving average when it has one) replace the random init. Its model options (dropout aside)
   // and patch geometry must be this run's. "" = none. Excludes `pretrained`.
   std::string init;
-  std::string device = "auto";  // auto (CUDA when available) | cpu | cuda
-  int intra_op_threads = 0;     // torch CPU threads (0 = torch's default)
-  int stop_after_epochs = 0;    // > 0: stop (as if killed) after this many epochs; for tests
+  DeviceChoice device = DeviceChoice::kAuto;  // auto (CUDA when available) | cpu | cuda
+  int intra_op_threads = 0;                   // torch CPU threads (0 = torch's default)
+  int stop_after_epochs = 0;                  // > 0: stop (as if killed) after this many epochs; for tests
   // Not in the paper: > 0 keeps an exponential moving average of the weights (and BatchNorm
   // statistics) with this decay per step (warmed up as min(decay, (1 + step) / (10 + step))); the
   // average is what validation scores and critic.pt holds. Smooths the epoch-to-epoch swings of

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/training/proposal_kind.h"
+
 namespace ppc {
 
 // Spearman's rho: the Pearson correlation of the ranks (ties get their mean rank). 0 when either
@@ -14,7 +16,7 @@ double SpearmanRho(const std::vector<double>& a, const std::vector<double>& b);
 
 // One validation sample as scored at the end of an epoch (val_predictions.csv, val_scatter.png).
 struct ValPrediction {
-  std::string kind;         // proposal kind (ProposalKindName)
+  ProposalKind kind = ProposalKind::kDepth;
   double magnitude = 0;     // the proposal's magnitude (Proposal::magnitude)
   double true_px = 0;       // unsaturated eq. (1) error
   double target_px = 0;     // saturated training target

@@ -14,9 +14,4 @@ void ThrowCheckFailure(const char* file, int line, const std::string& message) {
 }
 
 }  // namespace internal
-void CheckDeviceName(const std::string& wanted, const std::string& key) {
-  if (wanted != "auto" && wanted != "cpu" && wanted != "cuda")
-    throw std::invalid_argument(key + " must be auto, cpu or cuda, got '" + wanted + "'");
-}
-
 }  // namespace ppc

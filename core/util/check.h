@@ -20,10 +20,6 @@ template <typename A, typename B>
 }
 
 }  // namespace internal
-// Checks that `wanted` names a device of ppc's one device choice (core/model/device.h): cpu, cuda
-// or auto; throws std::invalid_argument naming `key` (e.g. "critic.device"). Torch-free, for
-// options' Check().
-void CheckDeviceName(const std::string& wanted, const std::string& key);
 
 }  // namespace ppc
 

@@ -8,8 +8,9 @@
 //
 // and gets reading (unknown keys and wrong types rejected with file and key path), writing
 // (resolved_config.yaml) and `key.path=value` overrides from the command line for free.
-// Supported field types: bool, int, int64_t, uint64_t, double, std::string, std::vector of those,
-// and nested structs that have VisitFields.
+// Supported field types: bool, int, int64_t, uint64_t, double, std::string, enums with names
+// (core/util/enum_names.h, read and written by name), std::vector of those, and nested structs that
+// have VisitFields.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -21,6 +22,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/util/enum_names.h"
 #include "core/util/errors.h"
 
 namespace ppc {
@@ -122,6 +124,9 @@ class YamlReader {
         Read(node[i], where + "[" + std::to_string(i) + "]", item);
         value.push_back(item);
       }
+    } else if constexpr (std::is_enum_v<T>) {
+      static_assert(HasEnumNames<T>::value, "an enum option needs EnumNames (core/util/enum_names.h)");
+      value = EnumFromName<T>(DecodeScalar<std::string>(node, where), where);
     } else {
       value = DecodeScalar<T>(node, where);
     }
@@ -153,6 +158,8 @@ class YamlWriter {
       YAML::Node list(YAML::NodeType::Sequence);
       for (auto& item : value) list.push_back(Encode(item));
       return list;
+    } else if constexpr (std::is_enum_v<T>) {
+      return YAML::Node(EnumName(value));
     } else {
       return YAML::Node(value);
     }

@@ -211,7 +211,7 @@ DatagenArgs SplitArgs(const testing::TempDir& dir) {
   args.dataset = dir.path();
   args.obj_ids = {1, 2, 3};
   args.out = dir.File("test");
-  args.format = "bop";
+  args.format = SynthFormat::kBop;
   args.seed = 4;
   return args;
 }

@@ -47,7 +47,7 @@ DatagenArgs MakeSource(const testing::TempDir& dir) {
   source.dataset = dir.path();
   source.obj_ids = {1, 2, 3};
   source.out = dir.File("test");
-  source.format = "bop";
+  source.format = SynthFormat::kBop;
   source.seed = 3;
   REQUIRE(RunDatagen(source).frames == 6);
   Scene scene = ReadScene(dir.File("test/000001"), 1);
@@ -62,7 +62,7 @@ DatagenArgs MakeSource(const testing::TempDir& dir) {
   twin.dataset = dir.path();
   twin.like = dir.File("test");
   twin.out = dir.File("twin/test_phong");
-  twin.format = "bop";
+  twin.format = SynthFormat::kBop;
   twin.seed = 5;
   return twin;
 }
@@ -244,7 +244,7 @@ TEST_CASE("BopTwin.UsageAndInputErrors", "[datagen]") {
   testing::TempDir dir;
   DatagenArgs args = MakeSource(dir);
   for (auto edit : std::vector<std::function<void(DatagenArgs*)>>{
-           [](DatagenArgs* a) { a->format = "hdf5"; }, [](DatagenArgs* a) { a->frames = 4; },
+           [](DatagenArgs* a) { a->format = SynthFormat::kHdf5; }, [](DatagenArgs* a) { a->frames = 4; },
            [](DatagenArgs* a) { a->num_shards = 2; }, [](DatagenArgs* a) { a->obj_ids = {1}; }}) {
     DatagenArgs bad = args;
     edit(&bad);
@@ -280,7 +280,7 @@ TEST_CASE("BopTwin.PhotorealSplit", "[datagen]") {
   args.dataset = data;
   args.like = data + "/test_photoreal";
   args.out = dir.File("test_photoreal_phong");
-  args.format = "bop";
+  args.format = SynthFormat::kBop;
   CHECK(RunDatagen(args).frames == 8);
   const BopDataset src(data);
   int instances = 0, max_box_diff = 0;

@@ -67,7 +67,7 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
   args.dataset = dir.path();
   args.obj_ids = {1, 2, 3};
   args.out = dir.File("test_synth");
-  args.format = "bop";
+  args.format = SynthFormat::kBop;
   args.seed = 5;
   const DatagenSummary summary = RunDatagen(args);
   CHECK(summary.frames == 40);
@@ -142,7 +142,7 @@ TEST_CASE("Datagen.BopSplitMatchesGeometry", "[datagen]") {
       }
     }
   }
-  args.format = "hdf5";
+  args.format = SynthFormat::kHdf5;
   args.obj_ids = {2};
   args.out = dir.File("split_rot");
   args.frames = 6;

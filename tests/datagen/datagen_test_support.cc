@@ -9,6 +9,7 @@
 #include "core/io/bop/models_info.h"
 #include "core/io/mesh.h"
 #include "core/util/fs.h"
+#include "tests/support/synthetic_bop.h"
 
 namespace ppc::testing {
 namespace {
@@ -71,21 +72,17 @@ void WriteConvexModelSet(const std::string& root) {
   meshes.push_back(Box(40, 30, 25));
   meshes.push_back(Revolution(32, 16, 45, [](float z) { return std::sqrt(std::max(0.f, 45 * 45 - z * z)) + 1.0f; }));
   meshes.push_back(Revolution(12, 2, 45, [](float) { return 30.0f; }));
-  ModelsInfo info;
+  SyntheticBop bop(root);
   for (size_t i = 0; i < meshes.size(); ++i) {
     Mesh& m = meshes[i];
     m.ComputeNormals();
-    const int id = static_cast<int>(i) + 1;
-    WritePly(m, root + "/models/obj_00000" + std::to_string(id) + ".ply");
     ObjectInfo o;
-    o.obj_id = id;
-    o.diameter_mm = m.ComputeDiameter();
     const Eigen::Vector3f lo = m.vertices.rowwise().minCoeff(), hi = m.vertices.rowwise().maxCoeff();
     o.min_mm = lo.cast<double>();
     o.size_mm = (hi - lo).cast<double>();
-    info[id] = o;
+    bop.AddObject(static_cast<int>(i) + 1, m, o);
   }
-  WriteModelsInfo(info, root + "/models/models_info.json");
+  bop.Write();
 }
 
 std::string WriteConfig(const std::string& path, const std::string& yaml) {

@@ -14,7 +14,7 @@
 #include "core/io/image.h"
 #include "core/render/primitive_meshes.h"
 #include "core/util/fs.h"
-#include "eval/plot.h"
+#include "tests/support/synthetic_bop.h"
 #include "tests/support/temp_dir.h"
 
 namespace ppc {
@@ -25,23 +25,17 @@ const Intrinsics kCam{572.4, 573.6, 325.3, 242.0};
 // A one-object BOP dataset (a 100 mm sphere with a colour gradient) with one scene of `frames`
 // black images, each with one instance; returns the ground truths.
 std::vector<Rigid3d> MakeDataset(const std::string& root, int frames, Rng& rng) {
-  EnsureDirectory(root + "/models");
-  WritePly(MakeGeodesicSphere(3, 50.0, Eigen::Vector3f(-1, -1, -1)), root + "/models/obj_000001.ply");
+  testing::SyntheticBop bop(root);
   ObjectInfo info;
-  info.obj_id = 1;
   info.diameter_mm = 100.0;
-  WriteModelsInfo({{1, info}}, root + "/models/models_info.json");
-  Scene scene;
-  scene.scene_id = 1;
+  bop.AddObject(1, MakeGeodesicSphere(3, 50.0, Eigen::Vector3f(-1, -1, -1)), info);
   std::vector<Rigid3d> gts;
   for (int im = 0; im < frames; ++im) {
     gts.emplace_back(RandomRotation(rng),
                      kCam.Backproject({Uniform(rng, 200, 440), Uniform(rng, 150, 330)}, Uniform(rng, 600, 1000)));
-    scene.camera[im].k = kCam;
-    scene.gt[im] = {GtInstance{1, gts.back()}};
-    WriteImage(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0)), root + "/test/000001/rgb/" + SixDigits(im) + ".png");
+    bop.AddImage("test", 1, im, testing::SyntheticImage(kCam, {GtInstance{1, gts.back()}}, testing::BlackImage()));
   }
-  WriteScene(scene, root + "/test/000001");
+  bop.Write();
   return gts;
 }
 
@@ -60,7 +54,7 @@ TEST_CASE("SweepCommand.OracleRotationAndDepthSweepsBottomOutAtTheTruth", "[eval
   testing::TempDir tmp;
   Rng rng = testing::SeededRng("SweepCommand.OracleRotationAndDepthSweepsBottomOutAtTheTruth");
   MakeDataset(tmp.File("ds"), 2, rng);
-  for (const std::string axis : {"y", "depth"}) {
+  for (const SweepAxis axis : {SweepAxis::kY, SweepAxis::kDepth}) {
     SweepCommandOptions o;
     o.dataset = tmp.File("ds");
     o.frames = {"1:1:1"};
@@ -69,14 +63,15 @@ TEST_CASE("SweepCommand.OracleRotationAndDepthSweepsBottomOutAtTheTruth", "[eval
     o.step_deg = 2.5;
     o.out = tmp.File("sweep");
     REQUIRE(RunSweep(o) == 0);
-    const std::string stem = tmp.File("sweep") + "/sweep_000001_000001_000001" + (axis == "depth" ? "_depth" : "");
+    const std::string stem =
+        tmp.File("sweep") + "/sweep_000001_000001_000001" + (axis == SweepAxis::kDepth ? "_depth" : "");
     CHECK(std::filesystem::exists(stem + ".png"));
     std::string header;
     const auto rows = ReadSweep(stem + ".csv", &header);
-    CHECK(header == (axis == "depth" ? "depth_pct,estimated_px,true_px" : "angle_deg,estimated_px,true_px"));
+    CHECK(header == (axis == SweepAxis::kDepth ? "depth_pct,estimated_px,true_px" : "angle_deg,estimated_px,true_px"));
     REQUIRE(rows.size() == 9u);
     for (size_t i = 0; i < rows.size(); ++i) {
-      INFO(axis << " " << rows[i][0]);
+      INFO(EnumName(axis) << " " << rows[i][0]);
       CHECK(rows[i][0] == Approx(-10 + 2.5 * static_cast<double>(i)));
       CHECK(rows[i][1] == Approx(rows[i][2]).margin(0.05 * rows[i][2] + 0.01));  // the oracle is eq. (1)
       // Zero at the truth and growing away from it on both sides.
@@ -171,14 +166,6 @@ TEST_CASE("RefineCommand.BadConfigKeyIsRejected", "[eval]") {
   o.overrides = {"refine.iteratons=3"};
   CHECK_THROWS_WITH(RunRefine(o), Catch::Contains("iteratons"));
   CHECK_FALSE(std::filesystem::exists(tmp.File("r.csv")));
-}
-
-TEST_CASE("Plot.NiceTicks", "[eval]") {
-  CHECK(NiceTicks(-30, 30, 8) == std::vector<double>{-30, -20, -10, 0, 10, 20, 30});
-  CHECK(NiceTicks(0, 43, 6) == std::vector<double>{0, 10, 20, 30, 40});
-  const cv::Mat img = PlotCurves({0, 1, 2}, {{"a", {1, 0, 1}, cv::Scalar(0, 0, 255)}}, {}, "t", "x", "y", 400, 300);
-  CHECK(img.cols == 400);
-  CHECK(img.rows == 300);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "eval/merge_command.h"
 #include "eval/refine_command.h"
 #include "eval/score_command.h"
+#include "tests/support/synthetic_bop.h"
 #include "tests/support/temp_dir.h"
 
 namespace ppc {
@@ -30,31 +31,26 @@ const Intrinsics kCam{572.4, 573.6, 325.3, 242.0};
 // each; writes proposals (perturbed ground truths) in an order that is not the frames' sorted
 // order.
 std::string MakeDatasetAndProposals(const std::string& root, Rng& rng) {
-  EnsureDirectory(root + "/models");
-  WritePly(MakeGeodesicSphere(3, 50.0, Eigen::Vector3f(-1, -1, -1)), root + "/models/obj_000001.ply");
+  testing::SyntheticBop bop(root);
   ObjectInfo info;
-  info.obj_id = 1;
   info.diameter_mm = 100.0;
-  WriteModelsInfo({{1, info}}, root + "/models/models_info.json");
+  bop.AddObject(1, MakeGeodesicSphere(3, 50.0, Eigen::Vector3f(-1, -1, -1)), info);
   std::vector<PoseEstimate> proposals;
   for (int scene_id : {2, 1}) {
-    Scene scene;
-    scene.scene_id = scene_id;
     for (int im = scene_id == 1 ? 3 : 2; im >= 0; --im) {
-      scene.camera[im].k = kCam;
+      testing::SyntheticImage image(kCam, {}, testing::BlackImage());
       for (double u : {230.0, 410.0}) {
         const Rigid3d gt(RandomRotation(rng), kCam.Backproject({u, Uniform(rng, 180, 300)}, Uniform(rng, 700, 900)));
-        scene.gt[im].push_back(GtInstance{1, gt});
+        image.gt.push_back(GtInstance{1, gt});
         PoseEstimate p{scene_id, im, 1, 1.0, gt, 0.25};
         p.cam_from_model.rotation = ExpSO3(Eigen::Vector3d(0.08, -0.06, 0.04)) * gt.rotation;
         p.cam_from_model.translation *= 1.04;
         proposals.push_back(p);
       }
-      WriteImage(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0)),
-                 root + "/test/" + SixDigits(scene_id) + "/rgb/" + SixDigits(im) + ".png");
+      bop.AddImage("test", scene_id, im, image);
     }
-    WriteScene(scene, root + "/test/" + SixDigits(scene_id));
   }
+  bop.Write();
   WriteResultsCsv(proposals, root + "/proposals.csv");
   return root + "/proposals.csv";
 }
@@ -210,7 +206,7 @@ TEST_CASE("RefineShards.ScoreOnAShardFolderEqualsScoreOnTheMergedFile", "[eval]"
   ScoreOptions so;
   so.dataset = root;
   so.split = "test";
-  so.bop = "off";
+  so.bop = BopMetricsMode::kOff;
   so.results = {tmp.File("shards")};
   so.json = tmp.File("shards.json");
   REQUIRE(RunScore(so) == 0);

@@ -20,6 +20,7 @@
 #include "core/util/errors.h"
 #include "core/util/fs.h"
 #include "eval/score_command.h"
+#include "tests/support/synthetic_bop.h"
 #include "tests/support/temp_dir.h"
 
 namespace ppc {
@@ -77,16 +78,15 @@ std::map<int, Mesh> MakeModels(Rng& rng, const std::string& root, ModelsInfo* in
   meshes[1] = Box(Eigen::Vector3d(40, 25, 18), jitter);
   meshes[2] = Box(Eigen::Vector3d(35, 20, 15), Eigen::Matrix<double, 3, 8>::Zero());
   meshes[3] = Cylinder(20, 30, 24);
+  testing::SyntheticBop bop(root);
   for (auto& [obj_id, m] : meshes) {
-    WritePly(m, root + "/models/obj_" + SixDigits(obj_id) + ".ply");
     ObjectInfo o;
-    o.obj_id = obj_id;
-    o.diameter_mm = m.ComputeDiameter();
     if (obj_id == 2) o.symmetries_discrete = {Rigid3d(ExpSO3(Eigen::Vector3d(0, 0, M_PI)), Eigen::Vector3d::Zero())};
     if (obj_id == 3) o.symmetries_continuous = {{Eigen::Vector3d(0, 0, 1), Eigen::Vector3d::Zero()}};
-    (*info)[obj_id] = o;
+    bop.AddObject(obj_id, m, o);
   }
-  WriteModelsInfo(*info, root + "/models/models_info.json");
+  *info = bop.models_info();
+  bop.Write();
   WriteFileAtomic(root + "/camera.json", nlohmann::json({{"width", kWidth}, {"height", kHeight}}).dump());
   return meshes;
 }
@@ -124,7 +124,7 @@ Rigid3d RandomEstimate(Rng& rng, const ObjectInfo& info, const Rigid3d& gt) {
   const std::vector<Rigid3d> syms = BopSymmetryTransforms(info);
   const Rigid3d base = gt * syms[UniformInt(rng, 0, static_cast<int>(syms.size()) - 1)];
   const double scale = std::exp(Uniform(rng, std::log(0.5), std::log(40.0)));  // deg and mm
-  const Eigen::Vector3d w = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
+  const Eigen::Vector3d w = RandomUnitVector(rng);
   const Eigen::Vector3d dt(Normal(rng, 0, scale), Normal(rng, 0, scale), Normal(rng, 0, 2 * scale));
   return Rigid3d(ExpSO3(w * DegToRad(scale)) * base.rotation, base.translation + dt);
 }

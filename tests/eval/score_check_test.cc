@@ -15,6 +15,7 @@
 #include "core/metrics/pose_error.h"
 #include "core/util/errors.h"
 #include "eval/score_command.h"
+#include "tests/support/synthetic_bop.h"
 #include "tests/support/temp_dir.h"
 
 namespace ppc {
@@ -22,34 +23,25 @@ namespace {
 
 using Catch::Matchers::Contains;
 
-Eigen::Vector3d RandomUnit(Rng& rng) {
-  return Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
-}
-
 // Object 1 asymmetric, 2 with a discrete 180-deg symmetry about z, 3 with a continuous one about z.
-ModelsInfo MakeModels(Rng& rng, const std::string& root, std::map<int, Eigen::Matrix3Xd>* points) {
-  ModelsInfo info;
+ModelsInfo MakeModels(Rng& rng, testing::SyntheticBop* bop, std::map<int, Eigen::Matrix3Xd>* points) {
   for (int obj_id = 1; obj_id <= 3; ++obj_id) {
     Mesh m;
     const int n = 3 * UniformInt(rng, 60, 100);
     m.vertices.resize(3, n);
     const Eigen::Vector3d radii(Uniform(rng, 30, 60), Uniform(rng, 20, 50), Uniform(rng, 15, 40));
-    for (int i = 0; i < n; ++i) m.vertices.col(i) = (RandomUnit(rng).cwiseProduct(radii)).cast<float>();
+    for (int i = 0; i < n; ++i) m.vertices.col(i) = (RandomUnitVector(rng).cwiseProduct(radii)).cast<float>();
     m.faces.resize(3, n / 3);
     for (int f = 0; f < n / 3; ++f) m.faces.col(f) << 3 * f, 3 * f + 1, 3 * f + 2;
     m.colors = Eigen::Matrix3Xf::Constant(3, n, 0.5f);
     m.ComputeNormals();
-    WritePly(m, root + "/models/obj_" + SixDigits(obj_id) + ".ply");
     (*points)[obj_id] = m.vertices.cast<double>();
     ObjectInfo o;
-    o.obj_id = obj_id;
-    o.diameter_mm = m.ComputeDiameter();
     if (obj_id == 2) o.symmetries_discrete = {Rigid3d(ExpSO3(Eigen::Vector3d(0, 0, M_PI)), Eigen::Vector3d(0, 0, 0))};
     if (obj_id == 3) o.symmetries_continuous = {{Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, 5)}};
-    info[obj_id] = o;
+    bop->AddObject(obj_id, m, o);
   }
-  WriteModelsInfo(info, root + "/models/models_info.json");
-  return info;
+  return bop->models_info();
 }
 
 // Finds s in [0, hi] with f(s) = target by bisection (f(0) < target < f(hi) assumed; else hi).
@@ -71,7 +63,7 @@ Rigid3d NearThreshold(
   const Rigid3d base = gt * syms[UniformInt(rng, 0, static_cast<int>(syms.size()) - 1)];
   const double side = Bernoulli(rng, 0.5) ? 1.0 : -1.0;
   const double factor = 1.0 + side * Uniform(rng, 0.003, 0.05);
-  const Eigen::Vector3d w = RandomUnit(rng), u = RandomUnit(rng);
+  const Eigen::Vector3d w = RandomUnitVector(rng), u = RandomUnitVector(rng);
   const double mix = Uniform(rng, 0, 1);
   auto pose = [&](double s) {  // rotation s deg about w, translation s * mix mm along u
     return Rigid3d(ExpSO3(w * DegToRad(s)) * base.rotation, base.translation + s * mix * u);
@@ -101,16 +93,15 @@ struct Generated {
 
 Generated MakeRandomDataset(Rng& rng, const std::string& root) {
   std::map<int, Eigen::Matrix3Xd> points;
-  const ModelsInfo info = MakeModels(rng, root, &points);
+  testing::SyntheticBop bop(root);
+  const ModelsInfo info = MakeModels(rng, &bop, &points);
   std::vector<PoseEstimate> estimates;
   std::vector<Target> targets;
   for (int scene_id = 1; scene_id <= 3; ++scene_id) {
-    Scene scene;
-    scene.scene_id = scene_id;
     for (int im_id = 0; im_id < 4; ++im_id) {
       const double f = Uniform(rng, 500, 700);
       const Intrinsics k{f, f * Uniform(rng, 0.98, 1.02), Uniform(rng, 300, 340), Uniform(rng, 220, 260)};
-      scene.camera[im_id] = CameraInfo{k, 1.0};
+      testing::SyntheticImage image(k);
       const int count = UniformInt(rng, 1, 4);
       std::map<int, int> per_object;
       for (int i = 0; i < count; ++i) {
@@ -119,7 +110,7 @@ Generated MakeRandomDataset(Rng& rng, const std::string& root) {
         g.cam_from_model =
             Rigid3d(RandomRotation(rng),
                     Eigen::Vector3d(Uniform(rng, -150, 150), Uniform(rng, -100, 100), Uniform(rng, 500, 1000)));
-        scene.gt[im_id].push_back(g);
+        image.gt.push_back(g);
         ++per_object[g.obj_id];
         if (!Bernoulli(rng, 0.85)) continue;  // this instance may get no estimate
         for (int e = UniformInt(rng, 1, 2); e > 0; --e) {
@@ -131,9 +122,10 @@ Generated MakeRandomDataset(Rng& rng, const std::string& root) {
       for (const auto& [obj_id, n] : per_object) {
         if (Bernoulli(rng, 0.7)) targets.push_back({scene_id, im_id, obj_id, n});
       }
+      bop.AddImage("test", scene_id, im_id, image);
     }
-    WriteScene(scene, root + "/test/" + SixDigits(scene_id));
   }
+  bop.Write();
   // Shuffle the file order so scores, not positions, decide.
   for (size_t i = estimates.size(); i > 1; --i)
     std::swap(estimates[i - 1], estimates[UniformInt(rng, 0, static_cast<int>(i) - 1)]);
@@ -232,7 +224,7 @@ TEST_CASE("ScoreCommand.OutputsAndBadInput", "[eval]") {
                       Contains("no split folder"));
   REQUIRE_THROWS_WITH(
       RunCli({"score", "--dataset", g.root, "--split", "test", "--results", g.results, "--table", "html"}),
-      Contains("expected md, latex or csv"));
+      Contains("--table: expected one of md, latex, csv, got 'html'"));
 }
 
 }  // namespace

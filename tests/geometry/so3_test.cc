@@ -22,7 +22,7 @@ TEST_CASE("SO3.ExpLogNearZero", "[geometry]") {
 TEST_CASE("SO3.ExpLogNearPi", "[geometry]") {
   Rng rng = testing::SeededRng("SO3.ExpLogNearPi");
   for (int i = 0; i < 200; ++i) {
-    const Eigen::Vector3d axis = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
+    const Eigen::Vector3d axis = RandomUnitVector(rng);
     const double angle = M_PI - std::pow(10.0, Uniform(rng, -8, -1));
     const Eigen::Matrix3d r = ExpSO3(axis * angle);
     // Closed form: Rodrigues' rotation about `axis`.

@@ -144,7 +144,8 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   std::string slash = ascii_header + "3 0 1 2\n";
   slash.replace(slash.find("1 0 0\n"), 6, "1 0 0/0 1 0\n");
   WriteFileAtomic(dir.File("slash.ply"), slash);
-  REQUIRE_THROWS_WITH(LoadMesh(dir.File("slash.ply")), Contains("body line 2") && Contains("'0/0' is not a number"));
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("slash.ply")),
+                      Contains("body line 2") && Contains("'0/0' is not a value of type float"));
   WriteFileAtomic(dir.File("more.ply"), ascii_header + "3 0 1 2 0\n");
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("more.ply")), Contains("more values than the header declares"));
   WriteFileAtomic(dir.File("blank_line.ply"), ascii_header + "\n3 0 1 2\n");  // assimp reads a face there
@@ -168,6 +169,25 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   WriteFileAtomic(dir.File("two_formats.ply"), two_formats);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("two_formats.ply")),
                       Contains("header line 7") && Contains("second format line"));
+  // Values that do not fit their declared type: assimp allocated 32 GB for the vertex line whose
+  // float x was an 85-digit integer (found by fuzz/ply_mesh); a uchar count of 300; an int index
+  // 1.5; a non-finite float.
+  std::string big = ascii_header + "3 0 1 2\n";
+  big.replace(big.find("1 0 0\n"), 1, "0" + std::string(84, '9'));
+  WriteFileAtomic(dir.File("big_float.ply"), big);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("big_float.ply")),
+                      Contains("body line 2") && Contains("is not a value of type float"));
+  WriteFileAtomic(dir.File("float_range.ply"), ascii_header.substr(0, ascii_header.size() - 6) + "4e38 0 0\n3 0 1 2\n");
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("float_range.ply")), Contains("'4e38' is not a value of type float"));
+  WriteFileAtomic(dir.File("inf.ply"), ascii_header.substr(0, ascii_header.size() - 6) + "inf 0 0\n3 0 1 2\n");
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("inf.ply")), Contains("'inf' is not a value of type float"));
+  WriteFileAtomic(dir.File("uchar_count.ply"), ascii_header + "300 0 1 2\n");
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("uchar_count.ply")), Contains("list length '300'") && Contains("type uchar"));
+  WriteFileAtomic(dir.File("int_index.ply"), ascii_header + "3 0 1.5 2\n");
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("int_index.ply")), Contains("'1.5' is not a value of type int"));
+  WriteFileAtomic(dir.File("in_range.ply"),
+                  ascii_header.substr(0, ascii_header.size() - 6) + "-3.4e38 0 1e-45\n3 0 1 2\n");
+  CHECK(LoadMesh(dir.File("in_range.ply")).NumFaces() == 1);
   std::string extra = ascii_header + "3 0 1 2\n";
   extra.replace(extra.find("vertex_indices"), 14, "vertex_indices more");
   WriteFileAtomic(dir.File("extra.ply"), extra);

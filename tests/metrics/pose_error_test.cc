@@ -15,7 +15,7 @@ namespace {
 Eigen::Matrix3Xd SurfacePoints(Rng& rng, int n) {
   Eigen::Matrix3Xd p(3, n);
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d d = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
+    const Eigen::Vector3d d = RandomUnitVector(rng);
     p.col(i) = Eigen::Vector3d(60 * d.x(), 40 * d.y(), 25 * d.z());
   }
   return p;
@@ -29,7 +29,7 @@ double BruteForceAddS(const Eigen::Matrix3Xd& pts, const Rigid3d& est, const Rig
 }
 
 Rigid3d Perturbed(Rng& rng, const Rigid3d& gt, double rot_deg, double trans_mm) {
-  const Eigen::Vector3d axis = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
+  const Eigen::Vector3d axis = RandomUnitVector(rng);
   const Eigen::Vector3d dt(Normal(rng, 0, trans_mm), Normal(rng, 0, trans_mm), Normal(rng, 0, trans_mm));
   return Rigid3d(ExpSO3(axis * DegToRad(rot_deg)) * gt.rotation, gt.translation + dt);
 }

@@ -6,6 +6,7 @@
 #include "core/io/mesh.h"
 #include "core/metrics/tables.h"
 #include "core/util/errors.h"
+#include "tests/support/synthetic_bop.h"
 #include "tests/support/temp_dir.h"
 
 namespace ppc {
@@ -25,23 +26,19 @@ void MakeDataset(const std::string& root) {
   m.faces << 0, 1, 1, 2, 3, 3;
   m.colors = Eigen::Matrix3Xf::Ones(3, 4);
   m.ComputeNormals();
-  WritePly(m, root + "/models/obj_000001.ply");
-  WritePly(m, root + "/models/obj_000002.ply");
-  ModelsInfo info;
-  info[1] = ObjectInfo{1, 100.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), {}, {}};
-  info[2] = info[1];
-  info[2].obj_id = 2;
-  info[2].symmetries_discrete = {Rigid3d(ExpSO3(Eigen::Vector3d(0, 0, M_PI)), Eigen::Vector3d::Zero())};
-  WriteModelsInfo(info, root + "/models/models_info.json");
-  Scene s;
-  s.scene_id = 1;
-  s.camera[0] = s.camera[1] = CameraInfo{Intrinsics{600, 600, 320, 240}, 1.0};
+  ObjectInfo info{1, 100.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), {}, {}};
+  testing::SyntheticBop bop(root);
+  bop.AddObject(1, m, info);
+  info.symmetries_discrete = {Rigid3d(ExpSO3(Eigen::Vector3d(0, 0, M_PI)), Eigen::Vector3d::Zero())};
+  bop.AddObject(2, m, info);
+  const Intrinsics k{600, 600, 320, 240};
   const Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-  s.gt[0] = {GtInstance{1, Rigid3d(r, Eigen::Vector3d(-100, 0, 800))},
-             GtInstance{1, Rigid3d(r, Eigen::Vector3d(100, 0, 800))},
-             GtInstance{2, Rigid3d(r, Eigen::Vector3d(0, 100, 800))}};
-  s.gt[1] = {GtInstance{1, Rigid3d(r, Eigen::Vector3d(0, 0, 600))}};
-  WriteScene(s, root + "/test/000001");
+  bop.AddImage("test", 1, 0,
+               testing::SyntheticImage(k, {GtInstance{1, Rigid3d(r, Eigen::Vector3d(-100, 0, 800))},
+                                           GtInstance{1, Rigid3d(r, Eigen::Vector3d(100, 0, 800))},
+                                           GtInstance{2, Rigid3d(r, Eigen::Vector3d(0, 100, 800))}}));
+  bop.AddImage("test", 1, 1, testing::SyntheticImage(k, {GtInstance{1, Rigid3d(r, Eigen::Vector3d(0, 0, 600))}}));
+  bop.Write();
 }
 
 PoseEstimate Est(int im_id, int obj_id, double score, const Eigen::Vector3d& t, double yaw_deg = 0) {
@@ -165,7 +162,8 @@ TEST_CASE("Tables.Layout", "[metrics]") {
     CHECK(j["mean"].contains(key));
   }
   CHECK(ScoresJson({t, t}, {"a", "b"}).contains("b"));
-  REQUIRE_THROWS_WITH(ParseTableFormat("html"), Contains("expected md, latex or csv"));
+  REQUIRE_THROWS_WITH(EnumFromName<TableFormat>("html", "--table"),
+                      Contains("--table: expected one of md, latex, csv"));
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 namespace ppc {
 namespace {
 
-CriticOptions SmallOptions(const std::string& backbone) {
+CriticOptions SmallOptions(Backbone backbone) {
   CriticOptions o;
   o.backbone = backbone;
   o.input_size = 128;
@@ -43,7 +43,7 @@ TEST_CASE("Critic.FlowNet2SNamesAndShapesAtWidthOne", "[model]") {
 
 TEST_CASE("Critic.OutputShapesAndNonNegative", "[model]") {
   torch::manual_seed(1);
-  for (const std::string backbone : {"flownets", "resnet18"}) {
+  for (const Backbone backbone : {Backbone::kFlowNetS, Backbone::kResNet18}) {
     Critic critic(SmallOptions(backbone));
     critic->eval();
     const torch::Tensor obs = torch::rand({3, 3, 128, 128});
@@ -63,7 +63,7 @@ TEST_CASE("Critic.HeadLevelsAndMismatchHead", "[model]") {
   torch::manual_seed(2);
   const torch::Tensor obs = torch::rand({2, 3, 128, 128}), rend = torch::rand({2, 3, 128, 128});
   for (int level : {4, 5}) {
-    CriticOptions o = SmallOptions("flownets");
+    CriticOptions o = SmallOptions(Backbone::kFlowNetS);
     o.head_level = level;
     o.mismatch_head = true;
     Critic critic(o);
@@ -75,7 +75,7 @@ TEST_CASE("Critic.HeadLevelsAndMismatchHead", "[model]") {
     CHECK(out.mismatch_logits.sizes() == at::IntArrayRef({2, 1, 8, 8}));
     CHECK((critic->EstimateError(obs, rend) - out.error_px).abs().max().item<float>() < 1e-5f);
   }
-  CriticOptions bad = SmallOptions("resnet18");
+  CriticOptions bad = SmallOptions(Backbone::kResNet18);
   bad.head_level = 4;
   REQUIRE_THROWS_WITH(bad.Check(), Catch::Contains("flownets backbone"));
 }
@@ -94,31 +94,34 @@ TEST_CASE("Critic.NormalisationRemovesThePairMean", "[model]") {
 }
 
 TEST_CASE("Critic.RejectsBadShapesAndOptions", "[model]") {
-  Critic critic(SmallOptions("flownets"));
+  Critic critic(SmallOptions(Backbone::kFlowNetS));
   REQUIRE_THROWS_WITH(critic->forward(torch::rand({1, 3, 64, 64}), torch::rand({1, 3, 64, 64})),
                       Catch::Contains("must be 128 px square"));
-  CriticOptions bad = SmallOptions("flownets");
+  CriticOptions bad = SmallOptions(Backbone::kFlowNetS);
   bad.input_size = 100;
   REQUIRE_THROWS_WITH(bad.Check(), Catch::Contains("multiple of 64"));
-  bad = SmallOptions("vgg");
-  REQUIRE_THROWS_WITH(bad.Check(), Catch::Contains("flownets or resnet18"));
 }
 
 TEST_CASE("Critic.OptionsFromYaml", "[model]") {
   CriticOptions o;
   ReadOptions(YAML::Load("{backbone: resnet18, input_size: 256, width: 0.5, fc_hidden: 64, dropout: 0.1}"),
               "test:", &o);
-  CHECK(o.backbone == "resnet18");
+  CHECK(o.backbone == Backbone::kResNet18);
   CHECK(o.input_size == 256);
   CHECK(o.width == 0.5);
   REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("{dropout: 1.5}"), "test:", &o), Catch::Contains("dropout"));
+  // An unknown backbone: the key and the choices, as written back to resolved configs and checkpoints.
+  REQUIRE_THROWS_AS(ReadOptions(YAML::Load("{backbone: vgg}"), "test:", &o), ConfigError);
+  REQUIRE_THROWS_WITH(ReadOptions(YAML::Load("{backbone: vgg}"), "test:", &o),
+                      Catch::Contains("test: backbone: expected one of flownets, resnet18, got 'vgg'"));
+  CHECK(YAML::Dump(OptionsToYaml(o)).find("backbone: resnet18") != std::string::npos);
 }
 
 TEST_CASE("Critic.BothLossesReachEveryParameter", "[model]") {
   // The regression loss reaches the encoder and the FC head, the segmentation loss the encoder up
   // to level 4 and the seg head; together every parameter gets a gradient.
   torch::manual_seed(3);
-  Critic critic(SmallOptions("flownets"));
+  Critic critic(SmallOptions(Backbone::kFlowNetS));
   const torch::Tensor obs = torch::rand({4, 3, 128, 128}), rend = torch::rand({4, 3, 128, 128});
   const torch::Tensor seg_target = (torch::rand({4, 1, 8, 8}) > 0.5).to(torch::kFloat32);
   const CriticOutput out = critic->forward(obs, rend);
@@ -156,7 +159,7 @@ TEST_CASE("Critic.SubPixelDeconvEqualsConvTranspose", "[model]") {
 
 TEST_CASE("Critic.BatchNormOption", "[model]") {
   torch::manual_seed(7);
-  CriticOptions o = SmallOptions("flownets");
+  CriticOptions o = SmallOptions(Backbone::kFlowNetS);
   o.batch_norm = true;
   Critic critic(o);
   const auto p = critic->FlowNetParameters();

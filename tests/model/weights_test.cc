@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/model/checkpoint.h"
+#include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/fs.h"
 #include "tests/support/temp_dir.h"
@@ -132,6 +133,73 @@ TEST_CASE("Checkpoint.RoundTripWithOptimizer", "[model]") {
   other.fc_hidden = 9;
   Critic d(other);
   REQUIRE_THROWS_AS(LoadCheckpoint(dir.File("ck/last.pt"), d, nullptr), IoError);
+}
+
+// Two runs that reach the same state write the same bytes (libtorch keyed the optimiser state by
+// tensor address, so last.pt differed between two runs of one seed), and a checkpoint with
+// libtorch's own optimiser record, as ppc wrote them before, still resumes.
+TEST_CASE("Checkpoint.SameStateSameBytesAndTheOldOptimiserRecord", "[model]") {
+  testing::TempDir dir;
+  CriticOptions o;
+  o.input_size = 64;
+  o.width = 0.25;
+  o.fc_hidden = 8;
+  const CheckpointState state{1, 1, "rng", "train: {epochs: 1}\n", o.Patches(1.2, 512)};
+  const auto train_and_save = [&](const std::string& path, Critic* critic) {
+    torch::manual_seed(11);
+    *critic = Critic(o);
+    auto adam = std::make_unique<torch::optim::Adam>((*critic)->parameters(),
+                                                     torch::optim::AdamOptions(1e-3).weight_decay(5e-4));
+    const CriticOutput out = (*critic)->forward(torch::rand({2, 3, 64, 64}), torch::rand({2, 3, 64, 64}));
+    out.error_px.sum().backward();
+    adam->step();
+    torch::manual_seed(12);  // the generator state saved with the checkpoint
+    SaveCheckpoint(path, *critic, adam.get(), state);
+    return adam;
+  };
+  Critic a(o), b(o);
+  const auto adam_a_ptr = train_and_save(dir.File("a/last.pt"), &a);
+  const auto adam_b_ptr = train_and_save(dir.File("b/last.pt"), &b);
+  torch::optim::Adam& adam_a = *adam_a_ptr;
+  CHECK(ReadFile(dir.File("a/last.pt")) == ReadFile(dir.File("b/last.pt")));
+
+  // The old record: libtorch's Optimizer::save under "optimizer", beside the same fields.
+  torch::serialize::OutputArchive root, model, optimizer;
+  a->save(model);
+  root.write("model", model);
+  adam_a.save(optimizer);
+  root.write("optimizer", optimizer);
+  root.write("epoch", c10::IValue(int64_t{1}));
+  root.write("step", c10::IValue(int64_t{1}));
+  root.write("rng_state", c10::IValue(std::string("rng")));
+  root.write("config_yaml", c10::IValue(state.config_yaml));
+  root.write("critic_options_yaml", c10::IValue(YAML::Dump(OptionsToYaml(o))));
+  root.write("patch_geometry_yaml", c10::IValue(YAML::Dump(OptionsToYaml(state.patch))));
+  root.save_to(dir.File("old.pt"));
+  for (const std::string name : {"a/last.pt", "old.pt"}) {
+    Critic c(o);
+    torch::optim::Adam adam_c(c->parameters(), torch::optim::AdamOptions(5.0));
+    LoadCheckpoint(dir.File(name), c, &adam_c);
+    INFO(name);
+    CHECK(static_cast<torch::optim::AdamOptions&>(adam_c.param_groups()[0].options()).lr() == 1e-3);
+    const auto pa = a->parameters(), pc = c->parameters();
+    REQUIRE(adam_c.state().size() == adam_a.state().size());
+    for (size_t i = 0; i < pa.size(); ++i) {
+      const auto& sa = static_cast<torch::optim::AdamParamState&>(
+          *adam_a.state().at(c10::guts::to_string(pa[i].unsafeGetTensorImpl())));
+      const auto& sc = static_cast<torch::optim::AdamParamState&>(
+          *adam_c.state().at(c10::guts::to_string(pc[i].unsafeGetTensorImpl())));
+      CHECK(sa.step() == sc.step());
+      CHECK(torch::equal(sa.exp_avg(), sc.exp_avg()));
+      CHECK(torch::equal(sa.exp_avg_sq(), sc.exp_avg_sq()));
+    }
+  }
+  // A critic of other options is refused, naming the path.
+  CriticOptions wider = o;
+  wider.fc_hidden = 9;
+  Critic w(wider);
+  torch::optim::Adam adam_w(w->parameters());
+  REQUIRE_THROWS_AS(LoadCheckpoint(dir.File("a/last.pt"), w, &adam_w), IoError);
 }
 
 TEST_CASE("Weights.PythonConverterOutputLoads", "[model]") {

@@ -54,7 +54,7 @@ TEST_CASE("CriticErrorFunction.PipelineMatchesPlainPath", "[refine]") {
   cv::randu(image_b, 0, 255);
 
   CriticErrorOptions plain_options;
-  plain_options.device = "cpu";
+  plain_options.device = DeviceChoice::kCpu;
   plain_options.pipeline = false;  // the default is on: compare against the plain path
   CriticErrorOptions piped_options = plain_options;
   piped_options.pipeline = true;
@@ -85,7 +85,7 @@ TEST_CASE("CriticBackend.PatchesFollowTheCheckpointsContract", "[refine]") {
   Renderer renderer;
   const Mesh mesh = MakeGeodesicSphere(8, 50.0f, Eigen::Vector3f(0.8f, 0.3f, 0.2f));
   CriticErrorOptions options;
-  options.device = "cpu";
+  options.device = DeviceChoice::kCpu;
   CriticBackend backend(checkpoint, &renderer, mesh, 100.0, options);
   CHECK(backend.patch().zoom_scale == 1.5);
   CHECK(backend.patch().input_size == 64);

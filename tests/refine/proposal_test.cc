@@ -6,6 +6,7 @@
 
 #include "core/geometry/so3.h"
 #include "core/refine/refine_options.h"
+#include "core/util/config.h"
 #include "tests/refine/refine_fixtures.h"
 #include "tests/support/temp_dir.h"
 
@@ -81,9 +82,13 @@ TEST_CASE("RefineOptions.ScheduleIsPiecewiseCosine", "[refine]") {
   CHECK(o.depth.schedule.At(75) == Approx(0.255));
   CHECK(o.depth.schedule.At(100) == Approx(0.01));
   CHECK(o.lateral.schedule.At(60) == Approx(1.0));
-  RefineOptions bad;
-  bad.gradient = "backward";
-  CHECK_THROWS_WITH(bad.Check(), Catch::Contains("forward_random_sign or central"));
+  // Choices are read by name; an unknown one names the key and the choices.
+  RefineOptions read;
+  ReadOptions(YAML::Load("{gradient: central, result: best}"), "test:", &read);
+  CHECK(read.gradient == GradientScheme::kCentral);
+  CHECK(read.result == ResultIterate::kBest);
+  CHECK_THROWS_WITH(ReadOptions(YAML::Load("{gradient: backward}"), "test:", &read),
+                    Catch::Contains("test: gradient: expected one of forward_random_sign, central, got 'backward'"));
 }
 
 }  // namespace

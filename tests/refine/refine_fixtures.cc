@@ -33,7 +33,7 @@ Rigid3d RandomGtPose(Rng& rng) {
 
 Rigid3d PerturbPose(
     Rng& rng, const Rigid3d& gt, double diameter, double rot_deg, double lateral_frac, double depth_frac) {
-  const Eigen::Vector3d axis = Eigen::Vector3d(Normal(rng, 0, 1), Normal(rng, 0, 1), Normal(rng, 0, 1)).normalized();
+  const Eigen::Vector3d axis = RandomUnitVector(rng);
   const double phi = Uniform(rng, 0, 2 * M_PI);
   Rigid3d p = gt;
   p.rotation = ExpSO3(axis * DegToRad(rot_deg)) * gt.rotation;

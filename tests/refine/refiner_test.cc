@@ -55,8 +55,8 @@ TEST_CASE("Refiner.OracleConvergesFromPaperSizedProposals", "[refine]") {
 
 TEST_CASE("Refiner.OracleConvergesWithCentralDifferencesAndBestIterate", "[refine]") {
   RefineOptions options;
-  options.gradient = "central";
-  options.result = "best";
+  options.gradient = GradientScheme::kCentral;
+  options.result = ResultIterate::kBest;
   const auto [cm, px] = OracleShares("Refiner.OracleConvergesWithCentralDifferencesAndBestIterate", options, 40);
   CHECK(cm >= 0.95);
   CHECK(px >= 0.95);

@@ -237,17 +237,20 @@ TEST_CASE("Robustness.Shards", "[robustness]") {
 }
 
 TEST_CASE("Robustness.SweepSizeLimits", "[robustness]") {
-  const auto sweep = [](double range, double step, const std::string& axis) {
+  const auto sweep = [](double range, double step, SweepAxis axis) {
     SweepCommandOptions o;
     o.dataset = "ds", o.out = "out", o.frames = {"1:0:1"}, o.axis = axis;
     o.range_deg = range, o.step_deg = step;
     return [o] { CheckCommandLine(o); };  // as the subcommand's callback: a usage error
   };
   const std::vector<BadInput> cases = {
-      {"sweep.TooManyPoints", 2, {"--range-deg 1e+09", "--step-deg 1e-06", "sweep points"}, sweep(1e9, 1e-6, "y")},
-      {"sweep.RangeOver180", 2, {"at most 180"}, sweep(720, 1, "x")},
-      {"sweep.StepNaN", 2, {"step_deg"}, sweep(30, std::nan(""), "y")},
-      {"sweep.DepthRangeOver100", 2, {"below 100"}, sweep(150, 1, "depth")},
+      {"sweep.TooManyPoints",
+       2,
+       {"--range-deg 1e+09", "--step-deg 1e-06", "sweep points"},
+       sweep(1e9, 1e-6, SweepAxis::kY)},
+      {"sweep.RangeOver180", 2, {"at most 180"}, sweep(720, 1, SweepAxis::kX)},
+      {"sweep.StepNaN", 2, {"step_deg"}, sweep(30, std::nan(""), SweepAxis::kY)},
+      {"sweep.DepthRangeOver100", 2, {"below 100"}, sweep(150, 1, SweepAxis::kDepth)},
   };
   CHECK(testing::CheckCatalogue(cases) >= 4);
 }

@@ -14,6 +14,7 @@
 #include "core/io/image.h"
 #include "core/io/mesh.h"
 #include "core/util/fs.h"
+#include "tests/support/synthetic_bop.h"
 
 namespace ppc::testing {
 
@@ -44,42 +45,28 @@ void WriteBytes(const std::string& path, const std::string& bytes) {
 }
 
 void MakeTinyDataset(const std::string& root, int images) {
-  EnsureDirectory(root + "/models");
-  Mesh tetra;
-  tetra.vertices.resize(3, 4);
-  tetra.vertices << 0, 100, 0, 0, 0, 0, 100, 0, 0, 0, 0, 100;
-  tetra.faces.resize(3, 4);
-  tetra.faces << 0, 0, 0, 1, 1, 2, 3, 2, 2, 3, 1, 3;
-  tetra.colors = Eigen::Matrix3Xf::Constant(3, 4, 0.5f);
-  tetra.ComputeNormals();
-  WritePly(tetra, root + "/models/obj_000001.ply");
+  SyntheticBop bop(root);
   ObjectInfo info;
-  info.obj_id = 1;
   info.diameter_mm = 141.4;
   info.size_mm = Eigen::Vector3d(100, 100, 100);
-  ObjectInfo unused = info;  // object 2: in models_info.json, without instances in the split
-  unused.obj_id = 2;
-  WritePly(tetra, root + "/models/obj_000002.ply");
-  WriteModelsInfo({{1, info}, {2, unused}}, root + "/models/models_info.json");
+  bop.AddObject(1, CornerTetrahedron(), info);
+  bop.AddObject(2, CornerTetrahedron(), info);  // object 2: in models_info.json, without instances in the split
   DatasetCamera camera;
   camera.k = Intrinsics{572.4, 573.6, 325.3, 242.0};
   camera.width = 640, camera.height = 480;
-  WriteDatasetCamera(camera, root + "/camera.json");
-  Scene scene;
-  scene.scene_id = 1;
-  const std::string dir = root + "/test/000001";
+  bop.SetCamera(camera);
+  GtInfo gt_info;
+  gt_info.bbox_obj = gt_info.bbox_visib = {300, 220, 60, 60};
+  gt_info.px_count_all = gt_info.px_count_valid = gt_info.px_count_visib = 1800;
+  gt_info.visib_fract = 1.0;
   for (int im = 0; im < images; ++im) {
-    scene.camera[im].k = camera.k;
-    scene.gt[im] = {GtInstance{1, Rigid3d(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 800))}};
-    GtInfo gt_info;
-    gt_info.bbox_obj = gt_info.bbox_visib = {300, 220, 60, 60};
-    gt_info.px_count_all = gt_info.px_count_valid = gt_info.px_count_visib = 1800;
-    gt_info.visib_fract = 1.0;
-    scene.gt_info[im] = {gt_info};
-    WriteImage(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0)), dir + "/rgb/" + SixDigits(im) + ".png");
-    WriteImage(cv::Mat(480, 640, CV_8UC1, cv::Scalar::all(0)), dir + "/mask_visib/" + SixDigits(im) + "_000000.png");
+    SyntheticImage image(camera.k, {GtInstance{1, Rigid3d(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 800))}},
+                         BlackImage());
+    image.gt_info = {gt_info};
+    image.masks_visib = {cv::Mat(480, 640, CV_8UC1, cv::Scalar::all(0))};
+    bop.AddImage("test", 1, im, image);
   }
-  WriteScene(scene, dir);
+  bop.Write();
 }
 
 ExeRun RunExe(const std::string& exe, const std::string& args, const std::string& dir) {

@@ -85,7 +85,7 @@ TrainOptions TinyOptions() {
   o.train.batch_size = 3;
   o.train.lr = 1e-3;
   o.train.lr_step_epochs = 2;
-  o.train.device = "cpu";
+  o.train.device = DeviceChoice::kCpu;
   o.train.intra_op_threads = 1;
   return o;
 }

@@ -47,7 +47,7 @@ TrainOptions PoolOptions() {
   o.train.batches_per_epoch = 2;
   o.train.batch_size = 4;
   o.train.lr = 1e-3;
-  o.train.device = "cpu";
+  o.train.device = DeviceChoice::kCpu;
   o.train.intra_op_threads = 1;
   return o;
 }

@@ -8,6 +8,13 @@
 namespace ppc {
 namespace {
 
+enum class Shade { kLight, kDark };
+
+const EnumNameTable<Shade>& EnumNames(Shade) {
+  static const EnumNameTable<Shade> names = {{Shade::kLight, "light"}, {Shade::kDark, "dark"}};
+  return names;
+}
+
 struct InnerOptions {
   double step = 0.5;
   std::vector<int> ids = {1, 2};
@@ -36,6 +43,37 @@ struct OuterOptions {
     v("inner", inner);
   }
 };
+
+struct ShadeOptions {
+  Shade shade = Shade::kLight;
+  std::vector<Shade> more;
+  void Check() const {}
+  template <class V>
+  void VisitFields(V& v) {
+    v("shade", shade);
+    v("more", more);
+  }
+};
+
+TEST_CASE("Config.EnumsByName", "[util]") {
+  // Read, overridden and written back by name; an unknown name names the key and the choices.
+  testing::TempDir dir;
+  WriteYamlFile(YAML::Load("{shade: dark, more: [light, dark]}"), dir.File("c.yaml"));
+  ShadeOptions o = LoadOptions<ShadeOptions>(dir.File("c.yaml"));
+  CHECK(o.shade == Shade::kDark);
+  CHECK(o.more == std::vector<Shade>{Shade::kLight, Shade::kDark});
+  o = LoadOptions<ShadeOptions>(dir.File("c.yaml"), {"shade=light"});
+  CHECK(o.shade == Shade::kLight);
+  const YAML::Node back = OptionsToYaml(o);
+  CHECK(back["shade"].as<std::string>() == "light");
+  CHECK(back["more"][1].as<std::string>() == "dark");
+  CHECK_THROWS_AS(LoadOptions<ShadeOptions>(dir.File("c.yaml"), {"more=[dim]"}), ConfigError);
+  CHECK_THROWS_WITH(LoadOptions<ShadeOptions>(dir.File("c.yaml"), {"shade=grey"}),
+                    Catch::Contains("c.yaml: shade: expected one of light, dark, got 'grey'"));
+  CHECK_THROWS_WITH(LoadOptions<ShadeOptions>(dir.File("c.yaml"), {"shade=[1]"}), Catch::Contains("shade"));
+  CHECK(EnumName(Shade::kDark) == "dark");
+  CHECK(EnumChoices<Shade>() == "light, dark");
+}
 
 TEST_CASE("Config.Nominal", "[util]") {
   testing::TempDir dir;
