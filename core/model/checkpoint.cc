@@ -130,9 +130,9 @@ void LoadModule(torch::serialize::InputArchive& archive, const std::string& path
 
 // libtorch's Optimizer::save keys the state by each parameter's tensor address, so that the same
 // state gave other bytes in every process (the keys, and with them the order of the records). The
-// Adam state is written under "optimizer_by_index" instead: group g's options as "options_g", the
-// state of its parameter j as "state_g_j". Same state, same bytes; libtorch's "optimizer" record of
-// checkpoints written before is still read.
+// Adam state is written under "optimizer_by_index" instead: the state of parameter j of group g as
+// "state_g_j". Same state, same bytes; libtorch's "optimizer" record of checkpoints written before is
+// still read. The options (lr, betas, ...) are the run's config's, as with libtorch's record.
 constexpr const char* kAdamByIndex = "optimizer_by_index";
 
 std::string StateKey(const torch::Tensor& param) { return c10::guts::to_string(param.unsafeGetTensorImpl()); }
@@ -141,9 +141,6 @@ void SaveAdamByIndex(const torch::optim::Adam& adam, torch::serialize::OutputArc
   const auto& groups = adam.param_groups();
   out->write("groups", c10::IValue(static_cast<int64_t>(groups.size())));
   for (size_t g = 0; g < groups.size(); ++g) {
-    torch::serialize::OutputArchive options;
-    groups[g].options().serialize(options);
-    out->write(fmt::format("options_{}", g), options);
     const std::vector<torch::Tensor>& params = groups[g].params();
     for (size_t j = 0; j < params.size(); ++j) {
       const auto it = adam.state().find(StateKey(params[j]));
@@ -162,9 +159,6 @@ void LoadAdamByIndex(torch::serialize::InputArchive& in, const std::string& path
     throw IoError(path + ": the optimiser state has another number of parameter groups than this run's");
   adam->state().clear();
   for (size_t g = 0; g < groups.size(); ++g) {
-    torch::serialize::InputArchive options;
-    in.read(fmt::format("options_{}", g), options);
-    groups[g].options().serialize(options);
     const std::vector<torch::Tensor>& params = groups[g].params();
     for (size_t j = 0; j < params.size(); ++j) {
       torch::serialize::InputArchive archive;

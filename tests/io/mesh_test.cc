@@ -137,7 +137,9 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   // assimp reserved a list's length before reading it: 12 GB for this 150-byte file.
   WriteFileAtomic(dir.File("huge_list.ply"), ascii_header + "3000000000 0 1 2\n");
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("huge_list.ply")),
-                      Contains("huge_list.ply") && Contains("truncated PLY") && Contains("a list of 3000000000"));
+                      Contains("huge_list.ply") && Contains("list length '3000000000'") && Contains("type uchar"));
+  WriteFileAtomic(dir.File("long_list.ply"), ascii_header + "200 0 1 2\n");  // a uchar count, 3 values
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("long_list.ply")), Contains("truncated PLY") && Contains("a list of 200"));
   WriteFileAtomic(dir.File("word_list.ply"), ascii_header + "three 0 1 2\n");
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("word_list.ply")), Contains("body line 4") && Contains("list length 'three'"));
   // "0/0" was two values to assimp and one word here: the next line's number became a list length.

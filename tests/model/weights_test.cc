@@ -181,18 +181,24 @@ TEST_CASE("Checkpoint.SameStateSameBytesAndTheOldOptimiserRecord", "[model]") {
     torch::optim::Adam adam_c(c->parameters(), torch::optim::AdamOptions(5.0));
     LoadCheckpoint(dir.File(name), c, &adam_c);
     INFO(name);
-    CHECK(static_cast<torch::optim::AdamOptions&>(adam_c.param_groups()[0].options()).lr() == 1e-3);
+    // The options are the run's (its config's), not the checkpoint's: as libtorch's own record did.
+    CHECK(static_cast<torch::optim::AdamOptions&>(adam_c.param_groups()[0].options()).lr() == 5.0);
     const auto pa = a->parameters(), pc = c->parameters();
     REQUIRE(adam_c.state().size() == adam_a.state().size());
-    for (size_t i = 0; i < pa.size(); ++i) {
-      const auto& sa = static_cast<torch::optim::AdamParamState&>(
-          *adam_a.state().at(c10::guts::to_string(pa[i].unsafeGetTensorImpl())));
-      const auto& sc = static_cast<torch::optim::AdamParamState&>(
-          *adam_c.state().at(c10::guts::to_string(pc[i].unsafeGetTensorImpl())));
+    int with_state = 0;
+    for (size_t i = 0; i < pa.size(); ++i) {  // the seg head has no gradient from error_px: no state
+      const auto ia = adam_a.state().find(c10::guts::to_string(pa[i].unsafeGetTensorImpl()));
+      const auto ic = adam_c.state().find(c10::guts::to_string(pc[i].unsafeGetTensorImpl()));
+      REQUIRE((ia == adam_a.state().end()) == (ic == adam_c.state().end()));
+      if (ia == adam_a.state().end()) continue;
+      ++with_state;
+      const auto& sa = static_cast<torch::optim::AdamParamState&>(*ia->second);
+      const auto& sc = static_cast<torch::optim::AdamParamState&>(*ic->second);
       CHECK(sa.step() == sc.step());
       CHECK(torch::equal(sa.exp_avg(), sc.exp_avg()));
       CHECK(torch::equal(sa.exp_avg_sq(), sc.exp_avg_sq()));
     }
+    CHECK(with_state > 10);
   }
   // A critic of other options is refused, naming the path.
   CriticOptions wider = o;

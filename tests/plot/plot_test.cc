@@ -31,7 +31,9 @@ bool Near(const cv::Mat& img, cv::Point p, const cv::Scalar& rgb, int radius = 1
 TEST_CASE("Plot.NiceTicks", "[plot]") {
   CHECK(NiceTicks(-30, 30, 8) == std::vector<double>{-30, -20, -10, 0, 10, 20, 30});
   CHECK(NiceTicks(0, 43, 6) == std::vector<double>{0, 10, 20, 30, 40});
-  CHECK(NiceTicks(-0.2, 1.0, 6) == std::vector<double>{-0.2, 0, 0.2, 0.4, 0.6, 0.8, 1.0});
+  const std::vector<double> fine = NiceTicks(-0.2, 1.0, 6), want = {-0.2, 0, 0.2, 0.4, 0.6, 0.8, 1.0};
+  REQUIRE(fine.size() == want.size());
+  for (size_t i = 0; i < want.size(); ++i) CHECK(fine[i] == Approx(want[i]).margin(1e-12));
 }
 
 TEST_CASE("Plot.PointsLandWhereTheRangesPutThem", "[plot]") {
