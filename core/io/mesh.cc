@@ -66,8 +66,10 @@ bool IsPlyIntegerType(const std::string& type) {
 
 // Whether the ASCII word `w` is a value of the PLY scalar type `type`: for the integer types an
 // integer in the type's range, for float/float32 a finite number of float range, for
-// double/float64 a finite number; at most 64 characters. (assimp allocated 32 GB on a vertex line
-// whose float x was an 85-digit integer; found by fuzz/ply_mesh.)
+// double/float64 a finite number; at most 64 characters, at most 18 digits before the point and 4
+// in the exponent. (assimp's number parser gives up on an integer part beyond 2^64 without moving
+// past it, so the rest of the word became the next value: a list length that made it allocate
+// 33 GB, from a vertex line whose float x had 25 digits; found by fuzz/ply_mesh.)
 bool FitsPlyType(const std::string& w, const std::string& type) {
   if (w.empty() || w.size() > 64) return false;
   if (IsPlyIntegerType(type)) {
@@ -80,6 +82,11 @@ bool FitsPlyType(const std::string& w, const std::string& type) {
     if (type[0] == 'u') return v >= 0 && v < (1LL << bits);
     return v >= -(1LL << (bits - 1)) && v < (1LL << (bits - 1));
   }
+  const size_t lead = w[0] == '-' || w[0] == '+' ? 1 : 0;
+  const size_t integer_digits = std::find_if_not(w.begin() + static_cast<long>(lead), w.end(), ::isdigit) - w.begin();
+  if (integer_digits - lead > 18) return false;
+  const size_t e = w.find_first_of("eE");
+  if (e != std::string::npos && w.size() - e > 6) return false;  // 'e', a sign and 4 digits
   char* end = nullptr;
   const double v = std::strtod(w.c_str(), &end);
   if (end != w.c_str() + w.size() || !std::isfinite(v)) return false;

@@ -172,13 +172,21 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("two_formats.ply")),
                       Contains("header line 7") && Contains("second format line"));
   // Values that do not fit their declared type: assimp allocated 32 GB for the vertex line whose
-  // float x was an 85-digit integer (found by fuzz/ply_mesh); a uchar count of 300; an int index
-  // 1.5; a non-finite float.
+  // float x was an 85-digit integer, and 33 GB for a 25-digit one (found by fuzz/ply_mesh: its
+  // parser stops inside an integer part beyond 2^64); a uchar count of 300; an int index 1.5; a
+  // non-finite float.
   std::string big = ascii_header + "3 0 1 2\n";
   big.replace(big.find("1 0 0\n"), 1, "0" + std::string(84, '9'));
   WriteFileAtomic(dir.File("big_float.ply"), big);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("big_float.ply")),
                       Contains("body line 2") && Contains("is not a value of type float"));
+  std::string digits = ascii_header + "3 0 1 2\n";
+  digits.replace(digits.find("1 0 0\n"), 1, "0" + std::string(24, '9'));
+  WriteFileAtomic(dir.File("digits.ply"), digits);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("digits.ply")), Contains("body line 2") && Contains("type float"));
+  WriteFileAtomic(dir.File("exponent.ply"),
+                  ascii_header.substr(0, ascii_header.size() - 6) + "1e-00001 0 0\n3 0 1 2\n");
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("exponent.ply")), Contains("'1e-00001' is not a value of type float"));
   WriteFileAtomic(dir.File("float_range.ply"), ascii_header.substr(0, ascii_header.size() - 6) + "4e38 0 0\n3 0 1 2\n");
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("float_range.ply")), Contains("'4e38' is not a value of type float"));
   WriteFileAtomic(dir.File("inf.ply"), ascii_header.substr(0, ascii_header.size() - 6) + "inf 0 0\n3 0 1 2\n");
@@ -188,7 +196,7 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   WriteFileAtomic(dir.File("int_index.ply"), ascii_header + "3 0 1.5 2\n");
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("int_index.ply")), Contains("'1.5' is not a value of type int"));
   WriteFileAtomic(dir.File("in_range.ply"),
-                  ascii_header.substr(0, ascii_header.size() - 6) + "-3.4e38 0 1e-45\n3 0 1 2\n");
+                  ascii_header.substr(0, ascii_header.size() - 6) + "-3.4e38 123456789012345678 1e-45\n3 0 1 2\n");
   CHECK(LoadMesh(dir.File("in_range.ply")).NumFaces() == 1);
   std::string extra = ascii_header + "3 0 1 2\n";
   extra.replace(extra.find("vertex_indices"), 14, "vertex_indices more");
