@@ -156,14 +156,26 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   std::string garbled = ascii_header + "3 0 1 2\n";
   garbled.replace(garbled.find("property float x"), 16, "property float \x88\xf5operty float x");
   WriteFileAtomic(dir.File("garbled.ply"), garbled);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("garbled.ply")),
+                      Contains("header line 4") && Contains("byte 0x88 at column 16"));
+  garbled.replace(garbled.find("\x88\xf5"), 2, "x ");  // printable, but more words
+  WriteFileAtomic(dir.File("garbled.ply"), garbled);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("garbled.ply")), Contains("header line 4") && Contains("printable ASCII name"));
   // Element lines with control bytes and more words: assimp corrupted its heap.
   std::string element = ascii_header + "3 0 1 2\n";
   element.replace(element.find("element vertex 3"), 16, std::string("element ver\x01x\0\0 3 int", 22));
   WriteFileAtomic(dir.File("element.ply"), element);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("element.ply")), Contains("header line 3") && Contains("byte 0x01"));
+  element = ascii_header + "3 0 1 2\n";
+  element.replace(element.find("element vertex 3"), 16, "element vertex 3 int");
+  WriteFileAtomic(dir.File("element.ply"), element);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("element.ply")), Contains("header line 3") && Contains("element NAME COUNT"));
   std::string format = ascii_header + "3 0 1 2\n";
   format.replace(format.find("ascii 1.0"), 9, "ascii \x01d#.0");
+  WriteFileAtomic(dir.File("format.ply"), format);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("format.ply")), Contains("header line 2") && Contains("byte 0x1d"));
+  format = ascii_header + "3 0 1 2\n";
+  format.replace(format.find("ascii 1.0"), 9, "ascii 2.0");
   WriteFileAtomic(dir.File("format.ply"), format);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("format.ply")), Contains("header line 2") && Contains("format TYPE 1.0"));
   std::string two_formats = ascii_header + "3 0 1 2\n";  // assimp freed what it had not allocated
@@ -180,6 +192,21 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   WriteFileAtomic(dir.File("big_float.ply"), big);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("big_float.ply")),
                       Contains("body line 2") && Contains("is not a value of type float"));
+  // A carriage return inside a line ended the line for assimp, not here (8 GB; fuzz/ply_mesh); CRLF
+  // line ends and UTF-8 in comments are fine.
+  std::string cr = ascii_header + "3 0 1 2\n";
+  cr.replace(cr.find("1 0 0\n"), 6, "1 0\r0\n");
+  WriteFileAtomic(dir.File("cr.ply"), cr);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("cr.ply")), Contains("body line 2") && Contains("byte 0x0d at column 4"));
+  std::string crlf = ascii_header + "3 0 1 2\n";
+  for (size_t at = crlf.find('\n'); at != std::string::npos; at = crlf.find('\n', at + 2)) crlf.insert(at, "\r");
+  crlf.insert(crlf.find("element vertex"), "comment caf\xc3\xa9 \xe2\x82\xac\r\n");
+  WriteFileAtomic(dir.File("crlf.ply"), crlf);
+  CHECK(LoadMesh(dir.File("crlf.ply")).NumFaces() == 1);
+  std::string vt = ascii_header + "3 0 1 2\n";
+  vt.replace(vt.find("element face 1"), 14, "element face\v1");
+  WriteFileAtomic(dir.File("vt.ply"), vt);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("vt.ply")), Contains("header line 7") && Contains("byte 0x0b"));
   std::string digits = ascii_header + "3 0 1 2\n";
   digits.replace(digits.find("1 0 0\n"), 1, "0" + std::string(24, '9'));
   WriteFileAtomic(dir.File("digits.ply"), digits);
