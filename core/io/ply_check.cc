@@ -95,6 +95,15 @@ size_t BadPlyLineByte(const std::string& line, bool text_only) {
   return std::string::npos;
 }
 
+// Whether `name` is a name as PLY writers give elements and properties: a letter or '_', then
+// letters, digits, '_', '-' or '.', at most 64 characters. (assimp took an element name of 18 or
+// more leading digits for a count and allocated 64 GB; found by fuzz/ply_mesh.)
+bool IsPlyName(const std::string& name) {
+  const auto inner = [](unsigned char ch) { return std::isalnum(ch) || ch == '_' || ch == '-' || ch == '.'; };
+  return !name.empty() && name.size() <= 64 && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
+         std::all_of(name.begin(), name.end(), inner);
+}
+
 [[noreturn]] void PlyHeaderError(const std::string& path, int line_no, const std::string& problem) {
   throw IoError("mesh " + path + ": PLY header line " + std::to_string(line_no) + ": " + problem);
 }
@@ -155,13 +164,13 @@ void CheckPlyComplete(const std::string& path) {
       binary = a != "ascii";
       big_endian = a == "binary_big_endian";
     } else if (key == "element") {
-      // "element NAME COUNT", a printable ASCII name, nothing after: assimp corrupted its heap on
+      // "element NAME COUNT", a name (IsPlyName), nothing after: assimp corrupted its heap on
       // element lines with control bytes in the name and more words (fuzz/ply_mesh).
-      const bool printable =
-          !a.empty() && std::all_of(a.begin(), a.end(), [](unsigned char ch) { return ch > 32 && ch < 127; });
-      if (!printable || !c.empty())
+      if (!IsPlyName(a) || !c.empty())
         PlyHeaderError(path, line_no,
-                       "an element line is 'element NAME COUNT' with a printable ASCII name, not '" + text + "'");
+                       "an element line is 'element NAME COUNT' with a NAME of letters, digits, '_', '-' and '.' "
+                       "that starts with a letter or '_', not '" +
+                           text + "'");
       elements.push_back({PlyElementCount(path, line_no, a, b), {}});
     } else if (key == "property") {
       const bool list = a == "list";
@@ -172,16 +181,14 @@ void CheckPlyComplete(const std::string& path) {
                            "' (known: [u]char, [u]short, [u]int, float, double, [u]int8..32, float32/64; list "
                            "counts are integers)");
       }
-      // "property TYPE NAME" or "property list COUNT TYPE NAME", a printable ASCII name, nothing
+      // "property TYPE NAME" or "property list COUNT TYPE NAME", a name (IsPlyName), nothing
       // after it: assimp misread the element of a property line with more words and bytes above 127
       // (and allocated 3.5 GB for it; fuzz/ply_mesh).
       const std::string& name = list ? (words >> d, d) : b;
-      const bool printable =
-          !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char ch) { return ch > 32 && ch < 127; });
-      if (!printable || (list ? !(words >> extra).fail() : !c.empty()))
+      if (!IsPlyName(name) || (list ? !(words >> extra).fail() : !c.empty()))
         PlyHeaderError(path, line_no,
-                       "a property line is 'property TYPE NAME' or 'property list COUNT TYPE NAME' "
-                       "with a printable ASCII name, not '" +
+                       "a property line is 'property TYPE NAME' or 'property list COUNT TYPE NAME' with a NAME of "
+                       "letters, digits, '_', '-' and '.' that starts with a letter or '_', not '" +
                            text + "'");
       PlyProperty property;
       property.bytes = PlyTypeBytes(list ? c : a);

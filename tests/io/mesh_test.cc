@@ -160,12 +160,18 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
                       Contains("header line 4") && Contains("byte 0x88 at column 16"));
   garbled.replace(garbled.find("\x88\xf5"), 2, "x ");  // printable, but more words
   WriteFileAtomic(dir.File("garbled.ply"), garbled);
-  REQUIRE_THROWS_WITH(LoadMesh(dir.File("garbled.ply")), Contains("header line 4") && Contains("printable ASCII name"));
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("garbled.ply")),
+                      Contains("header line 4") && Contains("property list COUNT TYPE NAME"));
   // Element lines with control bytes and more words: assimp corrupted its heap.
   std::string element = ascii_header + "3 0 1 2\n";
   element.replace(element.find("element vertex 3"), 16, std::string("element ver\x01x\0\0 3 int", 22));
   WriteFileAtomic(dir.File("element.ply"), element);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("element.ply")), Contains("header line 3") && Contains("byte 0x01"));
+  // An element name of leading digits: assimp took it for a count (64 GB; fuzz/ply_mesh).
+  element = ascii_header + "3 0 1 2\n";
+  element.replace(element.find("element face 1"), 14, "element 777777777777777777face 1");
+  WriteFileAtomic(dir.File("element.ply"), element);
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("element.ply")), Contains("header line 7") && Contains("starts with a letter"));
   element = ascii_header + "3 0 1 2\n";
   element.replace(element.find("element vertex 3"), 16, "element vertex 3 int");
   WriteFileAtomic(dir.File("element.ply"), element);
