@@ -70,6 +70,8 @@ struct PlyProperty {
 struct PlyElement {
   long long count = 0;
   std::vector<PlyProperty> properties;
+  std::string name;
+  int line_no = 0;
 };
 
 // The list count stored at `p` (`bytes` bytes, the file's byte order); -1 if negative.
@@ -171,7 +173,7 @@ void CheckPlyComplete(const std::string& path) {
                        "an element line is 'element NAME COUNT' with a NAME of letters, digits, '_', '-' and '.' "
                        "that starts with a letter or '_', not '" +
                            text + "'");
-      elements.push_back({PlyElementCount(path, line_no, a, b), {}});
+      elements.push_back({PlyElementCount(path, line_no, a, b), {}, a, line_no});
     } else if (key == "property") {
       const bool list = a == "list";
       if (elements.empty()) PlyHeaderError(path, line_no, "a property before any element");
@@ -209,6 +211,18 @@ void CheckPlyComplete(const std::string& path) {
     }
   }
   if (!ended) fail("truncated PLY header (no end_header)");
+  // assimp reads the data of the elements it knows only, and in a binary body does not step over
+  // another's: the next element's list counts were read from its bytes (11 GB for an element
+  // 'vetrtex'; found by fuzz/ply_mesh).
+  for (const PlyElement& e : elements) {
+    const bool known =
+        e.name == "vertex" || e.name == "face" || e.name == "tristrips" || e.name == "edge" || e.name == "material";
+    if (binary && !known)
+      PlyHeaderError(path, e.line_no,
+                     "element '" + e.name +
+                         "': a binary PLY may hold vertex, face, tristrips, edge and material elements only (assimp "
+                         "does not step over the data of others)");
+  }
   if (!binary) {
     // Walks the body line by line, as PLY writers lay it out and assimp reads it: one element
     // instance per line, each scalar a value of its declared type, each list a count and that

@@ -184,6 +184,13 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   format.replace(format.find("ascii 1.0"), 9, "ascii 2.0");
   WriteFileAtomic(dir.File("format.ply"), format);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("format.ply")), Contains("header line 2") && Contains("format TYPE 1.0"));
+  // A binary PLY with an element assimp does not know: it did not step over its data (11 GB).
+  const std::string binary_header =
+      "ply\nformat binary_big_endian 1.0\nelement vetrtex 3\nproperty float x\nelement face 5\n"
+      "property list uint int v\nend_header\n";
+  WriteFileAtomic(dir.File("unknown_element.ply"), binary_header + "U" + std::string(31, '\0'));
+  REQUIRE_THROWS_WITH(LoadMesh(dir.File("unknown_element.ply")),
+                      Contains("header line 3") && Contains("element 'vetrtex'") && Contains("binary PLY"));
   std::string two_formats = ascii_header + "3 0 1 2\n";  // assimp freed what it had not allocated
   two_formats.replace(two_formats.find("element face"), 0, "format ascii 1.0\n");
   WriteFileAtomic(dir.File("two_formats.ply"), two_formats);
