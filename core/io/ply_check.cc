@@ -100,6 +100,7 @@ size_t BadPlyLineByte(const std::string& line, bool text_only) {
 // Whether `name` is a name as PLY writers give elements and properties: a letter or '_', then
 // letters, digits, '_', '-' or '.', at most 64 characters. (assimp took an element name of 18 or
 // more leading digits for a count and allocated 64 GB; found by fuzz/ply_mesh.)
+constexpr const char* kPlyNameRule = "a NAME of letters, digits, '_', '-' and '.' that starts with a letter or '_'";
 bool IsPlyName(const std::string& name) {
   const auto inner = [](unsigned char ch) { return std::isalnum(ch) || ch == '_' || ch == '-' || ch == '.'; };
   return !name.empty() && name.size() <= 64 && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
@@ -169,10 +170,9 @@ void CheckPlyComplete(const std::string& path) {
       // "element NAME COUNT", a name (IsPlyName), nothing after: assimp corrupted its heap on
       // element lines with control bytes in the name and more words (fuzz/ply_mesh).
       if (!IsPlyName(a) || !c.empty())
-        PlyHeaderError(path, line_no,
-                       "an element line is 'element NAME COUNT' with a NAME of letters, digits, '_', '-' and '.' "
-                       "that starts with a letter or '_', not '" +
-                           text + "'");
+        PlyHeaderError(
+            path, line_no,
+            std::string("an element line is 'element NAME COUNT' with ") + kPlyNameRule + ", not '" + text + "'");
       elements.push_back({PlyElementCount(path, line_no, a, b), {}, a, line_no});
     } else if (key == "property") {
       const bool list = a == "list";
@@ -189,9 +189,8 @@ void CheckPlyComplete(const std::string& path) {
       const std::string& name = list ? (words >> d, d) : b;
       if (!IsPlyName(name) || (list ? !(words >> extra).fail() : !c.empty()))
         PlyHeaderError(path, line_no,
-                       "a property line is 'property TYPE NAME' or 'property list COUNT TYPE NAME' with a NAME of "
-                       "letters, digits, '_', '-' and '.' that starts with a letter or '_', not '" +
-                           text + "'");
+                       std::string("a property line is 'property TYPE NAME' or 'property list COUNT TYPE NAME' with ") +
+                           kPlyNameRule + ", not '" + text + "'");
       PlyProperty property;
       property.bytes = PlyTypeBytes(list ? c : a);
       property.count_bytes = list ? PlyTypeBytes(b) : 0;

@@ -127,6 +127,12 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   const std::string ascii_header =
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  // The full file (header, vertices, one face) with `count` bytes at `what` replaced by `with`.
+  const auto edited = [&ascii_header](const std::string& what, size_t count, const std::string& with) {
+    std::string text = ascii_header + "3 0 1 2\n";
+    text.replace(text.find(what), count, with);
+    return text;
+  };
   WriteFileAtomic(dir.File("no_faces.ply"), ascii_header);  // assimp's triangulation asserted
   // The face element is missing altogether: the size pre-check (one byte per scalar at least) sees it.
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("no_faces.ply")), Contains("no_faces.ply") && Contains("truncated PLY"));
@@ -143,8 +149,7 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   WriteFileAtomic(dir.File("word_list.ply"), ascii_header + "three 0 1 2\n");
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("word_list.ply")), Contains("body line 4") && Contains("list length 'three'"));
   // "0/0" was two values to assimp and one word here: the next line's number became a list length.
-  std::string slash = ascii_header + "3 0 1 2\n";
-  slash.replace(slash.find("1 0 0\n"), 6, "1 0 0/0 1 0\n");
+  std::string slash = edited("1 0 0\n", 6, "1 0 0/0 1 0\n");
   WriteFileAtomic(dir.File("slash.ply"), slash);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("slash.ply")),
                       Contains("body line 2") && Contains("'0/0' is not a value of type float"));
@@ -153,8 +158,7 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   WriteFileAtomic(dir.File("blank_line.ply"), ascii_header + "\n3 0 1 2\n");  // assimp reads a face there
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("blank_line.ply")), Contains("body line 4") && Contains("fewer values"));
   // A property line with more words, bytes above 127 in the name: assimp misread it (3.5 GB).
-  std::string garbled = ascii_header + "3 0 1 2\n";
-  garbled.replace(garbled.find("property float x"), 16, "property float \x88\xf5operty float x");
+  std::string garbled = edited("property float x", 16, "property float \x88\xf5operty float x");
   WriteFileAtomic(dir.File("garbled.ply"), garbled);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("garbled.ply")),
                       Contains("header line 4") && Contains("byte 0x88 at column 16"));
@@ -163,25 +167,20 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("garbled.ply")),
                       Contains("header line 4") && Contains("property list COUNT TYPE NAME"));
   // Element lines with control bytes and more words: assimp corrupted its heap.
-  std::string element = ascii_header + "3 0 1 2\n";
-  element.replace(element.find("element vertex 3"), 16, std::string("element ver\x01x\0\0 3 int", 22));
+  std::string element = edited("element vertex 3", 16, std::string("element ver\x01x\0\0 3 int", 22));
   WriteFileAtomic(dir.File("element.ply"), element);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("element.ply")), Contains("header line 3") && Contains("byte 0x01"));
   // An element name of leading digits: assimp took it for a count (64 GB; fuzz/ply_mesh).
-  element = ascii_header + "3 0 1 2\n";
-  element.replace(element.find("element face 1"), 14, "element 777777777777777777face 1");
+  element = edited("element face 1", 14, "element 777777777777777777face 1");
   WriteFileAtomic(dir.File("element.ply"), element);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("element.ply")), Contains("header line 7") && Contains("starts with a letter"));
-  element = ascii_header + "3 0 1 2\n";
-  element.replace(element.find("element vertex 3"), 16, "element vertex 3 int");
+  element = edited("element vertex 3", 16, "element vertex 3 int");
   WriteFileAtomic(dir.File("element.ply"), element);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("element.ply")), Contains("header line 3") && Contains("element NAME COUNT"));
-  std::string format = ascii_header + "3 0 1 2\n";
-  format.replace(format.find("ascii 1.0"), 9, "ascii \x01d#.0");
+  std::string format = edited("ascii 1.0", 9, "ascii \x01d#.0");
   WriteFileAtomic(dir.File("format.ply"), format);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("format.ply")), Contains("header line 2") && Contains("byte 0x1d"));
-  format = ascii_header + "3 0 1 2\n";
-  format.replace(format.find("ascii 1.0"), 9, "ascii 2.0");
+  format = edited("ascii 1.0", 9, "ascii 2.0");
   WriteFileAtomic(dir.File("format.ply"), format);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("format.ply")), Contains("header line 2") && Contains("format TYPE 1.0"));
   // A binary PLY with an element assimp does not know: it did not step over its data (11 GB).
@@ -191,8 +190,7 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   WriteFileAtomic(dir.File("unknown_element.ply"), binary_header + "U" + std::string(31, '\0'));
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("unknown_element.ply")),
                       Contains("header line 3") && Contains("element 'vetrtex'") && Contains("binary PLY"));
-  std::string two_formats = ascii_header + "3 0 1 2\n";  // assimp freed what it had not allocated
-  two_formats.replace(two_formats.find("element face"), 0, "format ascii 1.0\n");
+  std::string two_formats = edited("element face", 0, "format ascii 1.0\n");  // assimp freed what it had not allocated
   WriteFileAtomic(dir.File("two_formats.ply"), two_formats);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("two_formats.ply")),
                       Contains("header line 7") && Contains("second format line"));
@@ -200,15 +198,13 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   // float x was an 85-digit integer, and 33 GB for a 25-digit one (found by fuzz/ply_mesh: its
   // parser stops inside an integer part beyond 2^64); a uchar count of 300; an int index 1.5; a
   // non-finite float.
-  std::string big = ascii_header + "3 0 1 2\n";
-  big.replace(big.find("1 0 0\n"), 1, "0" + std::string(84, '9'));
+  std::string big = edited("1 0 0\n", 1, "0" + std::string(84, '9'));
   WriteFileAtomic(dir.File("big_float.ply"), big);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("big_float.ply")),
                       Contains("body line 2") && Contains("is not a value of type float"));
   // A carriage return inside a line ended the line for assimp, not here (8 GB; fuzz/ply_mesh); CRLF
   // line ends and UTF-8 in comments are fine.
-  std::string cr = ascii_header + "3 0 1 2\n";
-  cr.replace(cr.find("1 0 0\n"), 6, "1 0\r0\n");
+  std::string cr = edited("1 0 0\n", 6, "1 0\r0\n");
   WriteFileAtomic(dir.File("cr.ply"), cr);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("cr.ply")), Contains("body line 2") && Contains("byte 0x0d at column 4"));
   std::string crlf = ascii_header + "3 0 1 2\n";
@@ -216,12 +212,10 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   crlf.insert(crlf.find("element vertex"), "comment caf\xc3\xa9 \xe2\x82\xac\r\n");
   WriteFileAtomic(dir.File("crlf.ply"), crlf);
   CHECK(LoadMesh(dir.File("crlf.ply")).NumFaces() == 1);
-  std::string vt = ascii_header + "3 0 1 2\n";
-  vt.replace(vt.find("element face 1"), 14, "element face\v1");
+  std::string vt = edited("element face 1", 14, "element face\v1");
   WriteFileAtomic(dir.File("vt.ply"), vt);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("vt.ply")), Contains("header line 7") && Contains("byte 0x0b"));
-  std::string digits = ascii_header + "3 0 1 2\n";
-  digits.replace(digits.find("1 0 0\n"), 1, "0" + std::string(24, '9'));
+  std::string digits = edited("1 0 0\n", 1, "0" + std::string(24, '9'));
   WriteFileAtomic(dir.File("digits.ply"), digits);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("digits.ply")), Contains("body line 2") && Contains("type float"));
   WriteFileAtomic(dir.File("exponent.ply"),
@@ -238,8 +232,7 @@ TEST_CASE("Mesh.MalformedPlyRefusedBeforeAssimp", "[io]") {
   WriteFileAtomic(dir.File("in_range.ply"),
                   ascii_header.substr(0, ascii_header.size() - 6) + "-3.4e38 123456789012345678 1e-45\n3 0 1 2\n");
   CHECK(LoadMesh(dir.File("in_range.ply")).NumFaces() == 1);
-  std::string extra = ascii_header + "3 0 1 2\n";
-  extra.replace(extra.find("vertex_indices"), 14, "vertex_indices more");
+  std::string extra = edited("vertex_indices", 14, "vertex_indices more");
   WriteFileAtomic(dir.File("extra.ply"), extra);
   REQUIRE_THROWS_WITH(LoadMesh(dir.File("extra.ply")), Contains("header line 8") && Contains("property list COUNT"));
 
