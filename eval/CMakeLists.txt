@@ -10,7 +10,7 @@ ppc_add_library(ppc_eval_config
   SRCS eval_config.cc
   PUBLIC_LINK_LIBS ppc_refine ppc_render ppc_util)
 ppc_add_library(ppc_eval_lib
-  SRCS eval_objects.cc montage.cc refine_command.cc refine_rows.cc sweep_command.cc
+  SRCS eval_objects.cc montage.cc refine_checks.cc refine_command.cc refine_rows.cc sweep_command.cc
        perturb_command.cc upgrade_command.cc
   PUBLIC_LINK_LIBS ppc_eval_config ppc_eval_shards ppc_plot ppc_refine_critic ppc_refine ppc_model ppc_render ppc_io ppc_cli CLI11::CLI11
                    nlohmann_json::nlohmann_json)

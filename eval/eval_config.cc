@@ -10,12 +10,18 @@ void OracleConfig::Check() const {
   PPC_CHECK_LE(max_points, 10000000);
 }
 
+void SecondOpinionOptions::Check() const {
+  PPC_CHECK_MSG(critics != "oracle", "second_opinion.critics: the oracle knows the answer; name a critic");
+  PPC_CHECK_MSG(tolerance_px >= 0, "second_opinion.tolerance_px: >= 0");
+}
+
 void EvalConfig::Check() const {
   refine.Check();
   critic.Check();
   renderer.Check();
   oracle.Check();
   edge_check.Check();
+  second_opinion.Check();
   PPC_CHECK_GT(montage_patch_size, 0);
   PPC_CHECK_LE(montage_patch_size, 4096);
 }

@@ -21,13 +21,26 @@ struct OracleConfig {
   }
 };
 
+// A second critic's say on each refined pose (eval/refine_checks.h).
+struct SecondOpinionOptions {
+  std::string critics;        // "": off; else 'generic', a checkpoint or a folder of obj_XXXXXX/ critics
+  double tolerance_px = 1.0;  // refined kept when the second critic's estimate <= its estimate of the proposal + this
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("critics", critics);
+    v("tolerance_px", tolerance_px);
+  }
+};
+
 struct EvalConfig {
   RefineOptions refine;
   CriticErrorOptions critic;
   RendererOptions renderer;
   OracleConfig oracle;
-  EdgeCheckOptions edge_check;   // keep a refined pose only if its contour fits the image's edges
-  int montage_patch_size = 256;  // patch side of montages in oracle mode (critic mode: its input)
+  EdgeCheckOptions edge_check;          // keep a refined pose only if its contour fits the image's edges
+  SecondOpinionOptions second_opinion;  // ... and only if another critic does not estimate it worse
+  int montage_patch_size = 256;         // patch side of montages in oracle mode (critic mode: its input)
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -36,6 +49,7 @@ struct EvalConfig {
     v("renderer", renderer);
     v("oracle", oracle);
     v("edge_check", edge_check);
+    v("second_opinion", second_opinion);
     v("montage_patch_size", montage_patch_size);
   }
 };

@@ -14,7 +14,6 @@
 #include "core/io/bop/frame_images.h"
 #include "core/io/bop/results_csv.h"
 #include "core/io/image.h"
-#include "core/refine/edge_check.h"
 #include "core/refine/oracle_error.h"
 #include "core/util/check.h"
 #include "core/util/config.h"
@@ -23,6 +22,7 @@
 #include "core/util/progress.h"
 #include "eval/eval_objects.h"
 #include "eval/montage.h"
+#include "eval/refine_checks.h"
 #include "eval/refine_rows.h"
 #include "eval/refine_shards.h"
 
@@ -57,7 +57,6 @@ struct RunTotals {
   int frames_without_proposal_time = 0, frames_with_differing_times = 0;
   std::vector<double> frame_times, initial_errors, final_errors;
   int iterations = 0, frames = 0, twins = 0, depth_corrected = 0;
-  int edge_checked = 0, edge_reverted = 0;  // edge_check: refined poses checked / given back to the proposal
   double error_time = 0.0, refine_time = 0.0;
 };
 
@@ -85,9 +84,6 @@ class RefineRun {
   void WarnAboutTimes() const;
   void WriteOutputs(ShardManifest manifest, double t0) const;
   void MaybeWriteMontage(const FrameData& f, size_t row, const RefineResult& r);
-  // config.edge_check: gives `refined` the proposal's pose back when its contour lies farther from
-  // the frame's edges than the proposal's (core/refine/edge_check.h).
-  void EdgeCheck(const FrameData& f, size_t row, PoseEstimate* refined);
   void WriteSummary(double wall_s) const;
   Renderer* renderer() {
     if (!renderer_) renderer_ = std::make_unique<Renderer>(config_.renderer);
@@ -109,22 +105,11 @@ class RefineRun {
   std::map<int, EvalObject> objects_;
   std::map<int, int> overlay_mesh_;  // RendererMesh's
   std::vector<PoseEstimate> proposals_, refined_;
-  std::vector<size_t> rows_;  // the proposals rows this run refines and writes (all, or the shard's)
+  std::vector<size_t> rows_;              // the proposals rows this run refines and writes (all, or the shard's)
+  std::unique_ptr<RefineChecks> checks_;  // config.edge_check, config.second_opinion
   RunTotals totals_;
   int montages_written_ = 0;
 };
-
-void RefineRun::EdgeCheck(const FrameData& f, size_t row, PoseEstimate* refined) {
-  const PoseEstimate& p = proposals_[row];
-  const EvalObject& o = objects_.at(p.obj_id);
-  const std::vector<double> d =
-      ContourEdgeDistances(*renderer(), RendererMesh(p.obj_id), f.rgb, f.camera.k, o.model.diameter_mm,
-                           p.cam_from_model, {p.cam_from_model, refined->cam_from_model}, config_.edge_check);
-  ++totals_.edge_checked;
-  if (d[1] <= d[0] + config_.edge_check.tolerance_px) return;
-  refined->cam_from_model = p.cam_from_model;  // the critic walked away from the image's edges
-  ++totals_.edge_reverted;
-}
 
 void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineResult& r) {
   if (args_.montage_dir.empty() || montages_written_ >= args_.montage_count) return;
@@ -216,7 +201,10 @@ void RefineRun::RefineFrames(std::vector<FrameData>& frames) {
     totals_.depth_corrected += r.stats.depth_corrected;
     totals_.initial_errors.push_back(r.stats.initial_error);
     totals_.final_errors.push_back(r.stats.final_error);
-    if (config_.edge_check.enabled) EdgeCheck(frames[where[i].first], where[i].second, &out);
+    const FrameData& f = frames[where[i].first];
+    const PoseEstimate& p = proposals_[where[i].second];
+    if (checks_->enabled() && !checks_->Keep(f.rgb, f.camera.k, p.obj_id, p.cam_from_model, out.cam_from_model))
+      out.cam_from_model = p.cam_from_model;
     MaybeWriteMontage(frames[where[i].first], where[i].second, r);
   }
   if (!results.empty()) totals_.error_time += results.front().stats.error_time_s;
@@ -242,10 +230,7 @@ void RefineRun::WriteSummary(double wall_s) const {
   j["share_in_error_function"] = totals_.refine_time > 0 ? totals_.error_time / totals_.refine_time : 0.0;
   j["symmetric_twin_kept"] = totals_.twins;
   j["depth_corrected"] = totals_.depth_corrected;
-  if (config_.edge_check.enabled) {
-    j["edge_checked"] = totals_.edge_checked;
-    j["edge_reverted"] = totals_.edge_reverted;
-  }
+  checks_->Summarise(&j);
   j["mean_initial_estimated_error_px"] = Mean(totals_.initial_errors);
   j["mean_final_estimated_error_px"] = Mean(totals_.final_errors);
   const std::string path = (fs::path(args_.out).replace_extension("").string()) + ".summary.json";
@@ -358,6 +343,8 @@ int RefineRun::Run() {
   Renderer* r = args_.critics == "oracle" ? nullptr : renderer();
   objects_ =
       LoadEvalObjects(dataset_, std::vector<int>(ids.begin(), ids.end()), args_.critics, config_, r, args_.fallback);
+  checks_ = std::make_unique<RefineChecks>(
+      config_, objects_, [this] { return renderer(); }, [this](int obj_id) { return RendererMesh(obj_id); });
   if (!args_.montage_dir.empty()) EnsureDirectory(args_.montage_dir);
   Progress progress("refine frames", static_cast<int64_t>(frames.size()));
   for (size_t b = 0; b < frames.size(); b += args_.batch_frames) {

@@ -20,6 +20,9 @@ build=${PPC_BUILD_DIR:-$root/build}
 objects=${PPC_DEMO_OBJECTS:-1,2,3,4}
 test_frames=${PPC_DEMO_TEST_FRAMES:-40}
 init=${PPC_DEMO_INIT:-none}   # what each per-object critic starts from: none, generic, or a critic file
+# the randomisation of the training shards (and of the online frames, which take the shards'):
+# e.g. configs/datagen/demo_wide.yaml; the test split is always configs/datagen/demo.yaml's
+train_datagen=${PPC_DEMO_DATAGEN_CONFIG:-$root/configs/datagen/demo.yaml}
 case $init in none) init_flag=() want_init="" ;; *) init_flag=(--init "$init") want_init=$init ;; esac
 start=$(date +%s)
 
@@ -39,8 +42,8 @@ dataset=$out/dataset
 mkdir -p "$dataset"
 ln -sfn "$root/tools/demo_assets/models" "$dataset/models"
 
-step "training shards (seed 1) for objects $objects"
-"$datagen" --config "$root/configs/datagen/demo.yaml" --dataset "$dataset" --obj "$objects" \
+step "training shards (seed 1, $(basename "$train_datagen")) for objects $objects"
+"$datagen" --config "$train_datagen" --dataset "$dataset" --obj "$objects" \
   --out "$out/shards" --seed 1
 
 step "occluded BOP test split, $test_frames frames (seed 1001, never seen in training)"

@@ -1,26 +1,35 @@
 #!/usr/bin/env bash
 # The domain gap of ppc's refiner (issue 12 part 2): the same proposals refined on a BOP split
 # (e.g. the photorealistic tests/photoreal/data test_photoreal) and on its Phong twin (the same
-# frames, cameras and poses rendered by ppc_datagen --like), by the critics and by the oracle.
-#   tools/domain_gap.sh DATASET SPLIT [CRITICS_DIR] OUT
+# frames, cameras and poses rendered by ppc_datagen --like), by one or more critics and by the oracle.
+#   tools/domain_gap.sh DATASET SPLIT [CRITICS ...] OUT
+#   CRITICS: [NAME=]SOURCE, SOURCE as ppc_eval refine --critics takes it (a folder of obj_XXXXXX/
+#   critics, 'generic', a checkpoint file); NAME (default 'critics', so unnamed only when there is
+#   one) names its row, e.g. narrow=demo_out/critics wide=demo_wide/critics zero_shot=generic
 #   1. the Phong twin DATASET/SPLIT_phong (ppc_datagen --format bop --like; finished scenes are kept)
 #   2. proposals by ppc_eval perturb with one seed on both splits; they must be the same file
 #      (scene_gt is identical), else the script stops
-#   3. ppc_eval refine with CRITICS_DIR (objects without a critic are left out of every row, with a
-#      note) and with the oracle, on both splits
+#   3. ppc_eval refine with each CRITICS (an object without a critic in some folder is left out of
+#      every row, with a note: every row scores the same instances) and with the oracle, on both splits
 #   4. ppc_eval score of each split (its own targets file) and one Markdown table of both
-# Without CRITICS_DIR (3 arguments, or "-") only proposals and oracle are compared. Environment:
+# Without CRITICS only proposals and oracle are compared. Environment:
 # PPC_BUILD_DIR (build), PPC_GAP_DATAGEN_CONFIG (configs/datagen/demo.yaml), PPC_GAP_EVAL_CONFIG
 # (configs/eval/demo.yaml), PPC_GAP_TWIN_SEED (1), PPC_GAP_PROPOSAL_SEED (3).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-usage() { echo "usage: $0 DATASET SPLIT [CRITICS_DIR] OUT" >&2; exit 2; }
-case $# in
-  3) dataset=$1 split=$2 critics=- out=$3 ;;
-  4) dataset=$1 split=$2 critics=$3 out=$4 ;;
-  *) usage ;;
-esac
-[[ -n $critics ]] || critics=-
+usage() { echo "usage: $0 DATASET SPLIT [[NAME=]CRITICS ...] OUT" >&2; exit 2; }
+[[ $# -ge 3 ]] || usage
+dataset=$1 split=$2 out=${!#}
+sources=("${@:3:$#-3}")
+names=() critic_sources=()
+for c in "${sources[@]}"; do
+  [[ $c == - || -z $c ]] && continue   # the old "no critics" placeholder
+  if [[ $c == *=* ]]; then name=${c%%=*} src=${c#*=}; else name=critics src=$c; fi
+  [[ $name =~ ^[A-Za-z][A-Za-z0-9_]*$ && $name != proposals && $name != oracle ]] || {
+    echo "error: critics name '$name' (of '$c'): letters, digits and '_', not 'proposals' or 'oracle'" >&2; exit 2; }
+  for n in "${names[@]}"; do [[ $n != "$name" ]] || { echo "error: two critics named '$name': give each NAME=SOURCE" >&2; exit 2; }; done
+  names+=("$name") critic_sources+=("$src")
+done
 build=${PPC_BUILD_DIR:-$root/build}
 datagen_config=${PPC_GAP_DATAGEN_CONFIG:-$root/configs/datagen/demo.yaml}
 eval_config=${PPC_GAP_EVAL_CONFIG:-$root/configs/eval/demo.yaml}
@@ -33,9 +42,12 @@ for exe in "$datagen" "$eval"; do
   [[ -x $exe ]] || { echo "error: no $exe; build it: cmake --build $build --target ppc_datagen ppc_eval" >&2; exit 1; }
 done
 [[ -d $dataset/$split ]] || { echo "error: no split folder $dataset/$split; are DATASET and SPLIT right?" >&2; exit 1; }
-[[ $critics == - || -d $critics ]] || { echo "error: CRITICS_DIR $critics is not a folder" >&2; exit 1; }
+for src in "${critic_sources[@]}"; do
+  [[ $src == generic || -e $src ]] || { echo "error: critics $src is neither a folder, a checkpoint nor 'generic'" >&2; exit 1; }
+done
 twin=${split}_phong
 mkdir -p "$out"
+rm -f "$out/note.txt"
 step() { printf '\n== %s\n' "$*" >&2; }
 
 # The targets file of a split as ppc looks for it (core/io/bop/dataset.h FindTargetsPath), else
@@ -62,16 +74,17 @@ print(",".join(str(i) for i in sorted(ids)))
 EOF
 )
 ids=$all_ids
-if [[ $critics != - ]]; then
+for src in "${critic_sources[@]}"; do
+  [[ -d $src ]] || continue   # 'generic' or one checkpoint: a critic for every object
   have=() missing=()
-  for id in ${all_ids//,/ }; do
-    d=$critics/$(printf 'obj_%06d' "$id")
+  for id in ${ids//,/ }; do
+    d=$src/$(printf 'obj_%06d' "$id")
     if compgen -G "$d/*.pt" >/dev/null || compgen -G "$d/checkpoints/*.pt" >/dev/null; then have+=("$id"); else missing+=("$id"); fi
   done
-  [[ ${#have[@]} -gt 0 ]] || { echo "error: no critic in $critics for any of objects $all_ids (expected $critics/obj_XXXXXX/critic.pt)" >&2; exit 1; }
+  [[ ${#have[@]} -gt 0 ]] || { echo "error: no critic in $src for any of objects $ids (expected $src/obj_XXXXXX/critic.pt)" >&2; exit 1; }
   ids=$(IFS=,; echo "${have[*]}")
-  [[ ${#missing[@]} -eq 0 ]] || echo "note: no critic in $critics for object(s) $(IFS=,; echo "${missing[*]}"): left out of every row (proposals, critics, oracle); scored objects: $ids" | tee "$out/note.txt" >&2
-fi
+  [[ ${#missing[@]} -eq 0 ]] || echo "note: no critic in $src for object(s) $(IFS=,; echo "${missing[*]}"): left out of every row (proposals, critics, oracle); scored objects: $ids" | tee -a "$out/note.txt" >&2
+done
 
 for s in "$split" "$twin"; do
   mkdir -p "$out/$s"
@@ -82,14 +95,13 @@ cmp -s "$out/$split/proposals.csv" "$out/$twin/proposals.csv" || {
   echo "error: the proposals of $split and $twin differ ($out/*/proposals.csv); is scene_gt.json of the twin the source's?" >&2; exit 1; }
 echo "the proposals of $split and $twin are the same file ($(($(wc -l < "$out/$split/proposals.csv") - 1)) rows)" >&2
 
-methods=(oracle)
-[[ $critics == - ]] || methods=(critics oracle)
+methods=("${names[@]}" oracle)
 for s in "$split" "$twin"; do
   results=(--results "$out/$s/proposals.csv")
-  for m in "${methods[@]}"; do
-    step "$s: refine with $m"
-    source_dir=oracle
-    [[ $m == critics ]] && source_dir=$critics
+  for i in "${!methods[@]}"; do
+    m=${methods[$i]} source_dir=oracle
+    [[ $m == oracle ]] || source_dir=${critic_sources[$i]}
+    step "$s: refine with $m ($source_dir)"
     "$eval" refine --config "$eval_config" --dataset "$dataset" --split "$s" --proposals "$out/$s/proposals.csv" \
       --critics "$source_dir" --out "$out/$s/$m.csv"
     results+=(--results "$out/$s/$m.csv")

@@ -1,0 +1,69 @@
+#include "eval/refine_checks.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/refine/edge_check.h"
+#include "core/util/logging.h"
+
+namespace ppc {
+
+RefineChecks::RefineChecks(const EvalConfig& config,
+                           const std::map<int, EvalObject>& objects,
+                           std::function<Renderer*()> renderer,
+                           std::function<int(int)> mesh_of)
+    : config_(config), objects_(objects), renderer_(std::move(renderer)), mesh_of_(std::move(mesh_of)) {}
+
+RefineChecks::~RefineChecks() = default;
+
+CriticBackend& RefineChecks::SecondCritic(int obj_id) {
+  std::unique_ptr<CriticBackend>& c = second_[obj_id];
+  if (!c) {
+    const EvalObject& o = objects_.at(obj_id);
+    const std::string path = CriticCheckpointFor(config_.second_opinion.critics, "", obj_id);
+    PPC_LOG_INFO("object {}: second opinion from {}", obj_id, path);
+    c = std::make_unique<CriticBackend>(path, renderer_(), o.mesh, o.model.diameter_mm, config_.critic);
+  }
+  return *c;
+}
+
+bool RefineChecks::Keep(
+    const cv::Mat& rgb, const Intrinsics& k, int obj_id, const Rigid3d& proposal, const Rigid3d& refined) {
+  if (config_.edge_check.enabled) {
+    const EvalObject& o = objects_.at(obj_id);
+    const std::vector<double> d = ContourEdgeDistances(*renderer_(), mesh_of_(obj_id), rgb, k, o.model.diameter_mm,
+                                                       proposal, {proposal, refined}, config_.edge_check);
+    ++edge_checked_;
+    if (d[1] > d[0] + config_.edge_check.tolerance_px) {  // the critic walked away from the image's edges
+      ++edge_reverted_;
+      return false;
+    }
+  }
+  if (!config_.second_opinion.critics.empty()) {
+    CriticErrorFunction second(&SecondCritic(obj_id), rgb, k);
+    const std::vector<double> e = second.Evaluate({proposal, refined});
+    ++second_checked_;
+    second_proposal_sum_ += e[0];
+    second_refined_sum_ += e[1];
+    if (e[1] > e[0] + config_.second_opinion.tolerance_px) {  // the other critic disagrees
+      ++second_reverted_;
+      return false;
+    }
+  }
+  return true;
+}
+
+void RefineChecks::Summarise(nlohmann::json* j) const {
+  if (config_.edge_check.enabled) {
+    (*j)["edge_checked"] = edge_checked_;
+    (*j)["edge_reverted"] = edge_reverted_;
+  }
+  if (!config_.second_opinion.critics.empty()) {
+    (*j)["second_opinion_checked"] = second_checked_;
+    (*j)["second_opinion_reverted"] = second_reverted_;
+    const double n = std::max(1, second_checked_);
+    (*j)["second_opinion_mean_proposal_px"] = second_proposal_sum_ / n;
+    (*j)["second_opinion_mean_refined_px"] = second_refined_sum_ / n;
+  }
+}
+
+}  // namespace ppc

@@ -1,0 +1,56 @@
+// Checks of refined poses that do not take the refining critic's word for it (issue 12 part 4). A
+// critic fooled by images its training renderer did not make lowers its own estimate while it
+// walks a good proposal away, so its estimate cannot tell when that happens. A refined pose is
+// given the proposal back when
+//   - edge_check (core/refine/edge_check.h): its silhouette contour lies farther from the frame's
+//     edges than the proposal's, by more than edge_check.tolerance_px, or
+//   - second_opinion: another critic (for example the generic one, trained on other objects and
+//     other images) estimates it worse than the proposal by more than second_opinion.tolerance_px.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json_fwd.hpp>
+#include <opencv2/core.hpp>
+
+#include "core/geometry/intrinsics.h"
+#include "core/geometry/rigid3.h"
+#include "eval/eval_config.h"
+#include "eval/eval_objects.h"
+
+namespace ppc {
+
+class RefineChecks {
+ public:
+  // `objects` (ppc_eval's, outliving this) gives meshes and diameters; `renderer` the run's renderer
+  // (made on first use) and `mesh_of` an object's mesh id in it, both called only when a check runs.
+  RefineChecks(const EvalConfig& config,
+               const std::map<int, EvalObject>& objects,
+               std::function<Renderer*()> renderer,
+               std::function<int(int)> mesh_of);
+  ~RefineChecks();
+
+  bool enabled() const { return config_.edge_check.enabled || !config_.second_opinion.critics.empty(); }
+
+  // True when `refined` (the refinement of `proposal`, object obj_id, in frame `rgb` with
+  // intrinsics k) passes every enabled check; false: give it the proposal back.
+  bool Keep(const cv::Mat& rgb, const Intrinsics& k, int obj_id, const Rigid3d& proposal, const Rigid3d& refined);
+
+  // What the checks did, for the refine summary: edge_checked / edge_reverted,
+  // second_opinion_checked / second_opinion_reverted and the second critic's mean estimates.
+  void Summarise(nlohmann::json* j) const;
+
+ private:
+  CriticBackend& SecondCritic(int obj_id);
+
+  const EvalConfig& config_;
+  const std::map<int, EvalObject>& objects_;
+  std::function<Renderer*()> renderer_;
+  std::function<int(int)> mesh_of_;
+  std::map<int, std::unique_ptr<CriticBackend>> second_;  // by object, loaded on first use
+  int edge_checked_ = 0, edge_reverted_ = 0, second_checked_ = 0, second_reverted_ = 0;
+  double second_proposal_sum_ = 0, second_refined_sum_ = 0;
+};
+
+}  // namespace ppc

@@ -1,0 +1,123 @@
+// The checks of refined poses (eval/refine_checks.h): the second opinion gives a refined pose the
+// proposal back exactly when the second critic estimates it worse than the proposal by more than
+// the tolerance (checked against that critic's own estimates), and the summary counts what it did.
+#include "eval/refine_checks.h"
+
+#include <torch/torch.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/geometry/so3.h"
+#include "core/model/checkpoint.h"
+#include "core/model/critic.h"
+#include "core/render/primitive_meshes.h"
+#include "core/util/errors.h"
+#include "core/util/rng.h"
+#include "tests/support/temp_dir.h"
+
+// glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
+#undef CHECK
+#include <catch2/catch.hpp>
+
+namespace ppc {
+namespace {
+
+// An untrained critic of the CPU profile's input size and width whose estimates differ from pose to
+// pose, which is all the check needs: its hidden biases are raised so that the fc ReLUs pass
+// something (at their initial values this untrained network's estimate was one constant).
+std::string WriteTinyCritic(const testing::TempDir& dir) {
+  torch::manual_seed(3);
+  CriticOptions o;
+  o.input_size = 128;
+  o.width = 0.25;
+  o.fc_hidden = 16;
+  Critic critic(o);
+  {
+    torch::NoGradGuard no_grad;
+    for (auto& p : critic->named_parameters())
+      if (p.key().find("fc") != std::string::npos && p.key().find("bias") != std::string::npos) p.value().fill_(0.5);
+  }
+  const std::string path = dir.File("second.pt");
+  CheckpointState state;
+  state.patch = o.Patches(1.2, 512);
+  SaveCheckpoint(path, critic, nullptr, state);
+  return path;
+}
+
+TEST_CASE("RefineChecks.SecondOpinionRevertsWhatTheOtherCriticEstimatesWorse", "[eval]") {
+  testing::TempDir dir;
+  Rng rng = testing::SeededRng("RefineChecks.SecondOpinionRevertsWhatTheOtherCriticEstimatesWorse");
+  EvalConfig config;
+  config.critic.device = DeviceChoice::kCpu;
+  std::map<int, EvalObject> objects;
+  EvalObject& o = objects[3];
+  o.obj_id = 3;
+  o.mesh = MakeGeodesicSphere(8, 50.0f, Eigen::Vector3f(0.8f, 0.3f, 0.2f));
+  o.model.diameter_mm = 100.0;
+  Renderer renderer;
+  int renderer_calls = 0;
+  auto renderer_fn = [&] {
+    ++renderer_calls;
+    return &renderer;
+  };
+  auto mesh_fn = [](int) -> int { throw std::logic_error("the second opinion needs no mesh id"); };
+  const Intrinsics k{572.4, 573.6, 325.3, 242.0};
+  cv::Mat rgb(480, 640, CV_8UC3);
+  cv::randu(rgb, 0, 255);
+
+  {  // both checks off: nothing runs, nothing is made
+    RefineChecks off(config, objects, renderer_fn, mesh_fn);
+    CHECK_FALSE(off.enabled());
+    nlohmann::json j;
+    off.Summarise(&j);
+    CHECK(j.is_null());
+  }
+
+  config.second_opinion.critics = WriteTinyCritic(dir);
+  config.second_opinion.tolerance_px = 0.0;
+  CriticBackend reference(config.second_opinion.critics, &renderer, o.mesh, o.model.diameter_mm, config.critic);
+  RefineChecks checks(config, objects, renderer_fn, mesh_fn);
+  REQUIRE(checks.enabled());
+  int kept = 0, reverted = 0;
+  for (int i = 0; i < 6; ++i) {
+    const Rigid3d proposal(ExpSO3(RandomUnitVector(rng) * 0.3), Eigen::Vector3d(Normal(rng, 0, 20), 0, 600));
+    const Rigid3d refined(ExpSO3(RandomUnitVector(rng) * 0.3) * proposal.rotation,
+                          proposal.translation + Eigen::Vector3d(Normal(rng, 0, 20), Normal(rng, 0, 20), 0));
+    const std::vector<double> e = CriticErrorFunction(&reference, rgb, k).Evaluate({proposal, refined});
+    INFO("second critic: " << e[0] << " -> " << e[1]);
+    REQUIRE(e[0] != e[1]);
+    const bool keep = checks.Keep(rgb, k, 3, proposal, refined);
+    CHECK(keep == (e[1] <= e[0]));
+    // Swapped, the other answer: the check reads the estimates, not the order.
+    CHECK(checks.Keep(rgb, k, 3, refined, proposal) == !keep);
+    keep ? ++kept : ++reverted;
+  }
+  nlohmann::json j;
+  checks.Summarise(&j);
+  CHECK(j["second_opinion_checked"] == 12);
+  CHECK(j["second_opinion_reverted"] == 6);  // one of each swapped pair
+  CHECK_FALSE(j.contains("edge_checked"));
+  CHECK(renderer_calls == 1);  // the second critic is loaded once per object
+
+  // A tolerance above every difference keeps everything.
+  config.second_opinion.tolerance_px = 1e9;
+  RefineChecks lenient(config, objects, renderer_fn, mesh_fn);
+  const Rigid3d p(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 600));
+  const Rigid3d q(ExpSO3(Eigen::Vector3d(0.4, 0, 0)), Eigen::Vector3d(30, 0, 600));
+  CHECK(lenient.Keep(rgb, k, 3, p, q));
+  CHECK(lenient.Keep(rgb, k, 3, q, p));
+  INFO("kept " << kept << ", reverted " << reverted);
+}
+
+TEST_CASE("RefineChecks.SecondOpinionConfig", "[eval]") {
+  SecondOpinionOptions o;
+  o.Check();  // off by default
+  o.critics = "oracle";
+  CHECK_THROWS_WITH(o.Check(), Catch::Contains("second_opinion.critics"));
+  o.critics = "generic";
+  o.tolerance_px = -1;
+  CHECK_THROWS_WITH(o.Check(), Catch::Contains("second_opinion.tolerance_px"));
+}
+
+}  // namespace
+}  // namespace ppc
