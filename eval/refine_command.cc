@@ -39,19 +39,6 @@ struct FrameData {
   CameraInfo camera;
 };
 
-// The proposal's time of a frame: the rows' `time` (BOP: one per image; the largest if they
-// differ), -1 if any row has none.
-double ProposalTime(const std::vector<PoseEstimate>& proposals, const std::vector<size_t>& rows, bool* differ) {
-  double t = proposals[rows.front()].time_s;
-  for (const size_t row : rows) {
-    const double ti = proposals[row].time_s;
-    if (ti < 0 || t < 0) return -1.0;
-    *differ = *differ || ti != t;
-    t = std::max(t, ti);
-  }
-  return t;
-}
-
 struct RunTotals {
   std::map<std::string, int> status;
   int frames_without_proposal_time = 0, frames_with_differing_times = 0;
@@ -245,15 +232,8 @@ void RefineRun::WriteSummary(double wall_s) const {
 
 std::vector<FrameData> RefineRun::GroupFrames() const {
   std::vector<FrameData> frames;
-  std::map<FrameKey, size_t> frame_index;
-  for (const size_t i : rows_) {
-    const FrameKey key{proposals_[i].scene_id, proposals_[i].im_id};
-    if (!frame_index.count(key)) {
-      frame_index[key] = frames.size();
-      frames.push_back(FrameData{key, {}, {}, {}});
-    }
-    frames[frame_index[key]].rows.push_back(i);
-  }
+  for (auto& [key, rows] : GroupRowsByFrame(proposals_, rows_))
+    frames.push_back(FrameData{key, std::move(rows), {}, {}});
   return frames;
 }
 

@@ -1,6 +1,8 @@
 #include "eval/refine_rows.h"
 
+#include <algorithm>
 #include <limits>
+#include <map>
 
 namespace ppc {
 
@@ -16,6 +18,30 @@ int NearestGt(const std::vector<GtInstance>& gts, int obj_id, const Rigid3d& pro
     }
   }
   return best;
+}
+
+double ProposalTime(const std::vector<PoseEstimate>& proposals, const std::vector<size_t>& rows, bool* differ) {
+  double t = proposals[rows.front()].time_s;
+  for (const size_t row : rows) {
+    const double ti = proposals[row].time_s;
+    if (ti < 0 || t < 0) return -1.0;
+    *differ = *differ || ti != t;
+    t = std::max(t, ti);
+  }
+  return t;
+}
+
+std::vector<std::pair<std::pair<int, int>, std::vector<size_t>>> GroupRowsByFrame(
+    const std::vector<PoseEstimate>& proposals, const std::vector<size_t>& rows) {
+  std::vector<std::pair<std::pair<int, int>, std::vector<size_t>>> groups;
+  std::map<std::pair<int, int>, size_t> index;
+  for (const size_t i : rows) {
+    const std::pair<int, int> key{proposals[i].scene_id, proposals[i].im_id};
+    const auto [it, added] = index.emplace(key, groups.size());
+    if (added) groups.emplace_back(key, std::vector<size_t>{});
+    groups[it->second].second.push_back(i);
+  }
+  return groups;
 }
 
 double Mean(const std::vector<double>& v) {
