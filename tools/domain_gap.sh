@@ -12,9 +12,13 @@
 #   3. ppc_eval refine with each CRITICS (an object without a critic in some folder is left out of
 #      every row, with a note: every row scores the same instances) and with the oracle, on both splits
 #   4. ppc_eval score of each split (its own targets file) and one Markdown table of both
+#   5. for each CRITICS on both splits: refinement montages (OUT/SPLIT/montages_NAME/) and
+#      error-function sweeps of the first scored instance of the first images (OUT/SPLIT/sweeps_NAME/)
 # Without CRITICS only proposals and oracle are compared. Environment:
 # PPC_BUILD_DIR (build), PPC_GAP_DATAGEN_CONFIG (configs/datagen/demo.yaml), PPC_GAP_EVAL_CONFIG
-# (configs/eval/demo.yaml), PPC_GAP_TWIN_SEED (1), PPC_GAP_PROPOSAL_SEED (3).
+# (configs/eval/demo.yaml), PPC_GAP_EVAL_SET ("key=value ...", --set of every refinement and sweep,
+# e.g. "second_opinion.critics=generic"), PPC_GAP_TWIN_SEED (1), PPC_GAP_PROPOSAL_SEED (3), PPC_GAP_SWEEPS (3
+# images, 0: none), PPC_GAP_MONTAGES (4).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 usage() { echo "usage: $0 DATASET SPLIT [[NAME=]CRITICS ...] OUT" >&2; exit 2; }
@@ -33,8 +37,12 @@ done
 build=${PPC_BUILD_DIR:-$root/build}
 datagen_config=${PPC_GAP_DATAGEN_CONFIG:-$root/configs/datagen/demo.yaml}
 eval_config=${PPC_GAP_EVAL_CONFIG:-$root/configs/eval/demo.yaml}
+eval_set=()   # PPC_GAP_EVAL_SET="key=value ...": --set overrides of every refinement and sweep
+for kv in ${PPC_GAP_EVAL_SET:-}; do eval_set+=(--set "$kv"); done
 twin_seed=${PPC_GAP_TWIN_SEED:-1}
 proposal_seed=${PPC_GAP_PROPOSAL_SEED:-3}
+sweeps=${PPC_GAP_SWEEPS:-3}       # images whose first scored instance gets error-function sweeps
+montages=${PPC_GAP_MONTAGES:-4}   # refinement montages per critics row and split
 datagen=$build/datagen/ppc_datagen
 eval=$build/eval/ppc_eval
 py=/usr/bin/python3
@@ -95,6 +103,21 @@ cmp -s "$out/$split/proposals.csv" "$out/$twin/proposals.csv" || {
   echo "error: the proposals of $split and $twin differ ($out/*/proposals.csv); is scene_gt.json of the twin the source's?" >&2; exit 1; }
 echo "the proposals of $split and $twin are the same file ($(($(wc -l < "$out/$split/proposals.csv") - 1)) rows)" >&2
 
+# The frames of the sweeps (paper fig. 1): the first scored instance of each of the first
+# PPC_GAP_SWEEPS images of the split (the same on the twin).
+sweep_frames=$("$py" - "$dataset/$split" "$ids" "$sweeps" <<'EOF'
+import json, pathlib, sys
+ids, n = {int(i) for i in sys.argv[2].split(",")}, int(sys.argv[3])
+rows = []
+for f in sorted(pathlib.Path(sys.argv[1]).glob("*/scene_gt.json")):
+    gt = json.load(open(f))
+    for im in sorted(gt, key=int):
+        hit = [g["obj_id"] for g in gt[im] if g["obj_id"] in ids]
+        if hit and len(rows) < n:
+            rows.append(f"{int(f.parent.name)}:{int(im)}:{hit[0]}")
+print(",".join(rows))
+EOF
+)
 methods=("${names[@]}" oracle)
 for s in "$split" "$twin"; do
   results=(--results "$out/$s/proposals.csv")
@@ -102,9 +125,16 @@ for s in "$split" "$twin"; do
     m=${methods[$i]} source_dir=oracle
     [[ $m == oracle ]] || source_dir=${critic_sources[$i]}
     step "$s: refine with $m ($source_dir)"
-    "$eval" refine --config "$eval_config" --dataset "$dataset" --split "$s" --proposals "$out/$s/proposals.csv" \
-      --critics "$source_dir" --out "$out/$s/$m.csv"
+    montage=()
+    [[ $m == oracle ]] || montage=(--montage-dir "$out/$s/montages_$m" --montage-count "$montages")
+    "$eval" refine --config "$eval_config" "${eval_set[@]}" --dataset "$dataset" --split "$s" --proposals "$out/$s/proposals.csv" \
+      --critics "$source_dir" --out "$out/$s/$m.csv" "${montage[@]}"
     results+=(--results "$out/$s/$m.csv")
+    if [[ $m != oracle && -n $sweep_frames ]]; then
+      step "$s: error-function sweeps of $m ($sweep_frames)"
+      "$eval" sweep --config "$eval_config" "${eval_set[@]}" --dataset "$dataset" --split "$s" --critics "$source_dir" \
+        --frames "$sweep_frames" --out "$out/$s/sweeps_$m" > /dev/null
+    fi
   done
   targets=$(targets_of "$s")
   step "$s: score (targets: ${targets:-every instance})"
