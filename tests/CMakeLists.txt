@@ -7,6 +7,10 @@ target_link_libraries(ppc_test_main PUBLIC Catch2::Catch2 ppc_util Eigen3::Eigen
 add_library(ppc_test_bop STATIC support/synthetic_bop.cc)
 target_link_libraries(ppc_test_bop PUBLIC ppc_test_main ppc_io)
 ppc_set_warnings(ppc_test_bop)
+# Untrained critic checkpoints (tests/support/untrained_critic.h).
+add_library(ppc_test_critic STATIC support/untrained_critic.cc)
+target_link_libraries(ppc_test_critic PUBLIC ppc_test_main ppc_model)
+ppc_set_warnings(ppc_test_critic)
 
 
 add_subdirectory(util)

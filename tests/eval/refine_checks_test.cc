@@ -8,12 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/geometry/so3.h"
-#include "core/model/checkpoint.h"
-#include "core/model/critic.h"
 #include "core/render/primitive_meshes.h"
 #include "core/util/errors.h"
 #include "core/util/rng.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/untrained_critic.h"
 
 // glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
 #undef CHECK
@@ -23,25 +22,14 @@ namespace ppc {
 namespace {
 
 // An untrained critic of the CPU profile's input size and width whose estimates differ from pose to
-// pose, which is all the check needs: its hidden biases are raised so that the fc ReLUs pass
-// something (at their initial values this untrained network's estimate was one constant).
-std::string WriteTinyCritic(const testing::TempDir& dir) {
-  torch::manual_seed(3);
-  CriticOptions o;
-  o.input_size = 128;
-  o.width = 0.25;
-  o.fc_hidden = 16;
-  Critic critic(o);
-  {
-    torch::NoGradGuard no_grad;
-    for (auto& p : critic->named_parameters())
-      if (p.key().find("fc") != std::string::npos && p.key().find("bias") != std::string::npos) p.value().fill_(0.5);
-  }
-  const std::string path = dir.File("second.pt");
-  CheckpointState state;
-  state.patch = o.Patches(1.2, 512);
-  SaveCheckpoint(path, critic, nullptr, state);
-  return path;
+// pose, which is all the check needs: its fc biases are raised so that the fc ReLUs pass something
+// (at their initial values this untrained network's estimate was one constant).
+std::string WriteSecondCritic(const testing::TempDir& dir) {
+  testing::UntrainedCritic c;
+  c.input_size = 128;
+  c.width = 0.25;
+  c.fc_bias = 0.5f;
+  return testing::WriteUntrainedCritic(dir.File("second.pt"), c);
 }
 
 TEST_CASE("RefineChecks.SecondOpinionRevertsWhatTheOtherCriticEstimatesWorse", "[eval]") {
@@ -73,7 +61,7 @@ TEST_CASE("RefineChecks.SecondOpinionRevertsWhatTheOtherCriticEstimatesWorse", "
     CHECK(j.is_null());
   }
 
-  config.second_opinion.critics = WriteTinyCritic(dir);
+  config.second_opinion.critics = WriteSecondCritic(dir);
   config.second_opinion.tolerance_px = 0.0;
   CriticBackend reference(config.second_opinion.critics, &renderer, o.mesh, o.model.diameter_mm, config.critic);
   RefineChecks checks(config, objects, renderer_fn, mesh_fn);

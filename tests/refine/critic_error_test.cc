@@ -6,10 +6,9 @@
 #include <torch/torch.h>
 
 #include "core/geometry/so3.h"
-#include "core/model/checkpoint.h"
-#include "core/model/critic.h"
 #include "core/render/primitive_meshes.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/untrained_critic.h"
 
 // glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
 #undef CHECK
@@ -20,17 +19,9 @@ namespace {
 
 // A tiny untrained critic saved with the patch geometry of zoom `zoom_scale`.
 std::string WriteTinyCritic(const testing::TempDir& dir, double zoom_scale = 1.2) {
-  torch::manual_seed(3);
-  CriticOptions o;
-  o.input_size = 64;
-  o.width = 0.125;
-  o.fc_hidden = 16;
-  Critic critic(o);
-  const std::string path = dir.File("critic.pt");
-  CheckpointState state;
-  state.patch = o.Patches(zoom_scale, 512);
-  SaveCheckpoint(path, critic, nullptr, state);
-  return path;
+  testing::UntrainedCritic c;
+  c.zoom_scale = zoom_scale;
+  return testing::WriteUntrainedCritic(dir.File("critic.pt"), c);
 }
 
 std::vector<Rigid3d> Candidates(Rng& rng, int n) {

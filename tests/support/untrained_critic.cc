@@ -1,0 +1,29 @@
+#include "tests/support/untrained_critic.h"
+
+#include <torch/torch.h>
+
+#include "core/model/checkpoint.h"
+#include "core/model/critic.h"
+
+namespace ppc::testing {
+
+std::string WriteUntrainedCritic(const std::string& path, const UntrainedCritic& c) {
+  torch::manual_seed(c.seed);
+  CriticOptions o;
+  o.input_size = c.input_size;
+  o.width = c.width;
+  o.fc_hidden = c.fc_hidden;
+  Critic critic(o);
+  if (c.fc_bias) {
+    torch::NoGradGuard no_grad;
+    for (auto& p : critic->named_parameters())
+      if (p.key().find("fc") != std::string::npos && p.key().find("bias") != std::string::npos)
+        p.value().fill_(*c.fc_bias);
+  }
+  CheckpointState state;
+  state.patch = o.Patches(c.zoom_scale, 512);
+  SaveCheckpoint(path, critic, nullptr, state);
+  return path;
+}
+
+}  // namespace ppc::testing

@@ -1,0 +1,25 @@
+// Untrained critic checkpoints for tests that need a real critic file but not a trained one.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/model/critic_options.h"
+
+namespace ppc::testing {
+
+struct UntrainedCritic {
+  int input_size = 64;  // the critic's S
+  double width = 0.125;
+  int fc_hidden = 16;
+  double zoom_scale = 1.2;       // of the patch geometry saved with it (reference patch 512)
+  uint64_t seed = 3;             // torch::manual_seed before the weights are drawn
+  std::optional<float> fc_bias;  // set every fc layer's bias to this (an untrained network's
+                                 // fc ReLUs can pass nothing, its estimate one constant)
+};
+
+// Writes the weights-only checkpoint of `c` to `path` and returns `path`.
+std::string WriteUntrainedCritic(const std::string& path, const UntrainedCritic& c = {});
+
+}  // namespace ppc::testing
