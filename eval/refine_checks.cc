@@ -1,5 +1,6 @@
 #include "eval/refine_checks.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "core/refine/edge_check.h"
