@@ -61,11 +61,15 @@ int main(int argc, char** argv) {
     }
     const ppc::TrainOptions options = ppc::LoadOptions<ppc::TrainOptions>(config, overrides);
     if (!validate.empty()) {
-      const ppc::ValMetrics m = ppc::ValidateCritic(options, paths, validate);
+      const ppc::Validation v = ppc::ValidateCritic(options, paths, validate);
+      const ppc::ValMetrics& m = v.metrics;
+      std::string kinds;
+      for (const auto& [kind, r] : v.near_by_kind)
+        kinds += fmt::format(", {} {:.3f} ({})", ppc::EnumName(kind), r.spearman, r.count);
       std::cout << fmt::format(
                        "ppc_train --validate {}: val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f} "
-                       "({} of {} samples)",
-                       validate, m.mae_px, m.spearman, m.spearman_near, m.count_near, m.count)
+                       "({} of {} samples; by kind{})",
+                       v.critic, m.mae_px, m.spearman, m.spearman_near, m.count_near, m.count, kinds)
                 << std::endl;
       return;
     }

@@ -14,6 +14,7 @@
 #include "core/io/mesh.h"
 #include "core/model/checkpoint.h"
 #include "core/model/critic.h"
+#include "core/model/critic_files.h"
 #include "core/model/device.h"
 #include "core/training/batch_loader.h"
 #include "core/training/train_loop.h"
@@ -192,10 +193,11 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
   return summary;
 }
 
-ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, const std::string& critic_path) {
+Validation ValidateCritic(const TrainOptions& options, const TrainPaths& paths, const std::string& critic) {
+  const std::string critic_path = ResolveCriticCheckpoint(critic);
   TrainOptions o = options;
   CriticContract contract;
-  Critic critic = LoadCriticForInference(critic_path, &contract);  // samples by the critic's own contract
+  Critic net = LoadCriticForInference(critic_path, &contract);  // samples by the critic's own contract
   o.model = contract.model;
   o.sample.zoom_scale = contract.patch.zoom_scale;
   o.sample.reference_patch = contract.patch.reference_size;
@@ -208,7 +210,8 @@ ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, 
   std::vector<Batch> val;
   for (const auto& samples : data.ValidationBatches(o.train.batch_size)) val.push_back(ToBatch(samples, torch::kCPU));
   std::vector<ValPrediction> predictions;
-  const ValMetrics m = Evaluate(critic, val, &predictions);
+  Validation v{critic_path, Evaluate(net, val, &predictions), NearSpearmanByKind(predictions)};
+  const ValMetrics& m = v.metrics;
   EnsureDirectory(paths.out);
   WriteValidationFiles(paths.out, predictions, m, std::filesystem::path(critic_path).filename().string());
   nlohmann::json j;
@@ -218,8 +221,11 @@ ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, 
   j["val_spearman_near"] = m.spearman_near;
   j["count"] = m.count;
   j["count_near"] = m.count_near;
+  j["near_by_kind"] = nlohmann::json::object();
+  for (const auto& [kind, r] : v.near_by_kind)
+    j["near_by_kind"][EnumName(kind)] = {{"spearman", r.spearman}, {"count", r.count}};
   WriteFileAtomic(paths.out + "/validation.json", j.dump(2) + "\n");
-  return m;
+  return v;
 }
 
 std::string SummaryLine(const TrainSummary& s, const std::string& what) {

@@ -6,6 +6,7 @@
 //   val_scatter.png (predicted against true error).
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "core/training/train_options.h"
@@ -28,12 +29,21 @@ struct TrainSummary {
 // IoError/ConfigError on bad inputs, std::runtime_error on a NaN loss.
 TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths);
 
-// Scores a trained critic (critic.pt or last.pt) on the validation samples `options` define (the
-// shards' held-out tail, data.val_samples proposals of `options.proposals`, seed train.seed), built
-// at the critic's own input and render sizes; writes val_predictions.csv, val_scatter.png and
-// validation.json (val_mae_px, val_spearman, val_spearman_near, count, count_near) into paths.out.
-// Lets runs trained with different proposal mixtures be compared on one validation set.
-ValMetrics ValidateCritic(const TrainOptions& options, const TrainPaths& paths, const std::string& critic_path);
+// What ValidateCritic measured: the epoch figures plus the near range's Spearman by proposal kind.
+struct Validation {
+  std::string critic;  // the checkpoint file scored
+  ValMetrics metrics;
+  std::map<ProposalKind, KindNearRho> near_by_kind;
+};
+
+// Scores a trained critic on the validation samples `options` define (the shards' held-out tail,
+// data.val_samples proposals of `options.proposals`, seed train.seed), built at the critic's own
+// input and render sizes. `critic` as --init takes it: 'generic', a checkpoint (critic.pt, last.pt)
+// or a run folder. Writes val_predictions.csv, val_scatter.png and validation.json (critic,
+// val_mae_px, val_spearman, val_spearman_near, count, count_near, near_by_kind: {kind: {spearman,
+// count}}) into paths.out. Lets runs trained with different proposal mixtures or initialisations be
+// compared on one validation set.
+Validation ValidateCritic(const TrainOptions& options, const TrainPaths& paths, const std::string& critic);
 
 // One line: "ppc_train obj 1: 10 epochs, val MAE 3.1 px, Spearman 0.91 / 0.72 (<10 px), ...".
 std::string SummaryLine(const TrainSummary& summary, const std::string& what);

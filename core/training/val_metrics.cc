@@ -65,4 +65,20 @@ ValMetrics ComputeValMetrics(const std::vector<double>& predicted,
   return m;
 }
 
+std::map<ProposalKind, KindNearRho> NearSpearmanByKind(const std::vector<ValPrediction>& predictions, double near_px) {
+  std::map<ProposalKind, std::pair<std::vector<double>, std::vector<double>>> near;
+  for (const ValPrediction& p : predictions)
+    if (p.true_px < near_px) {
+      near[p.kind].first.push_back(p.predicted_px);
+      near[p.kind].second.push_back(p.true_px);
+    }
+  std::map<ProposalKind, KindNearRho> out;
+  for (const auto& [kind, pt] : near) {
+    KindNearRho& r = out[kind];
+    r.count = static_cast<int>(pt.first.size());
+    if (r.count >= 2) r.spearman = SpearmanRho(pt.first, pt.second);
+  }
+  return out;
+}
+
 }  // namespace ppc

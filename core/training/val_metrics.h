@@ -3,6 +3,7 @@
 // below a threshold (10 px: the range refinement works in).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,5 +39,15 @@ ValMetrics ComputeValMetrics(const std::vector<double>& predicted,
                              const std::vector<double>& target,
                              const std::vector<double>& truth,
                              double near_px = 10.0);
+
+// Spearman's rho within each proposal kind over the samples with true error < near_px (what the
+// near range is made of: pure depth proposals rank worst, docs/training.md). A kind with fewer than
+// two near samples has rho 0 and its count.
+struct KindNearRho {
+  double spearman = 0;
+  int count = 0;
+};
+std::map<ProposalKind, KindNearRho> NearSpearmanByKind(const std::vector<ValPrediction>& predictions,
+                                                       double near_px = 10.0);
 
 }  // namespace ppc

@@ -122,6 +122,7 @@ TEST_CASE("TrainPipeline.RunsAndResumesToTheSameWeights", "[train]") {
   std::getline(csv, line);
   CHECK(line == "sample,kind,magnitude,true_px,target_px,predicted_px");
   std::vector<double> truth, predicted;
+  std::vector<ValPrediction> rows;
   while (std::getline(csv, line)) {
     std::vector<std::string> f;
     std::stringstream ls(line);
@@ -131,14 +132,31 @@ TEST_CASE("TrainPipeline.RunsAndResumesToTheSameWeights", "[train]") {
     CHECK(std::stod(f[4]) == Approx(std::min(std::stod(f[3]), 50.0)).margin(1e-3));
     truth.push_back(std::stod(f[3]));
     predicted.push_back(std::stod(f[5]));
+    ValPrediction p;
+    p.kind = EnumFromName<ProposalKind>(f[1], "kind");
+    p.true_px = truth.back();
+    p.predicted_px = predicted.back();
+    rows.push_back(p);
   }
   REQUIRE(truth.size() == 6u);
   CHECK(SpearmanRho(predicted, truth) == Approx(summary["val_spearman"].get<double>()).margin(1e-4));
-  // --validate on the finished critic scores the same samples with the same weights.
+  // --validate on the finished critic (given as its run folder) scores the same samples with the
+  // same weights; validation.json's near range by kind is that of those samples.
   TrainPaths check = paths;
   check.out = dir.File("validate");
-  const ValMetrics v = ValidateCritic(TinyOptions(), check, paths.out + "/critic.pt");
+  const Validation validation = ValidateCritic(TinyOptions(), check, paths.out);
+  CHECK(validation.critic == paths.out + "/critic.pt");
+  const ValMetrics& v = validation.metrics;
   CHECK(v.count == 6);
+  const auto written = nlohmann::json::parse(ReadFile(check.out + "/validation.json"));
+  int near_total = 0;
+  for (const auto& [kind, r] : NearSpearmanByKind(rows)) {
+    const auto& k = written.at("near_by_kind").at(EnumName(kind));
+    CHECK(k.at("count").get<int>() == r.count);
+    CHECK(k.at("spearman").get<double>() == Approx(r.spearman).margin(1e-4));
+    near_total += r.count;
+  }
+  CHECK(near_total == written.at("count_near").get<int>());
   CHECK(v.spearman == Approx(summary["val_spearman"].get<double>()).margin(1e-4));
   CHECK(v.mae_px == Approx(summary["val_mae_px"].get<double>()).epsilon(1e-4));
   CHECK(ReadFile(check.out + "/val_predictions.csv") == ReadFile(paths.out + "/val_predictions.csv"));

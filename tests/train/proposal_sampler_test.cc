@@ -135,5 +135,30 @@ TEST_CASE("ValMetrics.SpearmanKnownValues", "[train]") {
   CHECK(m.spearman_near == Approx(1.0));
 }
 
+TEST_CASE("ValMetrics.NearSpearmanByKind", "[train]") {
+  // Depth samples ranked backwards, joint ones in order; the far joint (40 px) and the lone
+  // rotation sample near (one sample: rho 0) do not change either kind's rank correlation.
+  const auto s = [](ProposalKind k, double truth, double predicted) {
+    ValPrediction p;
+    p.kind = k;
+    p.true_px = truth;
+    p.predicted_px = predicted;
+    return p;
+  };
+  const std::vector<ValPrediction> v = {s(ProposalKind::kDepth, 2, 9),  s(ProposalKind::kDepth, 4, 7),
+                                        s(ProposalKind::kDepth, 6, 5),  s(ProposalKind::kJoint, 1, 2),
+                                        s(ProposalKind::kJoint, 5, 3),  s(ProposalKind::kJoint, 9, 8),
+                                        s(ProposalKind::kJoint, 40, 1), s(ProposalKind::kRotation, 3, 3)};
+  const auto by_kind = NearSpearmanByKind(v, 10.0);
+  REQUIRE(by_kind.size() == 3);  // no lateral sample: no entry
+  CHECK(by_kind.at(ProposalKind::kDepth).spearman == Approx(-1.0));
+  CHECK(by_kind.at(ProposalKind::kDepth).count == 3);
+  CHECK(by_kind.at(ProposalKind::kJoint).spearman == Approx(1.0));
+  CHECK(by_kind.at(ProposalKind::kJoint).count == 3);
+  CHECK(by_kind.at(ProposalKind::kRotation).spearman == 0.0);
+  CHECK(by_kind.at(ProposalKind::kRotation).count == 1);
+  CHECK(NearSpearmanByKind(v, 5.5).at(ProposalKind::kJoint).spearman == Approx(1.0));  // 1 and 5 px only
+}
+
 }  // namespace
 }  // namespace ppc
