@@ -73,15 +73,14 @@ void ApplySensor(const SensorOptions& o, Rng& rng, cv::Mat* rgb) {
   if (o.read_noise_max > 0 || o.shot_noise_max > 0) {
     const double read = o.read_noise_max > 0 ? Uniform(rng, 0.0, o.read_noise_max) / 255.0 : 0.0;
     const double shot = o.shot_noise_max > 0 ? Uniform(rng, 0.0, o.shot_noise_max) / 255.0 : 0.0;
-    Rng pixels(rng());  // one seed drawn here: the per-pixel draws do not shift what follows
+    PixelNormals normal(rng());  // one seed drawn here: the per-pixel draws do not shift what follows
+    const float read2 = static_cast<float>(read * read), shot_f = static_cast<float>(shot);
     for (int y = 0; y < f.rows; ++y) {
-      auto* p = f.ptr<cv::Vec3f>(y);
-      for (int x = 0; x < f.cols; ++x)
-        for (int c = 0; c < 3; ++c) {
-          const double v = std::max(0.0f, p[x][c]);
-          const double sigma = std::sqrt(read * read + shot * v);
-          p[x][c] = static_cast<float>(v + sigma * Normal(pixels, 0.0, 1.0));
-        }
+      float* p = f.ptr<float>(y);
+      for (int x = 0; x < 3 * f.cols; ++x) {
+        const float v = std::max(0.0f, p[x]);
+        p[x] = v + std::sqrt(read2 + shot_f * v) * normal.Next();
+      }
     }
   }
   const bool tone = o.gamma_min != 1.0 || o.gamma_max != 1.0 || o.contrast_max > 0;

@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# Issue 13 part 5's table for one object: the generic critic zero-shot against per-object critics
+# fine-tuned from it and trained from scratch, on one set of validation samples and on an occluded
+# BOP split of the object that no critic trained on.
+#   tools/critic_table.sh OUT
+# Rows (PPC_TABLE_ROWS, default "generic finetuned scratch long"):
+#   generic    the shipped generic critic as it is (PPC_TABLE_GENERIC: 'generic' or a checkpoint)
+#   finetuned  configs/train/demo.yaml (the demo's 2.5-minute schedule) from the generic critic
+#   scratch    the same schedule from random weights (today's demo critic)
+#   long       the 12-minute schedule from scratch (docs/training.md: 28 x 120 batches, lr step 11,
+#              render size 128)
+# 1. objects: tools/make_demo_objects.py --holdout (PPC_TABLE_OBJ 5: the kettle that no setting of
+#    ppc was chosen on), or PPC_TABLE_MODELS, a BOP models/ folder of your own
+# 2. demo shards of the object (configs/datagen/demo.yaml, seed 11) and an occluded BOP split of it
+#    (PPC_TABLE_FRAMES 30 frames, seed 2001); both kept when present
+# 3. the critics of the rows (a finished one, summary.json, is kept; PPC_TABLE_FORCE=1 retrains)
+# 4. ppc_train --validate of every row on the same validation samples (PPC_TABLE_VAL_SAMPLES 1200)
+# 5. proposals (ppc_eval perturb --seed 3), refinement by every row and the oracle, ppc_eval score
+# 6. OUT/critic_table.md: Spearman, near (< 10 px), near by proposal kind (depth, joint), ADD(-S),
+#    reproj-s-5px, 5cm/5deg-s, AR and the passes lost (passed with the proposals, failed after)
+# PPC_BUILD_DIR as in tools/demo.sh.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+[[ $# -eq 1 ]] || { echo "usage: $0 OUT" >&2; exit 2; }
+out=$1
+build=${PPC_BUILD_DIR:-$root/build}
+obj=${PPC_TABLE_OBJ:-5}
+rows=(${PPC_TABLE_ROWS:-generic finetuned scratch long})
+generic=${PPC_TABLE_GENERIC:-generic}
+frames=${PPC_TABLE_FRAMES:-30}
+val_samples=${PPC_TABLE_VAL_SAMPLES:-1200}
+py=/usr/bin/python3
+datagen=$build/datagen/ppc_datagen train=$build/train/ppc_train eval=$build/eval/ppc_eval
+for exe in "$datagen" "$train" "$eval"; do
+  [[ -x $exe ]] || { echo "error: no $exe; build it: cmake --build $build --target ppc_datagen ppc_train ppc_eval" >&2; exit 1; }
+done
+[[ $obj =~ ^[1-9][0-9]*$ ]] || { echo "error: PPC_TABLE_OBJ '$obj': one object id" >&2; exit 2; }
+[[ ${#rows[@]} -gt 0 ]] || { echo "error: PPC_TABLE_ROWS is empty" >&2; exit 2; }
+for r in "${rows[@]}"; do
+  case $r in generic | finetuned | scratch | long) ;;
+    *) echo "error: PPC_TABLE_ROWS: unknown row '$r' (generic, finetuned, scratch, long)" >&2; exit 2 ;;
+  esac
+done
+[[ $generic == generic || -f $generic ]] || { echo "error: PPC_TABLE_GENERIC $generic: 'generic' or a checkpoint file" >&2; exit 1; }
+step() { printf '\n== [%s] %s\n' "$(date +%T)" "$*" >&2; }
+data=$out/data
+mkdir -p "$data" "$out/critics" "$out/val" "$out/refined"
+
+if [[ -n ${PPC_TABLE_MODELS:-} ]]; then
+  [[ -f $PPC_TABLE_MODELS/models_info.json ]] || { echo "error: PPC_TABLE_MODELS $PPC_TABLE_MODELS has no models_info.json" >&2; exit 1; }
+  ln -sfn "$(cd "$PPC_TABLE_MODELS" && pwd)" "$data/models"
+elif [[ ! -f $data/models/models_info.json ]]; then
+  step "objects: tools/make_demo_objects.py --holdout"
+  "$py" "$root/tools/make_demo_objects.py" --out "$data/models" --holdout
+fi
+
+config=$root/configs/datagen/demo.yaml
+if [[ ! -f $out/shards/manifest.json ]]; then
+  step "demo shards of object $obj (seed 11)"
+  "$datagen" --config "$config" --dataset "$data" --obj "$obj" --out "$out/shards" --seed 11
+fi
+if [[ ! -f $data/test/test_targets_bop19.json && ! -f $data/test_targets_bop19.json ]]; then
+  step "occluded BOP test split of object $obj: $frames frames (seed 2001, never trained on)"
+  "$datagen" --config "$config" --dataset "$data" --obj "$obj" --out "$data/test" --format bop \
+    --frames "$frames" --seed 2001
+fi
+
+train_config=$root/configs/train/demo.yaml
+critic_of() {  # the critic a row refines with, as --critics and --validate take it
+  case $1 in generic) echo "$generic" ;; *) echo "$out/critics/$1" ;; esac
+}
+for r in "${rows[@]}"; do
+  [[ $r == generic ]] && continue
+  dir=$out/critics/$r/$(printf 'obj_%06d' "$obj")
+  if [[ -f $dir/summary.json && ${PPC_TABLE_FORCE:-0} != 1 ]]; then
+    echo "reusing $dir" >&2
+    continue
+  fi
+  rm -rf "$dir"
+  extra=()
+  case $r in
+    finetuned) extra=(--init "$generic") ;;
+    long) extra=(--set train.epochs=28 --set train.batches_per_epoch=120 --set train.lr_step_epochs=11
+                 --set model.render_size=128) ;;
+  esac
+  step "critic '$r' of object $obj -> $dir"
+  "$train" --config "$train_config" --dataset "$data" --obj "$obj" --shards "$out/shards" --out "$dir" \
+    "${extra[@]}" | tail -n 1
+done
+
+for r in "${rows[@]}"; do
+  critic=$(critic_of "$r")
+  [[ $r == generic ]] || critic=$critic/$(printf 'obj_%06d' "$obj")
+  step "validation of '$r' on $val_samples samples"
+  "$train" --config "$train_config" --dataset "$data" --obj "$obj" --shards "$out/shards" --out "$out/val/$r" \
+    --set data.val_samples="$val_samples" --validate "$critic"
+done
+
+step "proposals of the test split (ppc_eval perturb --seed 3)"
+"$eval" perturb --dataset "$data" --split test --obj "$obj" --seed 3 --out "$out/refined/proposals.csv"
+results=(--results "$out/refined/proposals.csv")
+for r in "${rows[@]}" oracle; do
+  critics=oracle
+  [[ $r == oracle ]] || critics=$(critic_of "$r")
+  step "refine with '$r' ($critics)"
+  "$eval" refine --config "$root/configs/eval/demo.yaml" --dataset "$data" --split test \
+    --proposals "$out/refined/proposals.csv" --critics "$critics" --out "$out/refined/$r.csv" 2>&1 | tail -n 1 >&2
+  results+=(--results "$out/refined/$r.csv")
+done
+step "score"
+"$eval" score --dataset "$data" --split test --obj "$obj" "${results[@]}" --json "$out/scores.json" \
+  --out "$out/scores" > "$out/score.txt"
+
+"$py" - "$out" "$obj" "${rows[@]}" <<'EOF' | tee "$out/critic_table.md"
+import json, sys
+out, obj, rows = sys.argv[1], sys.argv[2], sys.argv[3:]
+scores = json.load(open(f"{out}/scores.json"))
+metrics = [("add_s_0.1d", "ADD(-S)"), ("reproj_s_5px", "reproj-s-5px"), ("cm5_deg5_s", "5cm/5deg-s"), ("ar", "AR")]
+n = scores["proposals"]["mean"]["instances"]
+val = {r: json.load(open(f"{out}/val/{r}/validation.json")) for r in rows}
+counts = {r: val[r]["count"] for r in rows}
+if len(set(counts.values())) != 1:
+    sys.exit(f"error: the rows were validated on different sample counts {counts}")
+print(f"Object {obj}: validation on {counts[rows[0]]} samples, refinement of {n} instances "
+      "(occluded split, proposals perturb --seed 3). Lost: passed with the proposals, failed after.\n")
+print("| critic | Spearman | near | near depth | near joint | " + " | ".join(t for _, t in metrics) +
+      " | lost ADD(-S) | lost reproj-s-5px |")
+print("|---" * (5 + len(metrics) + 2) + "|")
+kind = lambda v, k: f"{v['near_by_kind'][k]['spearman']:.3f}" if k in v.get("near_by_kind", {}) else "-"
+cell = lambda v: "-" if v is None else f"{v:.1f}"
+def lost(m, key):
+    r = scores[m]["regressions_vs_proposals"][key]
+    return f"{r['failed_after']} of {r['passed_before']}"
+print("| proposals | | | | | " + " | ".join(cell(scores["proposals"]["mean"].get(k)) for k, _ in metrics) + " | | |")
+for r in rows + ["oracle"]:
+    v = val.get(r)
+    head = [f"{v['val_spearman']:.3f}", f"{v['val_spearman_near']:.3f}", kind(v, "depth"), kind(v, "joint")] if v else [""] * 4
+    print(f"| {r} | " + " | ".join(head + [cell(scores[r]["mean"].get(k)) for k, _ in metrics] +
+                                  [lost(r, "add_s_0.1d"), lost(r, "reproj_s_5px")]) + " |")
+EOF
