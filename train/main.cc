@@ -12,6 +12,7 @@
 #include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
+#include "train/stop_signal.h"
 #include "train/trainer.h"
 
 int main(int argc, char** argv) {
@@ -73,6 +74,7 @@ int main(int argc, char** argv) {
                 << std::endl;
       return;
     }
+    ppc::InstallStopSignals();  // SIGINT / SIGTERM: stop cleanly after the epoch in progress
     const ppc::TrainSummary summary = ppc::RunTraining(options, paths);
     std::cout << ppc::SummaryLine(
                      summary, paths.objects.empty() ? "obj " + std::to_string(paths.obj_id) : "pool " + paths.objects)

@@ -27,6 +27,7 @@
 #include "train/curves.h"
 #include "train/distributed.h"
 #include "train/run_files.h"
+#include "train/stop_signal.h"
 
 namespace ppc {
 namespace {
@@ -160,8 +161,8 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
       progress.Add();
     });
     summary.epochs_done = epoch + 1;
-    bool stop =
-        paths.stop_after_minutes > 0 && epoch + 1 < end_epoch && NowSeconds() - t0 >= 60.0 * paths.stop_after_minutes;
+    const bool out_of_time = paths.stop_after_minutes > 0 && NowSeconds() - t0 >= 60.0 * paths.stop_after_minutes;
+    bool stop = epoch + 1 < end_epoch && (out_of_time || StopRequested());
     if (root) {
       std::vector<ValPrediction> predictions;
       const ValMetrics m = Evaluate(model.Scored(), val, &predictions);
@@ -175,8 +176,12 @@ TrainSummary RunTraining(const TrainOptions& options, const TrainPaths& paths) {
     }
     if (env.IsDistributed()) stop = group.Average(root && stop ? 1.0 : 0.0) > 0;  // rank 0's clock decides
     if (stop) {
-      PPC_LOG_INFO("stopping after epoch {} of {}: --stop-after-minutes {} reached; continue with --resume", epoch + 1,
-                   sch.epochs, paths.stop_after_minutes);
+      if (StopRequested() && !out_of_time)
+        PPC_LOG_INFO("stopping after epoch {} of {}: signal {} asked to; continue with --resume", epoch + 1, sch.epochs,
+                     StopSignal());
+      else
+        PPC_LOG_INFO("stopping after epoch {} of {}: --stop-after-minutes {} reached; continue with --resume",
+                     epoch + 1, sch.epochs, paths.stop_after_minutes);
       break;
     }
   }

@@ -1,6 +1,8 @@
 // The whole ppc_train pipeline on tiny data: a shard of Phong renders of a demo object, a few steps,
 // resume equality, and the output files.
 #include <unistd.h>
+
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +27,7 @@
 #include "tests/support/temp_dir.h"
 #include "train/distributed.h"
 #include "train/resume_check.h"
+#include "train/stop_signal.h"
 #include "train/trainer.h"
 
 // glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
@@ -178,6 +181,26 @@ TEST_CASE("TrainPipeline.RunsAndResumesToTheSameWeights", "[train]") {
     CHECK(torch::equal(item.value(), pb[item.key()]));
   }
   CHECK(ReadFile(paths.out + "/train_log.csv") == ReadFile(resumed.out + "/train_log.csv"));
+
+  // SIGTERM (ppc_train's handlers): the run stops after the epoch in progress with its checkpoint,
+  // and --resume ends with the straight run's log.
+  TrainPaths signalled = paths;
+  signalled.out = dir.File("signalled");
+  InstallStopSignals();
+  std::raise(SIGTERM);
+  CHECK(StopRequested());
+  CHECK(StopSignal() == SIGTERM);
+  const TrainSummary stopped = RunTraining(TinyOptions(), signalled);
+  CHECK_FALSE(stopped.completed);
+  CHECK(stopped.epochs_done == 1);
+  CHECK(std::filesystem::exists(signalled.out + "/checkpoints/last.pt"));
+  InstallStopSignals();  // re-armed: the first signal had restored the default action
+  CHECK_FALSE(StopRequested());
+  signalled.resume = true;
+  CHECK(RunTraining(TinyOptions(), signalled).completed);
+  CHECK(ReadFile(paths.out + "/train_log.csv") == ReadFile(signalled.out + "/train_log.csv"));
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
 }
 
 // Online frames (data.online_share) with the demo's datagen randomisation, and the weight average.
