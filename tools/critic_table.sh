@@ -9,16 +9,19 @@
 #   scratch    the same schedule from random weights (today's demo critic)
 #   long       the 12-minute schedule from scratch (docs/training.md: 28 x 120 batches, lr step 11,
 #              render size 128)
+#   finetuned_long  the 12-minute schedule from the generic critic (at its render size, 64: a
+#              fine-tune keeps the critic's model options)
 # 1. objects: tools/make_demo_objects.py --holdout (PPC_TABLE_OBJ 5: the kettle that no setting of
 #    ppc was chosen on), or PPC_TABLE_MODELS, a BOP models/ folder of your own
 # 2. demo shards of the object (configs/datagen/demo.yaml, seed 11) and an occluded BOP split of it
 #    (PPC_TABLE_FRAMES 30 frames, seed 2001); both kept when present
-# 3. the critics of the rows (a finished one, summary.json, is kept; PPC_TABLE_FORCE=1 retrains)
+# 3. the critics of the rows (a finished one, summary.json, is kept unless it is a fine-tune older
+#    than the generic critic's file; PPC_TABLE_FORCE=1 retrains all)
 # 4. ppc_train --validate of every row on the same validation samples (PPC_TABLE_VAL_SAMPLES 1200)
 # 5. proposals (ppc_eval perturb --seed 3), refinement by every row and the oracle, ppc_eval score
 # 6. OUT/critic_table.md: Spearman, near (< 10 px), near by proposal kind (depth, joint), ADD(-S),
 #    reproj-s-5px, 5cm/5deg-s, AR and the passes lost (passed with the proposals, failed after)
-# PPC_BUILD_DIR as in tools/demo.sh.
+# PPC_BUILD_DIR as in tools/demo.sh; PPC_TABLE_SHARD_FRAMES shortens the shards (tests only).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 [[ $# -eq 1 ]] || { echo "usage: $0 OUT" >&2; exit 2; }
@@ -37,8 +40,8 @@ done
 [[ $obj =~ ^[1-9][0-9]*$ ]] || { echo "error: PPC_TABLE_OBJ '$obj': one object id" >&2; exit 2; }
 [[ ${#rows[@]} -gt 0 ]] || { echo "error: PPC_TABLE_ROWS is empty" >&2; exit 2; }
 for r in "${rows[@]}"; do
-  case $r in generic | finetuned | scratch | long) ;;
-    *) echo "error: PPC_TABLE_ROWS: unknown row '$r' (generic, finetuned, scratch, long)" >&2; exit 2 ;;
+  case $r in generic | finetuned | scratch | long | finetuned_long) ;;
+    *) echo "error: PPC_TABLE_ROWS: unknown row '$r' (generic, finetuned, scratch, long, finetuned_long)" >&2; exit 2 ;;
   esac
 done
 [[ $generic == generic || -f $generic ]] || { echo "error: PPC_TABLE_GENERIC $generic: 'generic' or a checkpoint file" >&2; exit 1; }
@@ -55,10 +58,14 @@ elif [[ ! -f $data/models/models_info.json ]]; then
 fi
 
 config=$root/configs/datagen/demo.yaml
-if [[ ! -f $out/shards/manifest.json ]]; then
-  step "demo shards of object $obj (seed 11)"
-  "$datagen" --config "$config" --dataset "$data" --obj "$obj" --out "$out/shards" --seed 11
+shard_frames=()   # PPC_TABLE_SHARD_FRAMES: fewer shard frames than the config's 300 (tests)
+if [[ -n ${PPC_TABLE_SHARD_FRAMES:-} ]]; then
+  n=$PPC_TABLE_SHARD_FRAMES
+  [[ $n =~ ^[1-9][0-9]*$ ]] || { echo "error: PPC_TABLE_SHARD_FRAMES '$n': a positive count" >&2; exit 2; }
+  shard_frames=(--set output.frames="$n" --set output.frames_per_shard=$(( n < 100 ? n : 100 )))
 fi
+step "demo shards of object $obj (seed 11; finished shards are kept)"
+"$datagen" --config "$config" --dataset "$data" --obj "$obj" --out "$out/shards" --seed 11 "${shard_frames[@]}"
 if [[ ! -f $data/test/test_targets_bop19.json && ! -f $data/test_targets_bop19.json ]]; then
   step "occluded BOP test split of object $obj: $frames frames (seed 2001, never trained on)"
   "$datagen" --config "$config" --dataset "$data" --obj "$obj" --out "$data/test" --format bop \
@@ -66,22 +73,34 @@ if [[ ! -f $data/test/test_targets_bop19.json && ! -f $data/test_targets_bop19.j
 fi
 
 train_config=$root/configs/train/demo.yaml
+generic_file=$generic   # the checkpoint behind 'generic' (core/model/critic_files.h ShippedCriticPath)
+if [[ $generic == generic ]]; then
+  critics_dir=${PPC_CRITICS_DIR:-$root/configs/critics}
+  generic_file=$critics_dir/generic/critic.pt
+  [[ -f $generic_file ]] || generic_file=$critics_dir/generic/checkpoints/last.pt
+fi
+long_schedule=(--set train.epochs=28 --set train.batches_per_epoch=120 --set train.lr_step_epochs=11)
 critic_of() {  # the critic a row refines with, as --critics and --validate take it
   case $1 in generic) echo "$generic" ;; *) echo "$out/critics/$1" ;; esac
 }
 for r in "${rows[@]}"; do
   [[ $r == generic ]] && continue
   dir=$out/critics/$r/$(printf 'obj_%06d' "$obj")
-  if [[ -f $dir/summary.json && ${PPC_TABLE_FORCE:-0} != 1 ]]; then
+  # A fine-tune is stale once the generic critic it started from has moved on (the pretraining
+  # continues between sessions).
+  stale=0
+  [[ $r == finetuned* && -f $dir/summary.json && $generic_file -nt $dir/summary.json ]] && stale=1
+  if [[ -f $dir/summary.json && $stale == 0 && ${PPC_TABLE_FORCE:-0} != 1 ]]; then
     echo "reusing $dir" >&2
     continue
   fi
+  [[ $stale == 0 ]] || echo "note: $generic_file is newer than $dir: fine-tuning anew" >&2
   rm -rf "$dir"
   extra=()
   case $r in
     finetuned) extra=(--init "$generic") ;;
-    long) extra=(--set train.epochs=28 --set train.batches_per_epoch=120 --set train.lr_step_epochs=11
-                 --set model.render_size=128) ;;
+    long) extra=("${long_schedule[@]}" --set model.render_size=128) ;;
+    finetuned_long) extra=(--init "$generic" "${long_schedule[@]}") ;;
   esac
   step "critic '$r' of object $obj -> $dir"
   "$train" --config "$train_config" --dataset "$data" --obj "$obj" --shards "$out/shards" --out "$dir" \

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# critic_table_test.sh BUILD_DIR SOURCE_DIR: tools/critic_table.sh (issue 13 part 5's table) on a
+# small held-out object 5 set with the generic row only (no training): bad settings fail before any
+# work; the table has the proposals, generic and oracle rows, the oracle at 100 on every recall,
+# validation.json of the generic row has its near range by kind, and a second run reuses the
+# shards and the split and writes the same table.
+set -euo pipefail
+build=$1 source=$2
+rm -rf work && mkdir work
+expect_error() {  # expect_error MESSAGE VAR=VALUE...: the script fails, saying MESSAGE
+  local want=$1; shift
+  if env PPC_BUILD_DIR="$build" "$@" bash "$source/tools/critic_table.sh" work/bad >work/args.log 2>&1; then
+    echo "critic_table.sh with $* succeeded; expected: $want"; exit 1; fi
+  grep -q "$want" work/args.log || { echo "critic_table.sh with $*: expected '$want', got:"; cat work/args.log; exit 1; }
+}
+expect_error "unknown row 'best'" PPC_TABLE_ROWS="generic best"
+expect_error "PPC_TABLE_OBJ 'five'" PPC_TABLE_OBJ=five
+expect_error "PPC_TABLE_GENERIC work/none.pt" PPC_TABLE_GENERIC=work/none.pt
+if PPC_BUILD_DIR=$build bash "$source/tools/critic_table.sh" >/dev/null 2>&1; then echo "no OUT accepted"; exit 1; fi
+[[ ! -e work/bad ]] || { echo "critic_table.sh made work/bad after a usage error"; exit 1; }
+
+run() {
+  PPC_BUILD_DIR=$build PPC_TABLE_ROWS=generic PPC_TABLE_FRAMES=3 PPC_TABLE_SHARD_FRAMES=20 \
+    PPC_TABLE_VAL_SAMPLES=24 bash "$source/tools/critic_table.sh" work/t >work/run$1.log 2>&1 || {
+    tail -30 work/run$1.log; exit 1; }
+}
+run 1
+/usr/bin/python3 - work/t <<'PY'
+import json, sys
+out = sys.argv[1]
+lines = [l for l in open(f"{out}/critic_table.md") if l.startswith("| ")]
+rows = {l.split("|")[1].strip(): [c.strip() for c in l.split("|")[2:-1]] for l in lines[1:]}
+assert set(rows) == {"proposals", "generic", "oracle"}, rows
+head = [c.strip() for c in lines[0].split("|")[2:-1]]
+oracle = dict(zip(head, rows["oracle"]))
+for k in ("ADD(-S)", "reproj-s-5px", "5cm/5deg-s"):
+    assert oracle[k] == "100.0", (k, oracle)
+generic = dict(zip(head, rows["generic"]))
+v = json.load(open(f"{out}/val/generic/validation.json"))
+assert v["count"] == 24, v
+assert generic["Spearman"] == f"{v['val_spearman']:.3f}", (generic, v)
+assert sum(k["count"] for k in v["near_by_kind"].values()) == v["count_near"], v
+assert -1 <= v["val_spearman"] <= 1
+scores = json.load(open(f"{out}/scores.json"))
+assert scores["proposals"]["mean"]["instances"] == 3, scores["proposals"]["mean"]
+PY
+cp work/t/critic_table.md work/first.md
+run 2
+grep -q "0 frames (0 occluded) in 0 shards built" work/run2.log || { echo "the second run rebuilt the shards"; exit 1; }
+cmp work/first.md work/t/critic_table.md || { echo "the second run's table differs"; exit 1; }
+echo "critic_table.sh: errors before work, oracle 100, generic validated, rerun reuses and agrees"
