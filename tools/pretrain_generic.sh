@@ -11,6 +11,7 @@
 # 3. restores the saved state into the run folder if the folder has none, trains with --resume
 #    --stop-after-minutes MINUTES, copies the state back and appends a line to runs.csv (date,
 #    machine, epochs, seconds, samples/s: the total CPU time is the sum of its lines)
+# To stop earlier: Ctrl-C or kill -TERM PID (once): the epoch in progress ends and the state is saved.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 minutes=${1:-60}
@@ -37,8 +38,19 @@ if [[ ! -f $run/checkpoints/last.pt && -f $state/checkpoints/last.pt ]]; then
 fi
 first_epoch=$( [[ -f $run/epochs.csv ]] && tail -n +2 "$run/epochs.csv" | wc -l || echo 0)
 start=$(date +%s)
+# Ctrl-C or SIGTERM to this script (kill PID, a batch system's pre-emption) reaches ppc_train,
+# which stops after the epoch in progress; the state is then saved below as after MINUTES.
 "$build/train/ppc_train" --config configs/train/generic.yaml --dataset "$pool" \
-  --objects 1-1150 --val-objects 1151-1200 --out "$run" --resume --stop-after-minutes "$minutes"
+  --objects 1-1150 --val-objects 1151-1200 --out "$run" --resume --stop-after-minutes "$minutes" &
+trainer=$!
+trap 'echo "pretrain_generic: stop requested; ppc_train stops after the epoch in progress" >&2; kill -TERM "$trainer" 2>/dev/null || true' INT TERM
+status=0
+while true; do  # wait returns early when a trapped signal arrives; wait again for the trainer's end
+  wait "$trainer" && status=0 || status=$?
+  kill -0 "$trainer" 2>/dev/null || break
+done
+trap - INT TERM
+[[ $status == 0 ]] || { echo "error: ppc_train failed (exit $status); the saved state in $state is unchanged" >&2; exit "$status"; }
 seconds=$(( $(date +%s) - start ))
 last_epoch=$(tail -n +2 "$run/epochs.csv" | wc -l)
 
