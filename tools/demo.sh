@@ -55,6 +55,12 @@ else
   echo "reusing $dataset/test"
 fi
 
+# the shipped generic critic: its averaged weights once the pretraining is complete, else its state
+generic_state=("$root"/configs/critics/generic/critic.pt "$root"/configs/critics/generic/checkpoints/last.pt)
+for f in "${generic_state[@]}"; do [[ -f $f ]] && { generic_file=$f; break; }; done
+# the file a fine-tune starts from (none from scratch): a critic trained before it changed is stale
+case $want_init in "") init_file="" ;; generic) init_file=${generic_file:-} ;; *) init_file=$want_init ;; esac
+
 # train.init of a run folder as resolved_config.yaml records it ("" = from scratch, also for runs
 # older than the key)
 init_of() { sed -n "s/^  init: *//p" "$1/resolved_config.yaml" | sed "s/^'\(.*\)'\$/\1/; s/^\"\(.*\)\"\$/\1/"; }
@@ -64,6 +70,10 @@ for id in ${objects//,/ }; do
   if [[ -f $dir/resolved_config.yaml && $(init_of "$dir") != "$want_init" ]]; then
     old=$out/critics_replaced/$(basename "$dir").$(date +%s)
     echo "note: $dir started from '$(init_of "$dir")', not '$want_init' (PPC_DEMO_INIT): moved to $old, training anew"
+    mkdir -p "$out/critics_replaced" && mv "$dir" "$old"
+  elif [[ -f $dir/summary.json && -n $init_file && -f $init_file && $init_file -nt $dir/summary.json ]]; then
+    old=$out/critics_replaced/$(basename "$dir").$(date +%s)
+    echo "note: $dir was fine-tuned from an older $init_file: moved to $old, training anew"
     mkdir -p "$out/critics_replaced" && mv "$dir" "$old"
   fi
   if [[ -f $dir/summary.json ]]; then
@@ -85,8 +95,6 @@ if cmp -s "$out/proposals.new.csv" "$out/proposals.csv"; then rm "$out/proposals
 else mv "$out/proposals.new.csv" "$out/proposals.csv"; fi
 
 critic_summaries=("$out"/critics/obj_*/summary.json)
-generic_state=("$root"/configs/critics/generic/critic.pt "$root"/configs/critics/generic/checkpoints/last.pt)
-for f in "${generic_state[@]}"; do [[ -f $f ]] && { generic_file=$f; break; }; done
 # The two refinements run side by side (each is mostly one thread): the zero-shot one in the
 # background with its own log, printed when it is done.
 step "refine with the per-object critics, and beside it with the generic critic alone (zero-shot: no training on these objects)"

@@ -50,9 +50,15 @@ while true; do  # wait returns early when a trapped signal arrives; wait again f
   kill -0 "$trainer" 2>/dev/null || break
 done
 trap - INT TERM
-[[ $status == 0 ]] || { echo "error: ppc_train failed (exit $status); the saved state in $state is unchanged" >&2; exit "$status"; }
 seconds=$(( $(date +%s) - start ))
-last_epoch=$(tail -n +2 "$run/epochs.csv" | wc -l)
+last_epoch=$( [[ -f $run/epochs.csv ]] && tail -n +2 "$run/epochs.csv" | wc -l || echo 0)
+if [[ $status != 0 ]]; then
+  # The epochs finished before a crash are kept: last.pt is the last finished epoch's (atomic
+  # rename), epochs.csv may hold one line more, which the next --resume truncates. Saved and counted
+  # in the ledger like a clean stop's, with no rate.
+  echo "error: ppc_train failed (exit $status) after epoch $last_epoch" >&2
+  (( last_epoch > first_epoch )) || { echo "error: no epoch finished; the saved state in $state is unchanged" >&2; exit "$status"; }
+fi
 
 mkdir -p "$state/checkpoints"
 cp "$run/checkpoints/last.pt" "$state/checkpoints/last.pt.tmp" && mv "$state/checkpoints/last.pt.tmp" "$state/checkpoints/last.pt"
@@ -61,6 +67,8 @@ for f in epochs.csv train_log.csv resolved_config.yaml online_datagen_config.yam
 done
 [[ -f $state/runs.csv ]] || echo "date,host_cpus,cpu_model,first_epoch,last_epoch,seconds,samples_per_s" > "$state/runs.csv"
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//; s/,/ /g')
-sps=$(sed -n 's/.*"samples_per_s": *\([0-9.]*\).*/\1/p' "$run/summary.json")
+sps=""  # summary.json is the last clean run's after a crash
+[[ $status == 0 ]] && sps=$(sed -n 's/.*"samples_per_s": *\([0-9.]*\).*/\1/p' "$run/summary.json")
 echo "$(date -u +%FT%TZ),$(nproc),$cpu,$first_epoch,$last_epoch,$seconds,$sps" >> "$state/runs.csv"
 echo "pretrain_generic: epochs $first_epoch -> $last_epoch in $seconds s; state saved in $state (commit it)"
+exit "$status"

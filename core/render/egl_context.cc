@@ -204,7 +204,11 @@ EglContext::EglContext(const EglContextOptions& options) : impl_(std::make_uniqu
 
 EglContext::~EglContext() {
   if (impl_->context == EGL_NO_CONTEXT) return;
-  ReleaseCurrent();
+  try {
+    ReleaseCurrent();
+  } catch (const RenderError& e) {  // a destructor must not throw (std::terminate)
+    PPC_LOG_ERROR("{}", e.what());
+  }
   eglDestroyContext(impl_->display, impl_->context);
 }
 
@@ -226,5 +230,7 @@ void EglContext::ReleaseCurrent() {
 }
 
 bool EglContext::IsSoftware() const { return IsSoftwareRenderer(gl_renderer_); }
+
+void ReleaseEglThread() { eglReleaseThread(); }
 
 }  // namespace ppc

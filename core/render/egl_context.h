@@ -57,4 +57,8 @@ class EglContext {
 // True if `gl_renderer` names a software rasteriser (llvmpipe, softpipe, swrast).
 bool IsSoftwareRenderer(const std::string& gl_renderer);
 
+// Frees the calling thread's EGL state (eglReleaseThread): call it at the end of a thread that
+// rendered, after its contexts are gone, so the driver's per-thread state is not left to thread exit.
+void ReleaseEglThread();
+
 }  // namespace ppc

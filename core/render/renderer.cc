@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <mutex>
 #include <string>
 
 #include "core/render/egl_context.h"
@@ -202,14 +203,18 @@ void Renderer::Impl::Setup() {
 // Grows (never shrinks) the framebuffer to at least width x height.
 void Renderer::Impl::EnsureFramebuffer(int width, int height) {
   if (width <= fbo_width && height <= fbo_height) return;
-  fbo_width = std::max(width, fbo_width);
-  fbo_height = std::max(height, fbo_height);
+  // The new size is recorded only once storage for it exists: a failed allocation must not leave a
+  // renderer that believes it has a framebuffer it does not have.
+  const int new_width = std::max(width, fbo_width), new_height = std::max(height, fbo_height);
   const std::pair<gl::Object*, GLenum> buffers[] = {
       {&rb_rgb, GL_RGBA8}, {&rb_z, GL_R32F}, {&rb_instance, GL_R16UI}, {&rb_depth, GL_DEPTH_COMPONENT32F}};
   for (const auto& [rb, format] : buffers) {
     glBindRenderbuffer(GL_RENDERBUFFER, rb->id());
-    glRenderbufferStorage(GL_RENDERBUFFER, format, fbo_width, fbo_height);
+    glRenderbufferStorage(GL_RENDERBUFFER, format, new_width, new_height);
   }
+  gl::CheckGlError("framebuffer storage of " + std::to_string(new_width) + " x " + std::to_string(new_height));
+  fbo_width = new_width;
+  fbo_height = new_height;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb_rgb.id());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, rb_z.id());
@@ -337,8 +342,15 @@ void Renderer::Impl::RenderChunk(const std::vector<RenderRequest>& requests,
 
 Renderer::Renderer(const RendererOptions& options) {
   options.Check();
-  if (options.software_threads > 0 && std::getenv("LP_NUM_THREADS") == nullptr)
-    setenv("LP_NUM_THREADS", std::to_string(options.software_threads).c_str(), 0);
+  // llvmpipe reads LP_NUM_THREADS once, when the process's shared display is initialised by the
+  // first renderer, so only the first renderer's value can take effect. Setting it once, before any
+  // renderer exists, also keeps setenv away from threads already inside Mesa (getenv is not safe
+  // against a concurrent setenv).
+  static std::once_flag software_threads_once;
+  std::call_once(software_threads_once, [&options] {
+    if (options.software_threads > 0 && std::getenv("LP_NUM_THREADS") == nullptr)
+      setenv("LP_NUM_THREADS", std::to_string(options.software_threads).c_str(), 0);
+  });
   impl_ = std::make_unique<Impl>(options);
   ScopedCurrent current(impl_->context);
   impl_->Setup();

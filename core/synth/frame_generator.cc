@@ -325,10 +325,10 @@ Frame FrameGenerator::Generate(const std::vector<int>& targets, uint64_t seed) {
     Finish(out.rgb, layer, background, frame.objects[0].info.bbox_obj, rng, &frame);
     return frame;
   }
-  throw std::runtime_error("no placement of object(s) starting with " + std::to_string(targets[0]) +
-                           " keeps every target at >= " + std::to_string(options_.occlusion.min_visible_px) +
-                           " visible pixels after " + std::to_string(options_.placement.max_tries) +
-                           " tries; widen placement.depth_* or lower occlusion.min_visible_px");
+  throw PlacementError("no placement of object(s) starting with " + std::to_string(targets[0]) +
+                       " keeps every target at >= " + std::to_string(options_.occlusion.min_visible_px) +
+                       " visible pixels after " + std::to_string(options_.placement.max_tries) +
+                       " tries; widen placement.depth_* or lower occlusion.min_visible_px");
 }
 
 Frame FrameGenerator::GenerateFor(const FrameSpec& spec, uint64_t seed) {

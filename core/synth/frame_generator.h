@@ -71,7 +71,7 @@ class FrameGenerator {
   ~FrameGenerator();
 
   // The frame drawn from `seed` with the objects `targets` (ids among target_ids; deterministic).
-  // Throws std::runtime_error if no placement keeps every target visible within the tries.
+  // Throws PlacementError (core/util/errors.h) if no placement keeps every target visible within the tries.
   Frame Generate(const std::vector<int>& targets, uint64_t seed);
 
   // The frame `spec` describes, rendered with the randomisation drawn from `seed` (background,

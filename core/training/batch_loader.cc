@@ -1,5 +1,6 @@
 #include "core/training/batch_loader.h"
 
+#include "core/render/egl_context.h"
 #include "core/synth/frame_generator.h"
 #include "core/util/check.h"
 #include "core/util/progress.h"
@@ -26,6 +27,9 @@ BatchLoader::~BatchLoader() {
 }
 
 void BatchLoader::Work(MakeWorker make_worker) {
+  struct ThreadEnd {  // runs after the worker (its renderers and contexts) is destroyed
+    ~ThreadEnd() { ReleaseEglThread(); }
+  } thread_end;
   try {
     std::unique_ptr<SampleWorker> worker = make_worker();
     while (true) {

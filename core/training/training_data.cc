@@ -168,7 +168,7 @@ Observation TrainingData::OnlineFrame(SampleWorker& worker, int index, uint64_t 
       const Frame frame =
           worker.generator->Generate({object_ids_.at(static_cast<size_t>(index))}, DeriveSeed(base, key, attempt));
       return Observation{frame.rgb, frame.objects.front().mask_visib, frame.k, frame.objects.front().cam_from_model};
-    } catch (const std::runtime_error&) {
+    } catch (const PlacementError&) {  // another seed may place it; a render or I/O failure is fatal
       if (attempt >= 8) throw;
     }
   }

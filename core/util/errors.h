@@ -20,6 +20,13 @@ class RenderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A frame generator found no placement of its objects that satisfies the visibility constraints
+// within its tries: the one failure that another seed can cure (online frames retry with one).
+class PlacementError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // A configuration file or command-line value is invalid.
 class ConfigError : public std::invalid_argument {
  public:
