@@ -9,8 +9,9 @@
 #   scratch    the same schedule from random weights (today's demo critic)
 #   long       the 12-minute schedule from scratch (docs/training.md: 28 x 120 batches, lr step 11,
 #              render size 128)
-#   finetuned_long  the 12-minute schedule from the generic critic (at its render size, 64: a
-#              fine-tune keeps the critic's model options)
+#   finetuned_long  the 12-minute schedule from the generic critic, at render size 128 like long
+#              (the generic critic was pretrained at 64; a fine-tune may render at another size)
+#   finetuned128    the demo's schedule from the generic critic at render size 128
 # 1. objects: tools/make_demo_objects.py --holdout (PPC_TABLE_OBJ 5: the kettle that no setting of
 #    ppc was chosen on), or PPC_TABLE_MODELS, a BOP models/ folder of your own
 # 2. demo shards of the object (configs/datagen/demo.yaml, seed 11) and an occluded BOP split of it
@@ -40,8 +41,8 @@ done
 [[ $obj =~ ^[1-9][0-9]*$ ]] || { echo "error: PPC_TABLE_OBJ '$obj': one object id" >&2; exit 2; }
 [[ ${#rows[@]} -gt 0 ]] || { echo "error: PPC_TABLE_ROWS is empty" >&2; exit 2; }
 for r in "${rows[@]}"; do
-  case $r in generic | finetuned | scratch | long | finetuned_long) ;;
-    *) echo "error: PPC_TABLE_ROWS: unknown row '$r' (generic, finetuned, scratch, long, finetuned_long)" >&2; exit 2 ;;
+  case $r in generic | finetuned | scratch | long | finetuned_long | finetuned128) ;;
+    *) echo "error: PPC_TABLE_ROWS: unknown row '$r' (generic, finetuned, scratch, long, finetuned_long, finetuned128)" >&2; exit 2 ;;
   esac
 done
 [[ $generic == generic || -f $generic ]] || { echo "error: PPC_TABLE_GENERIC $generic: 'generic' or a checkpoint file" >&2; exit 1; }
@@ -100,7 +101,8 @@ for r in "${rows[@]}"; do
   case $r in
     finetuned) extra=(--init "$generic") ;;
     long) extra=("${long_schedule[@]}" --set model.render_size=128) ;;
-    finetuned_long) extra=(--init "$generic" "${long_schedule[@]}") ;;
+    finetuned_long) extra=(--init "$generic" "${long_schedule[@]}" --set model.render_size=128) ;;
+    finetuned128) extra=(--init "$generic" --set model.render_size=128) ;;
   esac
   step "critic '$r' of object $obj -> $dir"
   "$train" --config "$train_config" --dataset "$data" --obj "$obj" --shards "$out/shards" --out "$dir" \

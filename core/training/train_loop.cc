@@ -17,13 +17,26 @@
 namespace ppc {
 namespace {
 
-// train.init: the weights of a ppc critic whose contract is this run's (dropout aside).
+// train.init: the weights of a ppc critic whose contract is this run's, except for what training
+// may change without touching the weights' shapes or meaning: dropout, and the size the proposal is
+// rendered at before the resize to the input (model.render_size, render_supersample), so a critic
+// pretrained at one render size can be fine-tuned at another.
 void InitFromCritic(const TrainOptions& options, Critic& critic) {
   const std::string& init = options.train.init;
   const std::string path = ResolveCriticCheckpoint(init);
-  const CriticContract theirs = ReadCriticContract(path);
+  CriticContract theirs = ReadCriticContract(path);
   CriticOptions model = theirs.model;
   model.dropout = options.model.dropout;  // only training uses it
+  if (model.RenderSize() != options.model.RenderSize() ||
+      model.render_supersample != options.model.render_supersample) {
+    PPC_LOG_INFO("train.init {}: renders proposals at {} px x {} (the critic was trained at {} px x {})", init,
+                 options.model.RenderSize(), options.model.render_supersample, model.RenderSize(),
+                 model.render_supersample);
+  }
+  model.render_size = options.model.render_size;
+  model.render_supersample = options.model.render_supersample;
+  theirs.patch.render_size = options.model.RenderSize();
+  theirs.patch.render_supersample = options.model.render_supersample;
   const std::string changes = YamlChanges(OptionsToYaml(model), OptionsToYaml(options.model));
   if (!changes.empty()) {
     throw ConfigError(

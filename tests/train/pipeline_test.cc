@@ -258,7 +258,7 @@ TEST_CASE("TrainPipeline.OnlineFramesFromAnOldResolvedConfigWithARunRecord", "[t
 }
 
 // ppc_train --init: a critic starts from a ppc critic's used weights (its average), whose model
-// options (dropout aside) and patch geometry must be the run's.
+// options and patch geometry must be the run's, except dropout and the render size.
 TEST_CASE("TrainPipeline.InitStartsFromAPpcCritic", "[train]") {
   testing::TempDir dir;
   TrainPaths paths = TinyRun(dir, 8, 1);
@@ -289,6 +289,13 @@ TEST_CASE("TrainPipeline.InitStartsFromAPpcCritic", "[train]") {
   zoom.sample.zoom_scale = 1.5;
   REQUIRE_THROWS_WITH(TrainModel(zoom, torch::Device(torch::kCPU)),
                       Catch::Contains("patch geometry") && Catch::Contains("zoom_scale: 1.2 -> 1.5"));
+  // The render size (and supersampling) may differ: the weights do not depend on it.
+  TrainOptions sharper = fine;
+  sharper.model.render_size = sharper.model.input_size;
+  sharper.model.render_supersample = 2;
+  REQUIRE(sharper.model.RenderSize() != base.model.RenderSize());
+  TrainModel m_sharper(sharper, torch::Device(torch::kCPU));
+  CHECK(same(m_sharper.critic, used));
   TrainOptions both = fine;
   both.train.pretrained = "flownet2s.ppcw";
   CHECK_THROWS_WITH(both.Check(), Catch::Contains("exclude each other"));
