@@ -67,13 +67,15 @@ init_of() { sed -n "s/^  init: *//p" "$1/resolved_config.yaml" | sed "s/^'\(.*\)
 for id in ${objects//,/ }; do
   dir=$out/critics/$(printf 'obj_%06d' "$id")
   step "critic for object $id -> $dir (init: ${want_init:-none, from scratch})"
+  why=""  # a finished critic that is not what this run would train is moved aside, not reused
   if [[ -f $dir/resolved_config.yaml && $(init_of "$dir") != "$want_init" ]]; then
-    old=$out/critics_replaced/$(basename "$dir").$(date +%s)
-    echo "note: $dir started from '$(init_of "$dir")', not '$want_init' (PPC_DEMO_INIT): moved to $old, training anew"
-    mkdir -p "$out/critics_replaced" && mv "$dir" "$old"
+    why="started from '$(init_of "$dir")', not '$want_init' (PPC_DEMO_INIT)"
   elif [[ -f $dir/summary.json && -n $init_file && -f $init_file && $init_file -nt $dir/summary.json ]]; then
+    why="was fine-tuned from an older $init_file"
+  fi
+  if [[ -n $why ]]; then
     old=$out/critics_replaced/$(basename "$dir").$(date +%s)
-    echo "note: $dir was fine-tuned from an older $init_file: moved to $old, training anew"
+    echo "note: $dir $why: moved to $old, training anew"
     mkdir -p "$out/critics_replaced" && mv "$dir" "$old"
   fi
   if [[ -f $dir/summary.json ]]; then
