@@ -16,13 +16,15 @@
 #    ppc was chosen on), or PPC_TABLE_MODELS, a BOP models/ folder of your own
 # 2. demo shards of the object (configs/datagen/demo.yaml, seed 11) and an occluded BOP split of it
 #    (PPC_TABLE_FRAMES 30 frames, seed 2001); both kept when present
-# 3. the critics of the rows (a finished one, summary.json, is kept unless it is a fine-tune older
+# 3. the critics of the rows (a finished one, summary.json completed, is kept unless it is a fine-tune older
 #    than the generic critic's file; PPC_TABLE_FORCE=1 retrains all)
 # 4. ppc_train --validate of every row on the same validation samples (PPC_TABLE_VAL_SAMPLES 1200)
 # 5. proposals (ppc_eval perturb --seed 3), refinement by every row and the oracle, ppc_eval score
 # 6. OUT/critic_table.md: Spearman, near (< 10 px), near by proposal kind (depth, joint), ADD(-S),
 #    reproj-s-5px, 5cm/5deg-s, AR and the passes lost (passed with the proposals, failed after)
-# PPC_BUILD_DIR as in tools/demo.sh; PPC_TABLE_SHARD_FRAMES shortens the shards (tests only).
+# PPC_BUILD_DIR as in tools/demo.sh; PPC_TABLE_SHARD_FRAMES shortens the shards and
+# PPC_TABLE_TRAIN_SET ("key=value ...", --set of every row's training) the schedules (tests only).
+# A row's run that was interrupted (summary.json with completed false) is resumed, not reused.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 [[ $# -eq 1 ]] || { echo "usage: $0 OUT" >&2; exit 2; }
@@ -80,6 +82,8 @@ if [[ $generic == generic ]]; then
   generic_file=$critics_dir/generic/critic.pt
   [[ -f $generic_file ]] || generic_file=$critics_dir/generic/checkpoints/last.pt
 fi
+train_set=()   # PPC_TABLE_TRAIN_SET="key=value ...": appended to every row's training flags
+for kv in ${PPC_TABLE_TRAIN_SET:-}; do train_set+=(--set "$kv"); done
 long_schedule=(--set train.epochs=28 --set train.batches_per_epoch=120 --set train.lr_step_epochs=11)
 critic_of() {  # the critic a row refines with, as --critics and --validate take it
   case $1 in generic) echo "$generic" ;; *) echo "$out/critics/$1" ;; esac
@@ -90,13 +94,22 @@ for r in "${rows[@]}"; do
   # A fine-tune is stale once the generic critic it started from has moved on (the pretraining
   # continues between sessions).
   stale=0
-  [[ $r == finetuned* && -f $dir/summary.json && $generic_file -nt $dir/summary.json ]] && stale=1
-  if [[ -f $dir/summary.json && $stale == 0 && ${PPC_TABLE_FORCE:-0} != 1 ]]; then
+  [[ $r == finetuned* && -f $dir/resolved_config.yaml && $generic_file -nt $dir/resolved_config.yaml ]] && stale=1
+  # finished: ran its whole schedule (an interrupted run writes summary.json too, completed false)
+  finished=0
+  grep -qs '"completed": *true' "$dir/summary.json" && finished=1
+  if [[ $finished == 1 && $stale == 0 && ${PPC_TABLE_FORCE:-0} != 1 ]]; then
     echo "reusing $dir" >&2
     continue
   fi
-  [[ $stale == 0 ]] || echo "note: $generic_file is newer than $dir: fine-tuning anew" >&2
-  rm -rf "$dir"
+  resume=()
+  if [[ $stale == 1 ]]; then
+    echo "note: $generic_file is newer than $dir: fine-tuning anew" >&2
+  elif [[ $finished == 0 && -f $dir/checkpoints/last.pt && ${PPC_TABLE_FORCE:-0} != 1 ]]; then
+    echo "note: $dir was interrupted: resuming it" >&2
+    resume=(--resume)
+  fi
+  [[ ${#resume[@]} -gt 0 ]] || rm -rf "$dir"
   extra=()
   case $r in
     finetuned) extra=(--init "$generic") ;;
@@ -106,7 +119,7 @@ for r in "${rows[@]}"; do
   esac
   step "critic '$r' of object $obj -> $dir"
   "$train" --config "$train_config" --dataset "$data" --obj "$obj" --shards "$out/shards" --out "$dir" \
-    "${extra[@]}" | tail -n 1
+    "${extra[@]}" "${train_set[@]}" "${resume[@]}" | tail -n 1
 done
 
 for r in "${rows[@]}"; do

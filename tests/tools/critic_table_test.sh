@@ -2,8 +2,8 @@
 # critic_table_test.sh BUILD_DIR SOURCE_DIR: tools/critic_table.sh (issue 13 part 5's table) on a
 # small held-out object 5 set with the generic row only (no training): bad settings fail before any
 # work; the table has the proposals, generic and oracle rows, the oracle at 100 on every recall,
-# validation.json of the generic row has its near range by kind, and a second run reuses the
-# shards and the split and writes the same table.
+# validation.json of the generic row has its near range by kind, a second run reuses the
+# shards and the split and writes the same table, and an interrupted row is resumed, not reused.
 set -euo pipefail
 build=$1 source=$2
 rm -rf work && mkdir work
@@ -48,4 +48,27 @@ cp work/t/critic_table.md work/first.md
 run 2
 grep -q "0 frames (0 occluded) in 0 shards built" work/run2.log || { echo "the second run rebuilt the shards"; exit 1; }
 cmp work/first.md work/t/critic_table.md || { echo "the second run's table differs"; exit 1; }
-echo "critic_table.sh: errors before work, oracle 100, generic validated, rerun reuses and agrees"
+
+# A row's run that was interrupted (summary.json written with completed false, no critic.pt) is
+# resumed to the end of its schedule, not reused as if finished; a finished one is reused.
+short="train.epochs=2 train.batches_per_epoch=2 train.batch_size=4 data.val_samples=8"
+scratch=work/t/critics/scratch/obj_000005
+sets=(); for kv in $short; do sets+=(--set "$kv"); done
+"$build/train/ppc_train" --config "$source/configs/train/demo.yaml" --dataset work/t/data --obj 5 \
+  --shards work/t/shards --out "$scratch" "${sets[@]}" --stop-after-minutes 0.00001 >work/stop.log 2>&1 || {
+  cat work/stop.log; exit 1; }
+grep -qs '"completed": false' "$scratch/summary.json" || { echo "the stopped run is not marked incomplete"; cat "$scratch/summary.json"; exit 1; }
+[[ ! -f $scratch/critic.pt ]] || { echo "a stopped run wrote critic.pt"; exit 1; }
+run_rows() {
+  PPC_BUILD_DIR=$build PPC_TABLE_ROWS="generic scratch" PPC_TABLE_FRAMES=3 PPC_TABLE_SHARD_FRAMES=20 \
+    PPC_TABLE_VAL_SAMPLES=24 PPC_TABLE_TRAIN_SET="$short" bash "$source/tools/critic_table.sh" work/t >work/run$1.log 2>&1 || {
+    tail -30 work/run$1.log; exit 1; }
+}
+run_rows 3
+grep -q "$scratch was interrupted: resuming it" work/run3.log || { echo "the interrupted run was not resumed:"; cat work/run3.log; exit 1; }
+grep -qs '"completed": true' "$scratch/summary.json" || { echo "the resumed run did not finish"; cat "$scratch/summary.json"; exit 1; }
+[[ $(grep -c '^[0-9]' "$scratch/epochs.csv") == 2 ]] || { echo "epochs lost or repeated:"; cat "$scratch/epochs.csv"; exit 1; }
+grep -q '^| scratch |' work/t/critic_table.md || { echo "no scratch row"; cat work/t/critic_table.md; exit 1; }
+run_rows 4
+grep -q "reusing $scratch" work/run4.log || { echo "the finished run was not reused"; exit 1; }
+echo "critic_table.sh: errors before work, oracle 100, generic validated, rerun reuses and agrees, interrupted rows resume"
