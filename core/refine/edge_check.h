@@ -19,7 +19,9 @@ namespace ppc {
 // `mesh_id` (uploaded to `renderer`) to the nearest Canny edge of the observed frame `rgb`
 // (CV_8UC3, camera `k`), all in the zoom window of `window_pose`, so that the poses are compared in
 // one window (its edges found once, the silhouettes rendered in one batch); each contour pixel's
-// distance is capped at options.max_distance_px. Infinity for a silhouette empty in the window.
+// distance is capped at options.max_distance_px. With options.orientation_bins B > 0 only edges
+// whose gradient runs the contour's normal direction (within 1.5 bins of 180/B deg) count for a contour
+// pixel (directional chamfer matching). Infinity for a silhouette empty in the window.
 std::vector<double> ContourEdgeDistances(Renderer& renderer,
                                          int mesh_id,
                                          const cv::Mat& rgb,

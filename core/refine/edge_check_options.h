@@ -12,6 +12,10 @@ struct EdgeCheckOptions {
                                             // proposal's whole contour in view)
   double canny_low = 40, canny_high = 120;  // Canny hysteresis thresholds on the 8-bit grey patch
   double max_distance_px = 20;              // a contour pixel farther than this from any edge counts this
+  // 0: the distance to the nearest edge of any direction; B > 0: to the nearest edge whose gradient
+  // direction lies within 1.5 bins of 180/B deg of the contour's normal (directional chamfer: interior
+  // texture edges across the contour no longer count as fitting it)
+  int orientation_bins = 0;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -22,6 +26,7 @@ struct EdgeCheckOptions {
     v("canny_low", canny_low);
     v("canny_high", canny_high);
     v("max_distance_px", max_distance_px);
+    v("orientation_bins", orientation_bins);
   }
 };
 

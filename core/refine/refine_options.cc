@@ -93,6 +93,8 @@ void EdgeCheckOptions::Check() const {
   PPC_CHECK_MSG(zoom_scale > 0 && zoom_scale <= 10, "edge_check.zoom_scale: (0, 10]");
   PPC_CHECK_MSG(0 < canny_low && canny_low <= canny_high, "edge_check.canny_low / canny_high: 0 < low <= high");
   PPC_CHECK_MSG(max_distance_px > 0, "edge_check.max_distance_px: > 0");
+  PPC_CHECK_MSG(orientation_bins == 0 || (3 <= orientation_bins && orientation_bins <= 36),
+                "edge_check.orientation_bins: 0 (any direction) or 3..36");
 }
 
 }  // namespace ppc

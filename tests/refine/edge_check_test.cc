@@ -49,20 +49,56 @@ TEST_CASE("EdgeCheck.ContourFitsTheEdgesAtTheTruePose", "[refine]") {
   cv::GaussianBlur(observed, observed, cv::Size(0, 0), 3);
   out.rgb.copyTo(observed, out.instance > 0);
   EdgeCheckOptions o;
-  const double at_truth = Distance(renderer, id, observed, k, diameter, truth, truth, o);
-  CHECK(at_truth < 1.5);
-  for (const Rigid3d& off : {Rigid3d(ExpSO3(Eigen::Vector3d(0.1, 0, 0)) * truth.rotation, truth.translation),
-                             Rigid3d(truth.rotation, truth.translation + Eigen::Vector3d(8, 0, 0)),
-                             Rigid3d(truth.rotation, truth.translation * 1.06)}) {
-    const double d = Distance(renderer, id, observed, k, diameter, truth, off, o);
-    INFO("truth " << at_truth << " off " << d);
-    CHECK(d > at_truth + o.tolerance_px);
+  for (int bins : {0, 8}) {  // any edge, and edges running the contour's direction only
+    o.orientation_bins = bins;
+    const double at_truth = Distance(renderer, id, observed, k, diameter, truth, truth, o);
+    CHECK(at_truth < 1.5);
+    for (const Rigid3d& off : {Rigid3d(ExpSO3(Eigen::Vector3d(0.1, 0, 0)) * truth.rotation, truth.translation),
+                               Rigid3d(truth.rotation, truth.translation + Eigen::Vector3d(8, 0, 0)),
+                               Rigid3d(truth.rotation, truth.translation * 1.06)}) {
+      const double d = Distance(renderer, id, observed, k, diameter, truth, off, o);
+      INFO("bins " << bins << " truth " << at_truth << " off " << d);
+      CHECK(d > at_truth + o.tolerance_px);
+    }
   }
+  o.orientation_bins = 0;
   // A pose whose silhouette leaves the window entirely has no contour there.
   const Rigid3d away(truth.rotation, truth.translation + Eigen::Vector3d(2000, 0, 0));
   CHECK(std::isinf(Distance(renderer, id, observed, k, diameter, truth, away, o)));
   o.canny_low = 0;
   CHECK_THROWS_WITH(o.Check(), Catch::Contains("edge_check.canny_low"));
+  o = EdgeCheckOptions();
+  o.orientation_bins = 2;
+  CHECK_THROWS_WITH(o.Check(), Catch::Contains("edge_check.orientation_bins"));
+}
+
+// Texture edges that cross the contour are near every contour pixel, so they fit it as well as the
+// object's own border does for the undirected distance; the directional one counts only the edges
+// that run along the contour, so that the contour's upper and lower sides find none.
+TEST_CASE("EdgeCheck.DirectionalIgnoresEdgesAcrossTheContour", "[refine]") {
+  Renderer renderer;
+  const Mesh mesh = LoadMesh(testing::SourceDir() + "/tools/demo_assets/models/obj_000001.ply");
+  const int id = renderer.AddMesh(mesh);
+  const double diameter = mesh.ComputeDiameter();
+  const Intrinsics k{572.4, 573.6, 320, 240};
+  const Rigid3d pose(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 700));
+  cv::Mat stripes(480, 640, CV_8UC3);  // vertical stripes 3 px apart: edges with horizontal gradients only
+  for (int y = 0; y < 480; ++y)
+    for (int x = 0; x < 640; ++x)
+      stripes.at<cv::Vec3b>(y, x) = (x / 3) % 2 ? cv::Vec3b(200, 200, 200) : cv::Vec3b(40, 40, 40);
+  EdgeCheckOptions o;
+  const double any = Distance(renderer, id, stripes, k, diameter, pose, pose, o);
+  o.orientation_bins = 8;
+  const double along = Distance(renderer, id, stripes, k, diameter, pose, pose, o);
+  INFO("undirected " << any << " directional " << along);
+  CHECK(any < 2.5);
+  CHECK(along > any + 3);
+  // Horizontal stripes instead: the same, seen from the contour's left and right sides.
+  cv::Mat rotated;
+  cv::transpose(stripes(cv::Rect(80, 0, 480, 480)), rotated);
+  cv::Mat wide(480, 640, CV_8UC3, cv::Scalar(120, 120, 120));
+  rotated.copyTo(wide(cv::Rect(80, 0, 480, 480)));
+  CHECK(Distance(renderer, id, wide, k, diameter, pose, pose, o) > any + 3);
 }
 
 }  // namespace
