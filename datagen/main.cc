@@ -11,11 +11,13 @@
 
 #include "core/cli/cli_app.h"
 #include "core/util/logging.h"
+#include "core/util/memory.h"
 #include "datagen/datagen_run.h"
 #include "datagen/objects_command.h"
 
 int main(int argc, char** argv) {
   ppc::InitLogging();
+  ppc::KeepFreedMemoryForReuse();
   ppc::DatagenArgs args;
   CLI::App app{"ppc_datagen: synthetic training observations (HDF5 shards) or BOP test splits"};
   ppc::SetupCommonOptions(app, "ppc_datagen");

@@ -4,6 +4,7 @@
 
 #include "core/cli/cli_app.h"
 #include "core/util/logging.h"
+#include "core/util/memory.h"
 #include "eval/bench_command.h"
 #include "eval/merge_command.h"
 #include "eval/perturb_command.h"
@@ -14,6 +15,7 @@
 
 int main(int argc, char** argv) {
   ppc::InitLogging();
+  ppc::KeepFreedMemoryForReuse();
   CLI::App app{"ppc_eval: pose refinement with the pose proposal critic (Brynte & Kahl)"};
   ppc::SetupCommonOptions(app, "ppc_eval");
   app.require_subcommand(1);

@@ -12,11 +12,13 @@
 #include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
+#include "core/util/memory.h"
 #include "train/stop_signal.h"
 #include "train/trainer.h"
 
 int main(int argc, char** argv) {
   ppc::InitLogging();
+  ppc::KeepFreedMemoryForReuse();
   CLI::App app{"ppc_train: train a pose proposal critic for one object"};
   ppc::SetupCommonOptions(app, "ppc_train");
   std::string config;

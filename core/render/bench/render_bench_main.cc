@@ -7,9 +7,11 @@
 
 #include "core/render/render_bench.h"
 #include "core/util/logging.h"
+#include "core/util/memory.h"
 
 int main(int argc, char** argv) {
   ppc::InitLogging();
+  ppc::KeepFreedMemoryForReuse();
   ppc::RenderBenchOptions options;
   bool require_gpu = false;
   int atlas_max_pixels = ppc::RendererOptions().atlas_max_pixels;
