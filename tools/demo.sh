@@ -3,10 +3,9 @@
 # (tools/demo_assets), on a fresh Debian machine with 2 cores and no GPU.
 #   1. install missing Debian packages, build ppc_datagen / ppc_train / ppc_eval
 #   2. generate training shards and an occluded BOP test split (different seeds)
-#   3. train one critic per demo object with the CPU profile, from scratch (PPC_DEMO_INIT=generic
-#      fine-tunes each from the shipped generic critic instead, configs/critics/generic: not the
-#      default while that critic is still being pretrained and fine-tunes to worse critics,
-#      docs/demo.md)
+#   3. fine-tune one critic per demo object from the shipped generic critic (configs/critics/generic)
+#      with the CPU profile, rendering the proposal at 128 px (PPC_DEMO_INIT=none trains from
+#      scratch instead, at the profile's 64 px; PPC_DEMO_RENDER_SIZE overrides either size)
 #   4. make proposals by perturbing the test ground truth (8 deg, 3 % lateral, 6 % depth)
 #   5. refine them with the generic critic alone (zero-shot), with the per-object critics and with
 #      the oracle (the method's upper bound)
@@ -19,7 +18,11 @@ out=${PPC_DEMO_OUT:-$root/demo_out}
 build=${PPC_BUILD_DIR:-$root/build}
 objects=${PPC_DEMO_OBJECTS:-1,2,3,4}
 test_frames=${PPC_DEMO_TEST_FRAMES:-40}
-init=${PPC_DEMO_INIT:-none}   # what each per-object critic starts from: none, generic, or a critic file
+init=${PPC_DEMO_INIT:-generic}   # what each per-object critic starts from: generic, none, or a critic file
+# the side the proposal is rendered at before the resize to the 128-px input (model.render_size;
+# 0 = the profile's, input/2): a fine-tune may change it, the generic critic was pretrained at 64
+render_size=${PPC_DEMO_RENDER_SIZE:-$([[ $init == none ]] && echo 0 || echo 128)}
+[[ $render_size =~ ^[0-9]+$ ]] || { echo "error: PPC_DEMO_RENDER_SIZE '$render_size': a size in px (0 = the profile's)" >&2; exit 2; }
 # the randomisation of the training shards (and of the online frames, which take the shards'):
 # e.g. configs/datagen/demo_wide.yaml; the test split is always configs/datagen/demo.yaml's
 train_datagen=${PPC_DEMO_DATAGEN_CONFIG:-$root/configs/datagen/demo.yaml}
@@ -64,13 +67,21 @@ case $want_init in "") init_file="" ;; generic) init_file=${generic_file:-} ;; *
 # train.init of a run folder as resolved_config.yaml records it ("" = from scratch, also for runs
 # older than the key)
 init_of() { sed -n "s/^  init: *//p" "$1/resolved_config.yaml" | sed "s/^'\(.*\)'\$/\1/; s/^\"\(.*\)\"\$/\1/"; }
+# model.render_size of a run folder (0 = input/2, also for runs older than the key)
+render_size_of() { local v; v=$(sed -n "s/^  render_size: *//p" "$1/resolved_config.yaml"); echo "${v:-0}"; }
+# a run that ran its whole schedule (an interrupted one writes summary.json too, with completed false)
+finished() { grep -qs '"completed": *true' "$1/summary.json"; }
+train_flags=(--config "$root/configs/train/demo.yaml" --dataset "$dataset" --shards "$out/shards"
+             "${init_flag[@]}" --set model.render_size="$render_size")
 for id in ${objects//,/ }; do
   dir=$out/critics/$(printf 'obj_%06d' "$id")
-  step "critic for object $id -> $dir (init: ${want_init:-none, from scratch})"
-  why=""  # a finished critic that is not what this run would train is moved aside, not reused
+  step "critic for object $id -> $dir (init: ${want_init:-none, from scratch}; render size $render_size)"
+  why=""  # a critic that is not what this run would train is moved aside, not reused
   if [[ -f $dir/resolved_config.yaml && $(init_of "$dir") != "$want_init" ]]; then
     why="started from '$(init_of "$dir")', not '$want_init' (PPC_DEMO_INIT)"
-  elif [[ -f $dir/summary.json && -n $init_file && -f $init_file && $init_file -nt $dir/summary.json ]]; then
+  elif [[ -f $dir/resolved_config.yaml && $(render_size_of "$dir") != "$render_size" ]]; then
+    why="renders at $(render_size_of "$dir"), not $render_size (PPC_DEMO_RENDER_SIZE)"
+  elif [[ -f $dir/resolved_config.yaml && -n $init_file && -f $init_file && $init_file -nt $dir/resolved_config.yaml ]]; then
     why="was fine-tuned from an older $init_file"
   fi
   if [[ -n $why ]]; then
@@ -78,14 +89,13 @@ for id in ${objects//,/ }; do
     echo "note: $dir $why: moved to $old, training anew"
     mkdir -p "$out/critics_replaced" && mv "$dir" "$old"
   fi
-  if [[ -f $dir/summary.json ]]; then
+  if finished "$dir"; then
     echo "reusing $dir"
   elif [[ -f $dir/checkpoints/last.pt ]]; then
-    "$train" --config "$root/configs/train/demo.yaml" --dataset "$dataset" --obj "$id" \
-      --shards "$out/shards" --out "$dir" "${init_flag[@]}" --resume
+    echo "note: $dir was interrupted: resuming it"
+    "$train" "${train_flags[@]}" --obj "$id" --out "$dir" --resume
   else
-    "$train" --config "$root/configs/train/demo.yaml" --dataset "$dataset" --obj "$id" \
-      --shards "$out/shards" --out "$dir" "${init_flag[@]}"
+    "$train" "${train_flags[@]}" --obj "$id" --out "$dir"
   fi
 done
 
