@@ -11,7 +11,9 @@
 #              render size 128)
 #   finetuned_long  the 12-minute schedule from the generic critic, at render size 128 like long
 #              (the generic critic was pretrained at 64; a fine-tune may render at another size)
-#   finetuned128    the demo's schedule from the generic critic at render size 128
+#   finetuned128    the demo's schedule from the generic critic at render size 128 (tools/demo.sh's default)
+#   finetuned128_wide  the same on shards of the wide randomisation (configs/datagen/demo_wide.yaml,
+#              seed 11; the online frames take the shards' randomisation), validated on the same samples
 # 1. objects: tools/make_demo_objects.py --holdout (PPC_TABLE_OBJ 5: the kettle that no setting of
 #    ppc was chosen on), or PPC_TABLE_MODELS, a BOP models/ folder of your own
 # 2. demo shards of the object (configs/datagen/demo.yaml, seed 11) and an occluded BOP split of it
@@ -43,8 +45,8 @@ done
 [[ $obj =~ ^[1-9][0-9]*$ ]] || { echo "error: PPC_TABLE_OBJ '$obj': one object id" >&2; exit 2; }
 [[ ${#rows[@]} -gt 0 ]] || { echo "error: PPC_TABLE_ROWS is empty" >&2; exit 2; }
 for r in "${rows[@]}"; do
-  case $r in generic | finetuned | scratch | long | finetuned_long | finetuned128) ;;
-    *) echo "error: PPC_TABLE_ROWS: unknown row '$r' (generic, finetuned, scratch, long, finetuned_long, finetuned128)" >&2; exit 2 ;;
+  case $r in generic | finetuned | scratch | long | finetuned_long | finetuned128 | finetuned128_wide) ;;
+    *) echo "error: PPC_TABLE_ROWS: unknown row '$r' (generic, finetuned, scratch, long, finetuned_long, finetuned128, finetuned128_wide)" >&2; exit 2 ;;
   esac
 done
 [[ $generic == generic || -f $generic ]] || { echo "error: PPC_TABLE_GENERIC $generic: 'generic' or a checkpoint file" >&2; exit 1; }
@@ -69,6 +71,11 @@ if [[ -n ${PPC_TABLE_SHARD_FRAMES:-} ]]; then
 fi
 step "demo shards of object $obj (seed 11; finished shards are kept)"
 "$datagen" --config "$config" --dataset "$data" --obj "$obj" --out "$out/shards" --seed 11 "${shard_frames[@]}"
+if [[ " ${rows[*]} " == *" finetuned128_wide "* ]]; then
+  step "wide-randomisation shards of object $obj (configs/datagen/demo_wide.yaml, seed 11)"
+  "$datagen" --config "$root/configs/datagen/demo_wide.yaml" --dataset "$data" --obj "$obj" --out "$out/shards_wide" \
+    --seed 11 "${shard_frames[@]}"
+fi
 if [[ ! -f $data/test/test_targets_bop19.json && ! -f $data/test_targets_bop19.json ]]; then
   step "occluded BOP test split of object $obj: $frames frames (seed 2001, never trained on)"
   "$datagen" --config "$config" --dataset "$data" --obj "$obj" --out "$data/test" --format bop \
@@ -111,14 +118,16 @@ for r in "${rows[@]}"; do
   fi
   [[ ${#resume[@]} -gt 0 ]] || rm -rf "$dir"
   extra=()
+  shards=$out/shards
   case $r in
     finetuned) extra=(--init "$generic") ;;
     long) extra=("${long_schedule[@]}" --set model.render_size=128) ;;
     finetuned_long) extra=(--init "$generic" "${long_schedule[@]}" --set model.render_size=128) ;;
     finetuned128) extra=(--init "$generic" --set model.render_size=128) ;;
+    finetuned128_wide) extra=(--init "$generic" --set model.render_size=128) shards=$out/shards_wide ;;
   esac
   step "critic '$r' of object $obj -> $dir"
-  "$train" --config "$train_config" --dataset "$data" --obj "$obj" --shards "$out/shards" --out "$dir" \
+  "$train" --config "$train_config" --dataset "$data" --obj "$obj" --shards "$shards" --out "$dir" \
     "${extra[@]}" "${train_set[@]}" "${resume[@]}" | tail -n 1
 done
 
