@@ -129,6 +129,9 @@ for r in "${rows[@]}"; do
   step "critic '$r' of object $obj -> $dir"
   "$train" --config "$train_config" --dataset "$data" --obj "$obj" --shards "$shards" --out "$dir" \
     "${extra[@]}" "${train_set[@]}" "${resume[@]}" | tail -n 1
+  # a training stopped by a signal exits cleanly: no row is made from it
+  grep -qs '"completed": *true' "$dir/summary.json" ||
+    { echo "error: $dir stopped before the end of its schedule; rerun to resume it" >&2; exit 1; }
 done
 
 for r in "${rows[@]}"; do

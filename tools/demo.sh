@@ -97,6 +97,8 @@ for id in ${objects//,/ }; do
   else
     "$train" "${train_flags[@]}" --obj "$id" --out "$dir"
   fi
+  # a training stopped by a signal exits cleanly: the table must not be made from it
+  finished "$dir" || { echo "error: $dir stopped before the end of its schedule; rerun tools/demo.sh to resume it" >&2; exit 1; }
 done
 
 step "proposals: perturbed ground truth (8 deg, 3 % lateral, 6 % depth)"

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/util/errors.h"
+#include "core/util/logging.h"
 
 namespace ppc {
 namespace fs = std::filesystem;
@@ -22,7 +23,15 @@ std::string FindCriticCheckpoint(const std::string& dir) {
     for (const auto& e : fs::directory_iterator(sub)) {
       if (e.is_regular_file() && e.path().extension() == ".pt") found.push_back(e.path().string());
     }
-    if (!found.empty()) return *std::max_element(found.begin(), found.end());
+    if (found.empty()) continue;
+    const std::string path = *std::max_element(found.begin(), found.end());
+    // ppc_train writes critic.pt when its schedule ends: a run folder without one was stopped (or is
+    // still running), and what is used is a state from the middle of its schedule.
+    PPC_LOG_WARN(
+        "{} has no critic.pt: its training did not finish (stopped, or still running; --resume continues "
+        "it); using {}, the state after its last finished epoch",
+        dir, path);
+    return path;
   }
   throw IoError("no critic checkpoint (*.pt) in " + dir + " or " + dir + "/checkpoints; did ppc_train finish?");
 }

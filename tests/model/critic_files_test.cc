@@ -8,6 +8,7 @@
 
 #include "core/util/errors.h"
 #include "core/util/fs.h"
+#include "tests/support/log_capture.h"
 #include "tests/support/temp_dir.h"
 
 namespace ppc {
@@ -51,9 +52,18 @@ TEST_CASE("CriticFiles.FilesAndRunFolders", "[model]") {
   EnsureDirectory(dir.File("run/checkpoints"));
   WriteFileAtomic(dir.File("run/checkpoints/epoch_0002.pt"), "x");
   WriteFileAtomic(dir.File("run/checkpoints/epoch_0010.pt"), "x");
-  CHECK(ResolveCriticCheckpoint(dir.File("run")) == dir.File("run/checkpoints/epoch_0010.pt"));
+  {  // a run stopped before its schedule's end: its latest state, and a warning that says so
+    testing::LogCapture warnings;
+    CHECK(ResolveCriticCheckpoint(dir.File("run")) == dir.File("run/checkpoints/epoch_0010.pt"));
+    CHECK_THAT(warnings.text(), Catch::Contains("warning") && Catch::Contains("has no critic.pt") &&
+                                    Catch::Contains("did not finish") && Catch::Contains("epoch_0010.pt"));
+  }
   WriteFileAtomic(dir.File("run/critic.pt"), "x");
-  CHECK(ResolveCriticCheckpoint(dir.File("run")) == dir.File("run/critic.pt"));
+  {  // finished: its critic.pt, nothing to warn about
+    testing::LogCapture warnings;
+    CHECK(ResolveCriticCheckpoint(dir.File("run")) == dir.File("run/critic.pt"));
+    CHECK(warnings.text().find("warning") == std::string::npos);
+  }
   EnsureDirectory(dir.File("empty"));
   CHECK_THROWS_WITH(ResolveCriticCheckpoint(dir.File("empty")), Catch::Contains("no critic checkpoint"));
   CHECK_THROWS_WITH(ResolveCriticCheckpoint(dir.File("nothing")),
