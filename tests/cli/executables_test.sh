@@ -110,11 +110,13 @@ run merge.noout 2 "$eval" merge "$work/shards/s0.csv"
 run refine.shardrange 2 "$eval" refine --dataset d --proposals p.csv --critics oracle --out o.csv --num-shards 2 --shard-index 2
 has refine.shardrange.err "--shard-index 2 is not in [0, --num-shards 2)"
 # On a terminal the progress bar is redrawn in place (carriage returns, a bar); `script` gives a pty.
+# The bar is redrawn every 0.25 s, so the run must last longer than that: 40 frames (~2 s here at
+# ~23 frames/s; 3 frames finished before the first redraw once datagen got faster).
 if command -v script >/dev/null; then
   script -qec "$datagen --config $src/configs/datagen/demo.yaml --dataset $work/ds --obj 1 --out $work/tty \
-    --frames 3 --seed 5" /dev/null >"$work/tty.log" 2>&1 || fail "datagen under a pty failed"
+    --frames 40 --seed 5" /dev/null >"$work/tty.log" 2>&1 || fail "datagen under a pty failed"
   grep -q $'\r' "$work/tty.log" || fail "no carriage return on a terminal"
-  grep -qF "] 3/3" "$work/tty.log" || grep -qE '\[#+\.*\] [0-9]+/3' "$work/tty.log" || fail "no progress bar on a terminal"
+  grep -qE '\[#+\.*\] [0-9]+/40' "$work/tty.log" || fail "no progress bar on a terminal"
 else
   fail "script (bsdutils) is missing: cannot check the terminal progress bar"
 fi
