@@ -92,6 +92,8 @@ fi
 train_set=()   # PPC_TABLE_TRAIN_SET="key=value ...": appended to every row's training flags
 for kv in ${PPC_TABLE_TRAIN_SET:-}; do train_set+=(--set "$kv"); done
 long_schedule=(--set train.epochs=28 --set train.batches_per_epoch=120 --set train.lr_step_epochs=11)
+# a run that ran its whole schedule (an interrupted one writes summary.json too, completed false)
+finished() { grep -qs '"completed": *true' "$1/summary.json"; }
 critic_of() {  # the critic a row refines with, as --critics and --validate take it
   case $1 in generic) echo "$generic" ;; *) echo "$out/critics/$1" ;; esac
 }
@@ -102,17 +104,14 @@ for r in "${rows[@]}"; do
   # continues between sessions).
   stale=0
   [[ $r == finetuned* && -f $dir/resolved_config.yaml && $generic_file -nt $dir/resolved_config.yaml ]] && stale=1
-  # finished: ran its whole schedule (an interrupted run writes summary.json too, completed false)
-  finished=0
-  grep -qs '"completed": *true' "$dir/summary.json" && finished=1
-  if [[ $finished == 1 && $stale == 0 && ${PPC_TABLE_FORCE:-0} != 1 ]]; then
+  if finished "$dir" && [[ $stale == 0 && ${PPC_TABLE_FORCE:-0} != 1 ]]; then
     echo "reusing $dir" >&2
     continue
   fi
   resume=()
   if [[ $stale == 1 ]]; then
     echo "note: $generic_file is newer than $dir: fine-tuning anew" >&2
-  elif [[ $finished == 0 && -f $dir/checkpoints/last.pt && ${PPC_TABLE_FORCE:-0} != 1 ]]; then
+  elif [[ -f $dir/checkpoints/last.pt && ${PPC_TABLE_FORCE:-0} != 1 ]]; then  # not finished: see above
     echo "note: $dir was interrupted: resuming it" >&2
     resume=(--resume)
   fi
@@ -130,8 +129,7 @@ for r in "${rows[@]}"; do
   "$train" --config "$train_config" --dataset "$data" --obj "$obj" --shards "$shards" --out "$dir" \
     "${extra[@]}" "${train_set[@]}" "${resume[@]}" | tail -n 1
   # a training stopped by a signal exits cleanly: no row is made from it
-  grep -qs '"completed": *true' "$dir/summary.json" ||
-    { echo "error: $dir stopped before the end of its schedule; rerun to resume it" >&2; exit 1; }
+  finished "$dir" || { echo "error: $dir stopped before the end of its schedule; rerun to resume it" >&2; exit 1; }
 done
 
 for r in "${rows[@]}"; do
