@@ -5,6 +5,9 @@
 # again, on this machine or a fresh one, and it continues bit for bit where the saved state ends.
 #   tools/pretrain_generic.sh [MINUTES]        (default 60; PPC_GENERIC_RUN: the run folder,
 #                                               default generic_run/; PPC_BUILD_DIR as in demo.sh)
+# PPC_GENERIC_CONFIG: the training config (default configs/train/generic.yaml, epochs 1-250;
+# configs/train/generic_128.yaml continues it, docs/training.md); PPC_GENERIC_RESUME_CHANGED=1
+# passes --resume-changed-config, for the first run of a new config (the change is logged).
 # 1. builds ppc_datagen / ppc_train if needed (tools/install_deps.sh first)
 # 2. makes the object pool, ppc_datagen objects --count 1200 --seed 7 (same seed, same bytes):
 #    ids 1-1150 train, 1151-1200 are the held-out validation objects
@@ -19,7 +22,11 @@ build=${PPC_BUILD_DIR:-$root/build}
 run=${PPC_GENERIC_RUN:-$root/generic_run}
 pool=${PPC_GENERIC_POOL:-$root/generic_pool}
 state=$root/configs/critics/generic
+config=${PPC_GENERIC_CONFIG:-configs/train/generic.yaml}
+changed=()
+[[ ${PPC_GENERIC_RESUME_CHANGED:-0} == 1 ]] && changed=(--resume-changed-config)
 cd "$root"
+[[ -f $config ]] || { echo "error: PPC_GENERIC_CONFIG $config: no such file" >&2; exit 2; }
 
 if [[ ! -x $build/train/ppc_train || ! -x $build/datagen/ppc_datagen ]]; then
   bash "$root/tools/install_deps.sh"
@@ -40,8 +47,8 @@ first_epoch=$( [[ -f $run/epochs.csv ]] && tail -n +2 "$run/epochs.csv" | wc -l 
 start=$(date +%s)
 # Ctrl-C or SIGTERM to this script (kill PID, a batch system's pre-emption) reaches ppc_train,
 # which stops after the epoch in progress; the state is then saved below as after MINUTES.
-"$build/train/ppc_train" --config configs/train/generic.yaml --dataset "$pool" \
-  --objects 1-1150 --val-objects 1151-1200 --out "$run" --resume --stop-after-minutes "$minutes" &
+"$build/train/ppc_train" --config "$config" --dataset "$pool" \
+  --objects 1-1150 --val-objects 1151-1200 --out "$run" --resume "${changed[@]}" --stop-after-minutes "$minutes" &
 trainer=$!
 trap 'echo "pretrain_generic: stop requested; ppc_train stops after the epoch in progress" >&2; kill -TERM "$trainer" 2>/dev/null || true' INT TERM
 status=0
@@ -63,7 +70,8 @@ fi
 mkdir -p "$state/checkpoints"
 cp "$run/checkpoints/last.pt" "$state/checkpoints/last.pt.tmp" && mv "$state/checkpoints/last.pt.tmp" "$state/checkpoints/last.pt"
 for f in epochs.csv train_log.csv resolved_config.yaml online_datagen_config.yaml summary.json training_curves.png val_scatter.png critic.pt; do
-  [[ -f $run/$f ]] && cp "$run/$f" "$state/$f"
+  # unchanged files keep their time: demo.sh and critic_table.sh retrain fine-tunes older than critic.pt
+  [[ -f $run/$f ]] && ! cmp -s "$run/$f" "$state/$f" && cp "$run/$f" "$state/$f"
 done
 [[ -f $state/runs.csv ]] || echo "date,host_cpus,cpu_model,first_epoch,last_epoch,seconds,samples_per_s" > "$state/runs.csv"
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//; s/,/ /g')

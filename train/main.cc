@@ -73,6 +73,11 @@ int main(int argc, char** argv) {
                        "ppc_train --validate {}: val MAE {:.2f} px, Spearman {:.3f}, near (<10 px) {:.3f} "
                        "({} of {} samples; by kind{})",
                        v.critic, m.mae_px, m.spearman, m.spearman_near, m.count_near, m.count, kinds)
+                << (v.frame.frames > 0
+                        ? fmt::format("; within a frame: Spearman {:.3f} ({} frames), near pairs "
+                                      "ordered {:.3f} ({})",
+                                      v.frame.spearman, v.frame.frames, v.frame.pair_order_near, v.frame.pairs_near)
+                        : std::string())
                 << std::endl;
       return;
     }

@@ -59,9 +59,17 @@ int StartOrResume(TrainModel& model, RunFiles& files, const TrainOptions& option
     model.step = st.step;
     return static_cast<int>(st.epoch);
   }
-  if (st.patch != options.Patches()) {
+  PatchGeometry same_render = st.patch;  // the render size changes no weight (as for train.init)
+  same_render.render_size = options.Patches().render_size;
+  same_render.render_supersample = options.Patches().render_supersample;
+  if (same_render != options.Patches()) {
     throw ConfigError(files.LastCheckpoint() + ": --resume with another patch geometry than the checkpoint's (" +
                       YAML::Dump(OptionsToYaml(st.patch)) + "); keep model and sample options as they were");
+  }
+  if (st.patch != options.Patches()) {  // CheckResume let it through: --resume-changed-config
+    PPC_LOG_INFO("resuming with the proposal rendered at {} px x {} (the checkpoint was trained at {} px x {})",
+                 options.Patches().render_size, options.Patches().render_supersample, st.patch.render_size,
+                 st.patch.render_supersample);
   }
   model.step = st.step;
   const int start_epoch = static_cast<int>(st.epoch);
@@ -215,7 +223,8 @@ Validation ValidateCritic(const TrainOptions& options, const TrainPaths& paths, 
   std::vector<Batch> val;
   for (const auto& samples : data.ValidationBatches(o.train.batch_size)) val.push_back(ToBatch(samples, torch::kCPU));
   std::vector<ValPrediction> predictions;
-  Validation v{critic_path, Evaluate(net, val, &predictions), NearSpearmanByKind(predictions)};
+  Validation v{critic_path, Evaluate(net, val, &predictions), NearSpearmanByKind(predictions),
+               ComputeFrameRanking(predictions)};
   const ValMetrics& m = v.metrics;
   EnsureDirectory(paths.out);
   WriteValidationFiles(paths.out, predictions, m, std::filesystem::path(critic_path).filename().string());
@@ -229,6 +238,11 @@ Validation ValidateCritic(const TrainOptions& options, const TrainPaths& paths, 
   j["near_by_kind"] = nlohmann::json::object();
   for (const auto& [kind, r] : v.near_by_kind)
     j["near_by_kind"][EnumName(kind)] = {{"spearman", r.spearman}, {"count", r.count}};
+  if (v.frame.frames > 0)
+    j["frame"] = {{"spearman", v.frame.spearman},
+                  {"frames", v.frame.frames},
+                  {"pair_order_near", v.frame.pair_order_near},
+                  {"pairs_near", v.frame.pairs_near}};
   WriteFileAtomic(paths.out + "/validation.json", j.dump(2) + "\n");
   return v;
 }

@@ -34,6 +34,7 @@ struct Validation {
   std::string critic;  // the checkpoint file scored
   ValMetrics metrics;
   std::map<ProposalKind, KindNearRho> near_by_kind;
+  FrameRanking frame;  // zero counts unless the validation comes in frames (data.val_group_size, a pool)
 };
 
 // Scores a trained critic on the validation samples `options` define (the shards' held-out tail,

@@ -269,7 +269,7 @@ CheckpointState LoadCheckpoint(const std::string& path,
                                Critic* averaged) {
   torch::serialize::InputArchive root = OpenArchive(path);
   CheckpointState state = LoadState(root, path, critic, optimizer, averaged);
-  state.patch = ReadPatch(root, path, critic->options());
+  state.patch = ReadPatch(root, path, ReadModelOptions(root, path));  // as trained; the caller compares
   return state;
 }
 

@@ -46,6 +46,8 @@ void SaveCheckpoint(const std::string& path,
 // a directory, truncated or corrupt ("truncated or corrupt checkpoint") or does not fit (different
 // architecture).
 // With `averaged`, also the moving average saved beside the weights (IoError if it has none).
+// state.patch is the checkpoint's patch geometry as trained (with its own model options), which may
+// render at another size than `critic` (a resume with a changed render size: train/trainer.cc).
 CheckpointState LoadCheckpoint(const std::string& path,
                                Critic& critic,
                                torch::optim::Optimizer* optimizer,

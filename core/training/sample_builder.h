@@ -30,6 +30,7 @@ struct TrainingSample {
   float true_px = 0;    // unsaturated eq. (1) error
   Proposal proposal;
   int object = 0;  // its object: the index into TrainingData::objects() (0 for one object)
+  int group = -1;  // training samples of one observation share it (data.group_size > 1); -1 = none
 };
 
 // The object the samples are of.

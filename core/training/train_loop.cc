@@ -83,6 +83,7 @@ Batch ToBatch(const std::vector<TrainingSample>& samples, const torch::Device& d
     b.target_px.push_back(s.target_px);
     b.true_px.push_back(s.true_px);
     b.proposals.push_back(s.proposal);
+    b.groups.push_back(s.group);
     obs.push_back(s.obs);
     rend.push_back(s.rend);
     seg.push_back(s.seg);
@@ -93,6 +94,17 @@ Batch ToBatch(const std::vector<TrainingSample>& samples, const torch::Device& d
   b.seg = MapsToTensor(seg).to(device);
   if (!samples[0].mismatch.empty()) b.mismatch = MapsToTensor(mismatch).to(device);
   b.target = b.target.to(device);
+  std::vector<int64_t> pa, pb;
+  for (size_t i = 0; i < samples.size(); ++i)
+    for (size_t j = i + 1; j < samples.size(); ++j)
+      if (samples[i].group >= 0 && samples[i].group == samples[j].group) {
+        pa.push_back(static_cast<int64_t>(i));
+        pb.push_back(static_cast<int64_t>(j));
+      }
+  if (!pa.empty()) {
+    b.pair_a = torch::tensor(pa, torch::kInt64).to(device);
+    b.pair_b = torch::tensor(pb, torch::kInt64).to(device);
+  }
   return b;
 }
 
@@ -103,6 +115,12 @@ CriticLoss ComputeLoss(const CriticOutput& out, const Batch& batch, const Schedu
                         : torch::l1_loss(torch::log(out.error_px + offset), torch::log(batch.target + offset));
   loss.bce = torch::binary_cross_entropy_with_logits(out.seg_logits, batch.seg);
   loss.total = sch.reproj_weight * loss.l1 + sch.seg_weight * loss.bce;
+  if (sch.pair_weight > 0 && batch.pair_a.defined()) {
+    const torch::Tensor e = out.error_px.index_select(0, batch.pair_a) - out.error_px.index_select(0, batch.pair_b);
+    const torch::Tensor t = batch.target.index_select(0, batch.pair_a) - batch.target.index_select(0, batch.pair_b);
+    loss.pair = torch::l1_loss(e, t);
+    loss.total = loss.total + sch.pair_weight * loss.pair;
+  }
   if (sch.mismatch_weight > 0) {
     loss.total =
         loss.total + sch.mismatch_weight * torch::binary_cross_entropy_with_logits(out.mismatch_logits, batch.mismatch);
@@ -187,7 +205,7 @@ ValMetrics Evaluate(Critic& critic, const std::vector<Batch>& val, std::vector<V
     for (size_t i = 0; i < b.proposals.size(); ++i) {
       const Proposal& p = b.proposals[i];
       predictions->push_back(
-          {p.kind, p.magnitude, b.true_px[i], b.target_px[i], e[static_cast<long>(i)].item<double>()});
+          {p.kind, p.magnitude, b.true_px[i], b.target_px[i], e[static_cast<long>(i)].item<double>(), b.groups[i]});
     }
   }
   critic->train();

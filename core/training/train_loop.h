@@ -26,14 +26,20 @@ struct Batch {
   torch::Tensor mismatch;   // N x 1 x S/16 x S/16; undefined without model.mismatch_head
   std::vector<double> target_px, true_px;
   std::vector<Proposal> proposals;
+  std::vector<int> groups;       // TrainingSample::group of each sample
+  torch::Tensor pair_a, pair_b;  // int64 indices of every pair a < b of one group; undefined if none
 };
 
+// The samples as tensors on `device`; pair_a / pair_b list the pairs of samples with the same
+// TrainingSample::group >= 0.
 Batch ToBatch(const std::vector<TrainingSample>& samples, const torch::Device& device);
 
 // The loss of a batch (appendix A.2): reproj_weight * L1(error, target) (with reproj_log_offset_px
-// > 0 between log(e + offset)) + seg_weight * BCE(seg) [+ mismatch_weight * BCE(mismatch)].
+// > 0 between log(e + offset)) + seg_weight * BCE(seg) [+ mismatch_weight * BCE(mismatch)]
+// [+ pair_weight * mean over the batch's pairs of |(e_a - e_b) - (t_a - t_b)|].
 struct CriticLoss {
   torch::Tensor total, l1, bce;
+  torch::Tensor pair;  // train.pair_weight's term; undefined when off or the batch has no pair
 };
 CriticLoss ComputeLoss(const CriticOutput& out, const Batch& batch, const ScheduleOptions& schedule);
 

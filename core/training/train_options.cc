@@ -43,6 +43,10 @@ void DataOptions::Check() const {
   PPC_CHECK_GE(online_share, 0.0);
   PPC_CHECK_LE(real_share + online_share, 1.0);
   PPC_CHECK_GE(online_frames_per_batch, 1);
+  PPC_CHECK_GE(group_size, 1);
+  PPC_CHECK_LE(group_size, 65536);
+  PPC_CHECK_GE(val_group_size, 1);
+  PPC_CHECK_LE(val_group_size, 65536);
 }
 
 void ScheduleOptions::Check() const {
@@ -62,6 +66,7 @@ void ScheduleOptions::Check() const {
   PPC_CHECK_GE(stop_after_epochs, 0);
   PPC_CHECK_GE(reproj_log_offset_px, 0.0);
   PPC_CHECK_GE(mismatch_weight, 0.0);
+  PPC_CHECK_GE(pair_weight, 0.0);
   PPC_CHECK_GE(weight_average, 0.0);
   PPC_CHECK_LT(weight_average, 1.0);
 }
@@ -75,6 +80,8 @@ void TrainOptions::Check() const {
   PPC_CHECK_MSG(model.mismatch_head == (train.mismatch_weight > 0),
                 "model.mismatch_head and train.mismatch_weight > 0 go together (got " << model.mismatch_head << ", "
                                                                                       << train.mismatch_weight << ")");
+  PPC_CHECK_MSG(train.pair_weight == 0 || data.group_size > 1,
+                "train.pair_weight > 0 compares the samples of one group: set data.group_size > 1");
 }
 
 }  // namespace ppc

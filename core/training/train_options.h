@@ -87,6 +87,15 @@ struct DataOptions {
   int online_frames_per_batch = 2;    // new frames per batch (their cost is the render worker's)
   std::string online_datagen_config;  // datagen YAML of the randomisation; "" = SHARDS/resolved_config.yaml
   std::string online_backgrounds;     // photo folder (VOC) for online frames; "" = procedural
+  // Not in the paper: training samples come in groups of this many proposals on ONE observation
+  // (the same shard, online or real frame; each proposal drawn on its own), so that
+  // train.pair_weight can compare the critic's estimates where refinement does: between poses of one
+  // frame. 1 = every sample draws its own frame (the paper's sampling).
+  int group_size = 1;
+  // Validation in groups of this many proposals on one held-out frame (a pool's validation has
+  // groups of 4 whatever this is), scored within each frame as well (FrameRanking: what refinement
+  // compares). 1 = independent samples, the validation set of every earlier run.
+  int val_group_size = 1;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -101,6 +110,8 @@ struct DataOptions {
     v("online_frames_per_batch", online_frames_per_batch);
     v("online_datagen_config", online_datagen_config);
     v("online_backgrounds", online_backgrounds);
+    v("group_size", group_size);
+    v("val_group_size", val_group_size);
   }
 };
 
@@ -122,6 +133,11 @@ struct ScheduleOptions {
   // Not in the paper: weight of the per-cell BCE loss of the silhouette-mismatch head
   // (model.mismatch_head, which needs this > 0).
   double mismatch_weight = 0.0;
+  // Not in the paper: weight of the pairwise loss over the samples of one group (data.group_size):
+  // mean over pairs i < j of one observation of |(e_i - e_j) - (t_i - t_j)| (estimates e, saturated
+  // targets t, px). It trains the differences between poses of one frame, which the optimiser's
+  // finite differences read, free of a per-frame offset. Needs data.group_size > 1. 0 = off.
+  double pair_weight = 0.0;
   uint64_t seed = 1;       // every random choice derives from it
   std::string pretrained;  // PPCW file of FlowNet2-S weights ("" = random init)
   // A ppc critic to start from (ppc_train --init): "generic" (the shipped object-agnostic critic,
@@ -151,6 +167,7 @@ struct ScheduleOptions {
     v("reproj_log_offset_px", reproj_log_offset_px);
     v("seg_weight", seg_weight);
     v("mismatch_weight", mismatch_weight);
+    v("pair_weight", pair_weight);
     v("seed", seed);
     v("pretrained", pretrained);
     v("init", init);

@@ -198,6 +198,35 @@ std::vector<TrainingSample> TrainingData::TrainBatch(
     return o;
   };
   std::vector<TrainingSample> out;
+  if (d.group_size > 1) {
+    // Group g = i / group_size: its source and observation from (seed, 558, epoch, batch, g), each
+    // proposal from the sample's own seed as below, so a rank's share [begin, end) draws the same.
+    int group = -1, group_index = 0;
+    Observation group_obs;
+    for (int i = begin; i < end; ++i) {
+      if (i / d.group_size != group) {
+        group = i / d.group_size;
+        Rng pick(
+            DeriveSeed(DeriveSeed(options_.train.seed, 558, static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch)),
+                       static_cast<uint64_t>(group)));
+        group_index = 0;
+        if (real_ && Bernoulli(pick, d.real_share)) {
+          group_obs = real_->Get(UniformInt(pick, 0, real_->size() - 1));
+        } else if (online_options_ && Bernoulli(pick, d.online_share / (1.0 - (real_ ? d.real_share : 0.0)))) {
+          const int f = UniformInt(pick, 0, d.online_frames_per_batch - 1);
+          group_obs = online_frame(f);
+          group_index = online_index[static_cast<size_t>(f)];
+        } else {
+          group_obs = train_->Get(UniformInt(pick, 0, train_->size() - 1));
+        }
+      }
+      Rng rng(DeriveSeed(options_.train.seed, 100 + static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch),
+                         static_cast<uint64_t>(i)));
+      out.push_back(MakeFrom(*worker.renderer, group_obs, group_index, rng));
+      out.back().group = group;
+    }
+    return out;
+  }
   for (int i = begin; i < end; ++i) {
     Rng rng(DeriveSeed(options_.train.seed, 100 + static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch),
                        static_cast<uint64_t>(i)));
@@ -235,7 +264,14 @@ std::vector<std::vector<TrainingSample>> TrainingData::ValidationBatches(int bat
         for (int i = static_cast<int>(seq) * batch_size; i < std::min(n, static_cast<int>(seq + 1) * batch_size); ++i) {
           Rng rng(DeriveSeed(options_.train.seed, 7777777, static_cast<uint64_t>(i)));
           if (!pool_) {
-            out.push_back(Make(*w.renderer, *val_, rng));
+            const int g = options_.data.val_group_size;
+            if (g <= 1) {
+              out.push_back(Make(*w.renderer, *val_, rng));
+              continue;
+            }
+            Rng pick(DeriveSeed(options_.train.seed, 7777779, static_cast<uint64_t>(i / g)));
+            out.push_back(MakeFrom(*w.renderer, val_->Get(UniformInt(pick, 0, val_->size() - 1)), 0, rng));
+            out.back().group = i / g;
             continue;
           }
           const int j = i / kSamplesPerFrame;
@@ -243,6 +279,7 @@ std::vector<std::vector<TrainingSample>> TrainingData::ValidationBatches(int bat
           if (!frames.count(j))
             frames[j] = OnlineFrame(w, index, DeriveSeed(options_.train.seed, 7777778), static_cast<uint64_t>(j));
           out.push_back(MakeFrom(*w.renderer, frames[j], index, rng));
+          out.back().group = j;
         }
         return out;
       });

@@ -39,8 +39,10 @@ class TrainingData {
   // real frame with probability real_share (if a real split is given), an online frame with
   // probability online_share (one of the batch's online_frames_per_batch frames, each generated
   // from (seed, epoch, batch, frame) when first needed; in a pool each frame's object is drawn from
-  // the training objects by the same seed), else a training shard sample. Only samples
-  // [begin, end) are built (a rank's share of the global batch, train/distributed.h); end = -1:
+  // the training objects by the same seed), else a training shard sample. With data.group_size
+  // G > 1 that choice is made once per group of G consecutive samples (seeded by seed, epoch,
+  // batch, group) and the group's samples differ only in their proposals (TrainingSample::group
+  // = i / G). Only samples [begin, end) are built (a rank's share of the global batch, train/distributed.h); end = -1:
   // the whole batch.
   std::vector<TrainingSample> TrainBatch(
       SampleWorker& worker, int64_t epoch, int64_t batch, int begin = 0, int end = -1) const;

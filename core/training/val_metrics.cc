@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 #include "core/util/check.h"
@@ -79,6 +80,37 @@ std::map<ProposalKind, KindNearRho> NearSpearmanByKind(const std::vector<ValPred
     if (r.count >= 2) r.spearman = SpearmanRho(pt.first, pt.second);
   }
   return out;
+}
+
+FrameRanking ComputeFrameRanking(const std::vector<ValPrediction>& predictions, double near_px, double min_gap_px) {
+  std::map<int, std::vector<const ValPrediction*>> frames;
+  for (const ValPrediction& p : predictions)
+    if (p.group >= 0) frames[p.group].push_back(&p);
+  FrameRanking r;
+  double rho_sum = 0, ordered = 0;
+  for (const auto& [group, ps] : frames) {
+    std::vector<double> pred, truth;
+    for (const ValPrediction* p : ps) {
+      pred.push_back(p->predicted_px);
+      truth.push_back(p->true_px);
+    }
+    if (ps.size() >= 2 &&
+        *std::min_element(truth.begin(), truth.end()) < *std::max_element(truth.begin(), truth.end())) {
+      rho_sum += SpearmanRho(pred, truth);
+      ++r.frames;
+    }
+    for (size_t i = 0; i < ps.size(); ++i)
+      for (size_t j = i + 1; j < ps.size(); ++j) {
+        const ValPrediction &a = *ps[i], &b = *ps[j];
+        if (a.true_px >= near_px || b.true_px >= near_px || std::abs(a.true_px - b.true_px) <= min_gap_px) continue;
+        ++r.pairs_near;
+        const double agree = (a.predicted_px - b.predicted_px) * (a.true_px - b.true_px);
+        ordered += agree > 0 ? 1.0 : agree == 0 ? 0.5 : 0.0;
+      }
+  }
+  if (r.frames > 0) r.spearman = rho_sum / r.frames;
+  if (r.pairs_near > 0) r.pair_order_near = ordered / r.pairs_near;
+  return r;
 }
 
 }  // namespace ppc

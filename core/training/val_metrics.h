@@ -22,6 +22,7 @@ struct ValPrediction {
   double true_px = 0;       // unsaturated eq. (1) error
   double target_px = 0;     // saturated training target
   double predicted_px = 0;  // the critic's estimate
+  int group = -1;           // samples of one validation frame share it (data.val_group_size); -1 = none
 };
 
 struct ValMetrics {
@@ -49,5 +50,20 @@ struct KindNearRho {
 };
 std::map<ProposalKind, KindNearRho> NearSpearmanByKind(const std::vector<ValPrediction>& predictions,
                                                        double near_px = 10.0);
+
+// Ranking within one frame, where refinement compares poses (predictions with group >= 0):
+// `spearman` is the mean over frames of rho(predicted, true) among the frame's proposals (frames
+// whose true errors are not all equal); `pair_order_near` the share of the pairs of one frame with
+// both true errors < near_px and apart by more than min_gap_px that the critic orders as the
+// truth does (0.5: chance; a tie in the estimate counts half). Zero counts without groups.
+struct FrameRanking {
+  double spearman = 0;
+  int frames = 0;
+  double pair_order_near = 0;
+  int pairs_near = 0;
+};
+FrameRanking ComputeFrameRanking(const std::vector<ValPrediction>& predictions,
+                                 double near_px = 10.0,
+                                 double min_gap_px = 1.0);
 
 }  // namespace ppc

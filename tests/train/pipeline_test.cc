@@ -239,6 +239,87 @@ TEST_CASE("TrainPipeline.OnlineFramesAreSeededAndTrainedOn", "[train]") {
   }
 }
 
+TEST_CASE("TrainPipeline.GroupsOfProposalsOnOneFrame", "[train]") {
+  testing::TempDir dir;
+  TrainPaths paths = TinyRun(dir, 8, 1);
+  TrainOptions o = TinyOptions();
+  o.data.group_size = 3;
+  o.train.batch_size = 12;
+  o.train.pair_weight = 0.1;
+  // Depth proposals only: a proposal keeps its frame's rotation, so equal rotations = one frame.
+  o.proposals.rotation_share = o.proposals.lateral_share = o.proposals.joint_share = 0;
+  TrainingData data(o, paths);
+  const auto w = data.MakeWorker();
+  const std::vector<TrainingSample> b = data.TrainBatch(*w, 0, 0);
+  REQUIRE(b.size() == 12);
+  const auto same_frame = [&b](size_t i, size_t j) {
+    return b[i].proposal.cam_from_model.rotation.isApprox(b[j].proposal.cam_from_model.rotation, 1e-12);
+  };
+  for (size_t i = 0; i < b.size(); ++i) {
+    INFO("sample " << i);
+    CHECK(b[i].group == static_cast<int>(i / 3));
+    CHECK(same_frame(i, i / 3 * 3));
+  }
+  // The groups draw their frames among the tiny shard's 6 training frames (random rotations).
+  CHECK((!same_frame(0, 3) || !same_frame(0, 6) || !same_frame(0, 9)));
+  CHECK(b[0].true_px != b[1].true_px);  // each proposal drawn on its own
+  // A rank's share of the batch draws the same samples.
+  const std::vector<TrainingSample> share = data.TrainBatch(*w, 0, 0, 2, 5);
+  REQUIRE(share.size() == 3);
+  for (size_t i = 0; i < share.size(); ++i) {
+    CHECK(share[i].group == b[i + 2].group);
+    CHECK(share[i].true_px == b[i + 2].true_px);
+  }
+  // The pairs of the first two groups and the pair loss by hand.
+  const Batch batch = ToBatch(std::vector<TrainingSample>(b.begin(), b.begin() + 6), torch::kCPU);
+  REQUIRE(batch.pair_a.defined());
+  CHECK(batch.pair_a.size(0) == 6);
+  const std::vector<int64_t> a(batch.pair_a.data_ptr<int64_t>(), batch.pair_a.data_ptr<int64_t>() + 6);
+  const std::vector<int64_t> c(batch.pair_b.data_ptr<int64_t>(), batch.pair_b.data_ptr<int64_t>() + 6);
+  CHECK(a == std::vector<int64_t>{0, 0, 1, 3, 3, 4});
+  CHECK(c == std::vector<int64_t>{1, 2, 2, 4, 5, 5});
+  CriticOutput out;
+  const std::vector<float> e = {1, 4, 2, 10, 10, 3};
+  out.error_px = torch::tensor(e);
+  out.seg_logits = torch::zeros_like(batch.seg);
+  const CriticLoss loss = ComputeLoss(out, batch, o.train);
+  REQUIRE(loss.pair.defined());
+  double expected = 0;
+  for (size_t k = 0; k < 6; ++k) {
+    const size_t i = static_cast<size_t>(a[k]), j = static_cast<size_t>(c[k]);
+    expected += std::abs((e[i] - e[j]) - (b[i].target_px - b[j].target_px));
+  }
+  CHECK(loss.pair.item<double>() == Approx(expected / 6).epsilon(1e-5));
+  CHECK(loss.total.item<double>() == Approx(o.train.reproj_weight * loss.l1.item<double>() +
+                                            o.train.seg_weight * loss.bce.item<double>() + 0.1 * expected / 6)
+                                         .epsilon(1e-5));
+  // Ungrouped samples make no pairs; a pair weight needs groups.
+  CHECK(!ToBatch(TrainingData(TinyOptions(), paths).TrainBatch(*w, 0, 0), torch::kCPU).pair_a.defined());
+  o.data.group_size = 1;
+  CHECK_THROWS_WITH(o.Check(), Catch::Contains("data.group_size > 1"));
+}
+
+TEST_CASE("TrainPipeline.ValidationInFrames", "[train]") {
+  testing::TempDir dir;
+  TrainPaths paths = TinyRun(dir, 8, 1);
+  TrainOptions o = TinyOptions();
+  o.data.val_samples = 6;
+  o.data.val_group_size = 3;
+  o.proposals.rotation_share = o.proposals.lateral_share = o.proposals.joint_share = 0;
+  const auto grouped = TrainingData(o, paths).ValidationBatches(4);
+  const auto plain = TrainingData(TinyOptions(), paths).ValidationBatches(4);
+  std::vector<TrainingSample> g, p;
+  for (const auto& b : grouped) g.insert(g.end(), b.begin(), b.end());
+  for (const auto& b : plain) p.insert(p.end(), b.begin(), b.end());
+  REQUIRE(g.size() == 6);
+  for (size_t i = 0; i < g.size(); ++i) {
+    INFO("sample " << i);
+    CHECK(g[i].group == static_cast<int>(i / 3));
+    CHECK(g[i].proposal.cam_from_model.rotation.isApprox(g[i / 3 * 3].proposal.cam_from_model.rotation, 1e-12));
+    CHECK(p[i].group == -1);  // the default validation set is the one of every earlier run
+  }
+}
+
 TEST_CASE("TrainPipeline.OnlineFramesFromAnOldResolvedConfigWithARunRecord", "[train]") {
   // Shard folders of ppc before run.yaml kept the run record in resolved_config.yaml; the online
   // frames still read it (the record ignored), and an unknown key elsewhere is still an error.
@@ -308,6 +389,31 @@ TEST_CASE("TrainPipeline.InitStartsFromAPpcCritic", "[train]") {
 
 // --resume across a ppc upgrade: a key the checkpoint's config lacks is no change when its value is
 // its default (ppc gained it since, and its default does what ppc did before); at another value it is.
+TEST_CASE("TrainPipeline.ResumeChangedConfigRendersAtAnotherSize", "[train]") {
+  // A finished run continued by a longer schedule with the proposal rendered at another size (the
+  // generic critic's phase 2, configs/train/generic_128.yaml): only with --resume-changed-config,
+  // and the checkpoint then records the new size. Another input size stays an error.
+  testing::TempDir dir;
+  TrainPaths paths = TinyRun(dir, 8, 1);
+  paths.out = dir.File("run");
+  TrainOptions first = TinyOptions();
+  first.train.epochs = 2;
+  REQUIRE(RunTraining(first, paths).completed);  // render size 0: S/2 = 32 px
+  TrainOptions longer = first;
+  longer.train.epochs = 3;
+  longer.model.render_size = 64;
+  paths.resume = true;
+  CHECK_THROWS_WITH(RunTraining(longer, paths), Catch::Contains("model.render_size: 0 -> 64"));
+  paths.resume_changed_config = true;
+  REQUIRE(RunTraining(longer, paths).completed);
+  CHECK(ReadCriticContract(paths.out + "/critic.pt").patch.render_size == 64);
+  CHECK(ReadFile(paths.out + "/epochs.csv").find("\n3,") != std::string::npos);
+  TrainOptions other_input = longer;
+  other_input.train.epochs = 4;
+  other_input.model.input_size = 32;
+  CHECK_THROWS_AS(RunTraining(other_input, paths), std::exception);
+}
+
 TEST_CASE("TrainPipeline.ResumeAcceptsKeysAddedSinceAtTheirDefault", "[train]") {
   testing::TempDir dir;
   TrainOptions o = TinyOptions();

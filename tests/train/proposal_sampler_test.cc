@@ -160,5 +160,28 @@ TEST_CASE("ValMetrics.NearSpearmanByKind", "[train]") {
   CHECK(NearSpearmanByKind(v, 5.5).at(ProposalKind::kJoint).spearman == Approx(1.0));  // 1 and 5 px only
 }
 
+TEST_CASE("ValMetrics.FrameRanking", "[train]") {
+  const auto s = [](int group, double truth, double predicted) {
+    ValPrediction p;
+    p.group = group;
+    p.true_px = truth;
+    p.predicted_px = predicted;
+    return p;
+  };
+  // Frame 0 in order (rho 1), frame 1 backwards (rho -1), frame 2 one pose (no rho), frame 3 equal
+  // truths (no rho); ungrouped samples are left out. Near pairs (< 10 px, apart > 1 px): frame 0
+  // (2, 5) right, (2, 30) and (5, 30) too far; frame 1 (1, 4) wrong, (1, 8) wrong, (4, 8) wrong;
+  // frame 3's pair is 0 px apart. A tie in the estimate counts half: frame 4's (3, 6) at 7 px both.
+  const std::vector<ValPrediction> v = {s(0, 2, 1), s(0, 5, 3),  s(0, 30, 9), s(1, 1, 9), s(1, 4, 8),
+                                        s(1, 8, 7), s(2, 3, 1),  s(3, 6, 1),  s(3, 6, 2), s(4, 3, 7),
+                                        s(4, 6, 7), s(-1, 1, 5), s(-1, 2, 4)};
+  const FrameRanking r = ComputeFrameRanking(v, 10.0, 1.0);
+  CHECK(r.frames == 3);                                // frames 0, 1 and 4
+  CHECK(r.spearman == Approx((1.0 - 1.0 + 0.0) / 3));  // frame 4: constant estimate, rho 0
+  CHECK(r.pairs_near == 5);
+  CHECK(r.pair_order_near == Approx((1 + 0 + 0 + 0 + 0.5) / 5.0));
+  CHECK(ComputeFrameRanking({s(-1, 1, 2), s(-1, 3, 4)}).frames == 0);
+}
+
 }  // namespace
 }  // namespace ppc
