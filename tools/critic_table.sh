@@ -17,7 +17,7 @@
 # 1. objects: tools/make_demo_objects.py --holdout (PPC_TABLE_OBJ 5: the kettle that no setting of
 #    ppc was chosen on), or PPC_TABLE_MODELS, a BOP models/ folder of your own
 # 2. demo shards of the object (configs/datagen/demo.yaml, seed 11) and an occluded BOP split of it
-#    (PPC_TABLE_FRAMES 30 frames, seed 2001); both kept when present
+#    (PPC_TABLE_FRAMES 120 frames, seed 2001; 30 resolved too little); both kept when present
 # 3. the critics of the rows (a finished one, summary.json completed, is kept unless it is a fine-tune older
 #    than the generic critic's file; PPC_TABLE_FORCE=1 retrains all)
 # 4. ppc_train --validate of every row on the same validation samples (PPC_TABLE_VAL_SAMPLES 1200)
@@ -35,7 +35,7 @@ build=${PPC_BUILD_DIR:-$root/build}
 obj=${PPC_TABLE_OBJ:-5}
 rows=(${PPC_TABLE_ROWS:-generic finetuned scratch long})
 generic=${PPC_TABLE_GENERIC:-generic}
-frames=${PPC_TABLE_FRAMES:-30}
+frames=${PPC_TABLE_FRAMES:-120}
 val_samples=${PPC_TABLE_VAL_SAMPLES:-1200}
 py=/usr/bin/python3
 datagen=$build/datagen/ppc_datagen train=$build/train/ppc_train eval=$build/eval/ppc_eval
