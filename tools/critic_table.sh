@@ -126,10 +126,15 @@ for r in "${rows[@]}"; do
     finetuned128_wide) extra=(--init "$generic" --set model.render_size=128) shards=$out/shards_wide ;;
   esac
   step "critic '$r' of object $obj -> $dir"
+  rc=0
   "$train" --config "$train_config" --dataset "$data" --obj "$obj" --shards "$shards" --out "$dir" \
-    "${extra[@]}" "${train_set[@]}" "${resume[@]}" | tail -n 1
-  # a training stopped by a signal exits cleanly: no row is made from it
-  finished "$dir" || { echo "error: $dir stopped before the end of its schedule; rerun to resume it" >&2; exit 1; }
+    "${extra[@]}" "${train_set[@]}" "${resume[@]}" | tail -n 1 || rc=$?
+  [[ $rc == 0 || $rc == 3 ]] || exit "$rc"
+  # exit 3: stopped by a signal before the end of its schedule; no row is made from it
+  if [[ $rc == 3 ]] || ! finished "$dir"; then
+    echo "error: $dir stopped before the end of its schedule; rerun to resume it" >&2
+    exit 1
+  fi
 done
 
 for r in "${rows[@]}"; do

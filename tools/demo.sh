@@ -89,16 +89,21 @@ for id in ${objects//,/ }; do
     echo "note: $dir $why: moved to $old, training anew"
     mkdir -p "$out/critics_replaced" && mv "$dir" "$old"
   fi
+  rc=0
   if finished "$dir"; then
     echo "reusing $dir"
   elif [[ -f $dir/checkpoints/last.pt ]]; then
     echo "note: $dir was interrupted: resuming it"
-    "$train" "${train_flags[@]}" --obj "$id" --out "$dir" --resume
+    "$train" "${train_flags[@]}" --obj "$id" --out "$dir" --resume || rc=$?
   else
-    "$train" "${train_flags[@]}" --obj "$id" --out "$dir"
+    "$train" "${train_flags[@]}" --obj "$id" --out "$dir" || rc=$?
   fi
-  # a training stopped by a signal exits cleanly: the table must not be made from it
-  finished "$dir" || { echo "error: $dir stopped before the end of its schedule; rerun tools/demo.sh to resume it" >&2; exit 1; }
+  [[ $rc == 0 || $rc == 3 ]] || exit "$rc"
+  # exit 3: stopped by a signal before the end of its schedule; the table must not be made from it
+  if [[ $rc == 3 ]] || ! finished "$dir"; then
+    echo "error: $dir stopped before the end of its schedule; rerun tools/demo.sh to resume it" >&2
+    exit 1
+  fi
 done
 
 step "proposals: perturbed ground truth (8 deg, 3 % lateral, 6 % depth)"

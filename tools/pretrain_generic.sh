@@ -15,6 +15,8 @@
 #    --stop-after-minutes MINUTES, copies the state back and appends a line to runs.csv (date,
 #    machine, epochs, seconds, samples/s: the total CPU time is the sum of its lines)
 # To stop earlier: Ctrl-C or kill -TERM PID (once): the epoch in progress ends and the state is saved.
+# Exit status: 0 when the schedule is complete, 3 when it stopped before (MINUTES, a signal) with
+# the state saved (run it again), ppc_train's own status after a failure.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 minutes=${1:-60}
@@ -59,7 +61,7 @@ done
 trap - INT TERM
 seconds=$(( $(date +%s) - start ))
 last_epoch=$( [[ -f $run/epochs.csv ]] && tail -n +2 "$run/epochs.csv" | wc -l || echo 0)
-if [[ $status != 0 ]]; then
+if [[ $status != 0 && $status != 3 ]]; then  # 3: stopped cleanly before the schedule's end
   # The epochs finished before a crash are kept: last.pt is the last finished epoch's (atomic
   # rename), epochs.csv may hold one line more, which the next --resume truncates. Saved and counted
   # in the ledger like a clean stop's, with no rate.
@@ -76,7 +78,7 @@ done
 [[ -f $state/runs.csv ]] || echo "date,host_cpus,cpu_model,first_epoch,last_epoch,seconds,samples_per_s" > "$state/runs.csv"
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//; s/,/ /g')
 sps=""  # summary.json is the last clean run's after a crash
-[[ $status == 0 ]] && sps=$(sed -n 's/.*"samples_per_s": *\([0-9.]*\).*/\1/p' "$run/summary.json")
+[[ $status == 0 || $status == 3 ]] && sps=$(sed -n 's/.*"samples_per_s": *\([0-9.]*\).*/\1/p' "$run/summary.json")
 echo "$(date -u +%FT%TZ),$(nproc),$cpu,$first_epoch,$last_epoch,$seconds,$sps" >> "$state/runs.csv"
 echo "pretrain_generic: epochs $first_epoch -> $last_epoch in $seconds s; state saved in $state (commit it)"
 exit "$status"

@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
                  "start from a ppc critic: 'generic' (the shipped object-agnostic critic), a checkpoint or a run "
                  "folder (sets train.init)");
   app.add_option("--set", overrides, "config override key.path=value (repeatable)");
-  return ppc::RunApp(app, "ppc_train", argc, argv, [&] {
+  bool incomplete = false;
+  const int rc = ppc::RunApp(app, "ppc_train", argc, argv, [&] {
     if ((paths.obj_id > 0) == !paths.objects.empty())
       throw ppc::UsageError("give --obj ID (a per-object critic) or --objects SPEC (a pool), not both or neither");
     if (paths.obj_id > 0 && paths.shards.empty()) throw ppc::UsageError("--obj needs --shards DIR");
@@ -86,5 +87,8 @@ int main(int argc, char** argv) {
     std::cout << ppc::SummaryLine(
                      summary, paths.objects.empty() ? "obj " + std::to_string(paths.obj_id) : "pool " + paths.objects)
               << std::endl;
+    incomplete = !summary.completed;
   });
+  // A stopped run is no finished critic: a script that goes on with the folder must know it.
+  return rc == ppc::kExitSuccess && incomplete ? ppc::kExitIncomplete : rc;
 }

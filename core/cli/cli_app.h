@@ -21,6 +21,9 @@ namespace ppc {
 constexpr int kExitSuccess = 0;
 constexpr int kExitRuntimeError = 1;
 constexpr int kExitUsageError = 2;
+// ppc_train: the run stopped cleanly before the end of its schedule (a signal, --stop-after-minutes):
+// its checkpoint is saved and --resume continues it, but there is no critic.pt yet.
+constexpr int kExitIncomplete = 3;
 
 // Makes every option added to `app` from now on (and to its subcommands) show its default in
 // --help, and adds --version. `tool` is the executable's name, e.g. "ppc_eval".

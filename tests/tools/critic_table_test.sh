@@ -55,8 +55,8 @@ short="train.epochs=2 train.batches_per_epoch=2 train.batch_size=4 data.val_samp
 scratch=work/t/critics/scratch/obj_000005
 sets=(); for kv in $short; do sets+=(--set "$kv"); done
 "$build/train/ppc_train" --config "$source/configs/train/demo.yaml" --dataset work/t/data --obj 5 \
-  --shards work/t/shards --out "$scratch" "${sets[@]}" --stop-after-minutes 0.00001 >work/stop.log 2>&1 || {
-  cat work/stop.log; exit 1; }
+  --shards work/t/shards --out "$scratch" "${sets[@]}" --stop-after-minutes 0.00001 >work/stop.log 2>&1 && rc=0 || rc=$?
+[[ $rc == 3 ]] || { echo "a run stopped before its schedule's end exited $rc, not 3"; cat work/stop.log; exit 1; }
 grep -qs '"completed": false' "$scratch/summary.json" || { echo "the stopped run is not marked incomplete"; cat "$scratch/summary.json"; exit 1; }
 [[ ! -f $scratch/critic.pt ]] || { echo "a stopped run wrote critic.pt"; exit 1; }
 run_rows() {
