@@ -387,8 +387,6 @@ TEST_CASE("TrainPipeline.InitStartsFromAPpcCritic", "[train]") {
   CHECK(ReadFile(tuned.out + "/resolved_config.yaml").find("init: " + paths.out) != std::string::npos);
 }
 
-// --resume across a ppc upgrade: a key the checkpoint's config lacks is no change when its value is
-// its default (ppc gained it since, and its default does what ppc did before); at another value it is.
 TEST_CASE("TrainPipeline.ResumeChangedConfigRendersAtAnotherSize", "[train]") {
   // A finished run continued by a longer schedule with the proposal rendered at another size (the
   // generic critic's phase 2, configs/train/generic_128.yaml): only with --resume-changed-config,
@@ -414,6 +412,8 @@ TEST_CASE("TrainPipeline.ResumeChangedConfigRendersAtAnotherSize", "[train]") {
   CHECK_THROWS_AS(RunTraining(other_input, paths), std::exception);
 }
 
+// --resume across a ppc upgrade: a key the checkpoint's config lacks is no change when its value is
+// its default (ppc gained it since, and its default does what ppc did before); at another value it is.
 TEST_CASE("TrainPipeline.ResumeAcceptsKeysAddedSinceAtTheirDefault", "[train]") {
   testing::TempDir dir;
   TrainOptions o = TinyOptions();

@@ -124,6 +124,15 @@ TEST_CASE("TrainTarget.HandComputedLateralShift", "[train]") {
   CHECK(e == Approx(512.0 * 12 / (1.2 * 100)));  // 51.2 px, saturated to 50 in training
 }
 
+ValPrediction Prediction(double truth, double predicted, ProposalKind kind, int group = -1) {
+  ValPrediction p;
+  p.kind = kind;
+  p.true_px = truth;
+  p.predicted_px = predicted;
+  p.group = group;
+  return p;
+}
+
 TEST_CASE("ValMetrics.SpearmanKnownValues", "[train]") {
   CHECK(SpearmanRho({1, 2, 3, 4}, {10, 20, 30, 40}) == Approx(1.0));
   CHECK(SpearmanRho({1, 2, 3, 4}, {4, 3, 2, 1}) == Approx(-1.0));
@@ -138,13 +147,7 @@ TEST_CASE("ValMetrics.SpearmanKnownValues", "[train]") {
 TEST_CASE("ValMetrics.NearSpearmanByKind", "[train]") {
   // Depth samples ranked backwards, joint ones in order; the far joint (40 px) and the lone
   // rotation sample near (one sample: rho 0) do not change either kind's rank correlation.
-  const auto s = [](ProposalKind k, double truth, double predicted) {
-    ValPrediction p;
-    p.kind = k;
-    p.true_px = truth;
-    p.predicted_px = predicted;
-    return p;
-  };
+  const auto s = [](ProposalKind k, double truth, double predicted) { return Prediction(truth, predicted, k); };
   const std::vector<ValPrediction> v = {s(ProposalKind::kDepth, 2, 9),  s(ProposalKind::kDepth, 4, 7),
                                         s(ProposalKind::kDepth, 6, 5),  s(ProposalKind::kJoint, 1, 2),
                                         s(ProposalKind::kJoint, 5, 3),  s(ProposalKind::kJoint, 9, 8),
@@ -162,11 +165,7 @@ TEST_CASE("ValMetrics.NearSpearmanByKind", "[train]") {
 
 TEST_CASE("ValMetrics.FrameRanking", "[train]") {
   const auto s = [](int group, double truth, double predicted) {
-    ValPrediction p;
-    p.group = group;
-    p.true_px = truth;
-    p.predicted_px = predicted;
-    return p;
+    return Prediction(truth, predicted, ProposalKind::kDepth, group);
   };
   // Frame 0 in order (rho 1), frame 1 backwards (rho -1), frame 2 one pose (no rho), frame 3 equal
   // truths (no rho); ungrouped samples are left out. Near pairs (< 10 px, apart > 1 px): frame 0
