@@ -5,7 +5,7 @@ model:
   fc_hidden: 256
   dropout: 0.29999999999999999
   batch_norm: true
-  render_size: 0
+  render_size: 128
   render_supersample: 1
   mismatch_head: false
   head_level: 6
@@ -39,8 +39,10 @@ data:
   online_frames_per_batch: 4
   online_datagen_config: configs/datagen/generic.yaml
   online_backgrounds: ""
+  group_size: 1
+  val_group_size: 1
 train:
-  epochs: 250
+  epochs: 350
   batches_per_epoch: 250
   batch_size: 16
   lr: 0.001
@@ -51,6 +53,7 @@ train:
   reproj_log_offset_px: 0
   seg_weight: 0.29999999999999999
   mismatch_weight: 0
+  pair_weight: 0
   seed: 1
   pretrained: ""
   init: ""
