@@ -59,10 +59,7 @@ int StartOrResume(TrainModel& model, RunFiles& files, const TrainOptions& option
     model.step = st.step;
     return static_cast<int>(st.epoch);
   }
-  PatchGeometry same_render = st.patch;  // the render size changes no weight (as for train.init)
-  same_render.render_size = options.Patches().render_size;
-  same_render.render_supersample = options.Patches().render_supersample;
-  if (same_render != options.Patches()) {
+  if (st.patch.RenderedAs(options.Patches()) != options.Patches()) {
     throw ConfigError(files.LastCheckpoint() + ": --resume with another patch geometry than the checkpoint's (" +
                       YAML::Dump(OptionsToYaml(st.patch)) + "); keep model and sample options as they were");
   }

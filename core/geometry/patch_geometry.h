@@ -23,6 +23,14 @@ struct PatchGeometry {
            render_size == o.render_size && render_supersample == o.render_supersample;
   }
   bool operator!=(const PatchGeometry& o) const { return !(*this == o); }
+  // This geometry rendered as `o` is (its render size and supersampling): what a critic may change
+  // without touching a weight (ppc_train --init, a --resume-changed-config).
+  PatchGeometry RenderedAs(const PatchGeometry& o) const {
+    PatchGeometry p = *this;
+    p.render_size = o.render_size;
+    p.render_supersample = o.render_supersample;
+    return p;
+  }
   template <class V>
   void VisitFields(V& v) {
     v("zoom_scale", zoom_scale);

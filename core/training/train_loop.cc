@@ -35,8 +35,7 @@ void InitFromCritic(const TrainOptions& options, Critic& critic) {
   }
   model.render_size = options.model.render_size;
   model.render_supersample = options.model.render_supersample;
-  theirs.patch.render_size = options.model.RenderSize();
-  theirs.patch.render_supersample = options.model.render_supersample;
+  theirs.patch = theirs.patch.RenderedAs(options.Patches());
   const std::string changes = YamlChanges(OptionsToYaml(model), OptionsToYaml(options.model));
   if (!changes.empty()) {
     throw ConfigError(

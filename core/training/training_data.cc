@@ -197,49 +197,38 @@ std::vector<TrainingSample> TrainingData::TrainBatch(
     }
     return o;
   };
-  std::vector<TrainingSample> out;
-  if (d.group_size > 1) {
-    // Group g = i / group_size: its source and observation from (seed, 558, epoch, batch, g), each
-    // proposal from the sample's own seed as below, so a rank's share [begin, end) draws the same.
-    int group = -1, group_index = 0;
-    Observation group_obs;
-    for (int i = begin; i < end; ++i) {
-      if (i / d.group_size != group) {
-        group = i / d.group_size;
-        Rng pick(
-            DeriveSeed(DeriveSeed(options_.train.seed, 558, static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch)),
-                       static_cast<uint64_t>(group)));
-        group_index = 0;
-        if (real_ && Bernoulli(pick, d.real_share)) {
-          group_obs = real_->Get(UniformInt(pick, 0, real_->size() - 1));
-        } else if (online_options_ && Bernoulli(pick, d.online_share / (1.0 - (real_ ? d.real_share : 0.0)))) {
-          const int f = UniformInt(pick, 0, d.online_frames_per_batch - 1);
-          group_obs = online_frame(f);
-          group_index = online_index[static_cast<size_t>(f)];
-        } else {
-          group_obs = train_->Get(UniformInt(pick, 0, train_->size() - 1));
-        }
-      }
-      Rng rng(DeriveSeed(options_.train.seed, 100 + static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch),
-                         static_cast<uint64_t>(i)));
-      out.push_back(MakeFrom(*worker.renderer, group_obs, group_index, rng));
-      out.back().group = group;
+  // A real frame with probability real_share, an online one with online_share, else a shard
+  // frame, drawn from `r`; *index: its object.
+  auto observation = [&](Rng& r, int* index) -> Observation {
+    *index = 0;
+    if (real_ && Bernoulli(r, d.real_share)) return real_->Get(UniformInt(r, 0, real_->size() - 1));
+    if (online_options_ && Bernoulli(r, d.online_share / (1.0 - (real_ ? d.real_share : 0.0)))) {
+      const int f = UniformInt(r, 0, d.online_frames_per_batch - 1);
+      const Observation& o = online_frame(f);
+      *index = online_index[static_cast<size_t>(f)];
+      return o;
     }
-    return out;
-  }
+    return train_->Get(UniformInt(r, 0, train_->size() - 1));
+  };
+  std::vector<TrainingSample> out;
+  // With groups, group g = i / group_size draws its observation from (seed, 558, epoch, batch, g)
+  // and each sample only its proposal, so a rank's share [begin, end) draws the same.
+  int group = -1, index = 0;
+  Observation obs;
   for (int i = begin; i < end; ++i) {
     Rng rng(DeriveSeed(options_.train.seed, 100 + static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch),
                        static_cast<uint64_t>(i)));
-    const bool real = real_ && Bernoulli(rng, d.real_share);
-    if (real) {
-      out.push_back(Make(*worker.renderer, *real_, rng));
-    } else if (online_options_ && Bernoulli(rng, d.online_share / (1.0 - (real_ ? d.real_share : 0.0)))) {
-      const int f = UniformInt(rng, 0, d.online_frames_per_batch - 1);
-      const Observation& obs = online_frame(f);
-      out.push_back(MakeFrom(*worker.renderer, obs, online_index[static_cast<size_t>(f)], rng));
-    } else {
-      out.push_back(Make(*worker.renderer, *train_, rng));
+    if (d.group_size <= 1) {
+      obs = observation(rng, &index);
+    } else if (i / d.group_size != group) {
+      group = i / d.group_size;
+      Rng pick(
+          DeriveSeed(DeriveSeed(options_.train.seed, 558, static_cast<uint64_t>(epoch), static_cast<uint64_t>(batch)),
+                     static_cast<uint64_t>(group)));
+      obs = observation(pick, &index);
     }
+    out.push_back(MakeFrom(*worker.renderer, obs, index, rng));
+    out.back().group = d.group_size > 1 ? group : -1;
   }
   return out;
 }
