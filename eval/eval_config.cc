@@ -15,6 +15,11 @@ void SecondOpinionOptions::Check() const {
   PPC_CHECK_MSG(tolerance_px >= 0, "second_opinion.tolerance_px: >= 0");
 }
 
+void EnsembleOptions::Check() const {
+  PPC_CHECK_MSG(critics != "oracle",
+                "ensemble.critics: the oracle is exact, not a critic to average with; name a critic");
+}
+
 void EvalConfig::Check() const {
   refine.Check();
   critic.Check();

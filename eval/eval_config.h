@@ -33,6 +33,17 @@ struct SecondOpinionOptions {
   }
 };
 
+// More critics in the objective (core/refine/error_function.h EnsembleErrorFunction): refinement
+// minimises the mean of the refining critic's estimate and this one's.
+struct EnsembleOptions {
+  std::string critics;  // "": off; else 'generic', a checkpoint or a folder of obj_XXXXXX/ critics
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("critics", critics);
+  }
+};
+
 struct EvalConfig {
   RefineOptions refine;
   CriticErrorOptions critic;
@@ -40,6 +51,7 @@ struct EvalConfig {
   OracleConfig oracle;
   EdgeCheckOptions edge_check;          // keep a refined pose only if its contour fits the image's edges
   SecondOpinionOptions second_opinion;  // ... and only if another critic does not estimate it worse
+  EnsembleOptions ensemble;             // refine on the mean of the critic's and another critic's estimates
   int montage_patch_size = 256;         // patch side of montages in oracle mode (critic mode: its input)
   void Check() const;
   template <class V>
@@ -50,6 +62,7 @@ struct EvalConfig {
     v("oracle", oracle);
     v("edge_check", edge_check);
     v("second_opinion", second_opinion);
+    v("ensemble", ensemble);
     v("montage_patch_size", montage_patch_size);
   }
 };

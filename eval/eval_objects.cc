@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/model/critic_files.h"
+#include "core/util/check.h"
 #include "core/util/errors.h"
 #include "core/util/logging.h"
 
@@ -48,6 +49,9 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
                                           const EvalConfig& config,
                                           Renderer* renderer,
                                           const std::string& fallback) {
+  const std::string& ensemble = config.ensemble.critics;
+  PPC_CHECK_MSG(ensemble.empty() || critics != "oracle",
+                "ensemble.critics " + ensemble + " with --critics oracle: the oracle is exact, not averaged");
   std::map<int, EvalObject> objects;
   for (const int id : obj_ids) {
     EvalObject& o = objects[id];
@@ -60,10 +64,25 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
       o.critic = std::make_unique<CriticBackend>(CriticCheckpointFor(critics, fallback, id), renderer, o.mesh,
                                                  o.model.diameter_mm, config.critic);
     }
+    if (!ensemble.empty()) {
+      const std::string path = CriticCheckpointFor(ensemble, fallback, id);
+      PPC_LOG_INFO("object {}: ensemble with {}", id, path);
+      o.ensemble.push_back(std::make_unique<CriticBackend>(path, renderer, o.mesh, o.model.diameter_mm, config.critic));
+    }
     PPC_LOG_INFO("object {}: {} vertices, diameter {:.1f} mm{}", id, o.mesh.NumVertices(), o.model.diameter_mm,
                  o.model.symmetric_twin ? ", symmetric (twin refined too)" : "");
   }
   return objects;
+}
+
+std::unique_ptr<ErrorFunction> MakeCriticError(const EvalObject& object, const cv::Mat& rgb, const Intrinsics& k) {
+  PPC_CHECK_MSG(object.critic != nullptr, fmt::format("object {} has no critic", object.obj_id));
+  auto single = std::make_unique<CriticErrorFunction>(object.critic.get(), rgb, k);
+  if (object.ensemble.empty()) return single;
+  std::vector<std::unique_ptr<ErrorFunction>> members;
+  members.push_back(std::move(single));
+  for (const auto& e : object.ensemble) members.push_back(std::make_unique<CriticErrorFunction>(e.get(), rgb, k));
+  return std::make_unique<EnsembleErrorFunction>(std::move(members));
 }
 
 }  // namespace ppc

@@ -21,6 +21,9 @@ struct EvalObject {
   Eigen::Matrix3Xd points;                // mesh vertices, mm (oracle)
   ObjectModel model;                      // diameter + symmetric twin
   std::unique_ptr<CriticBackend> critic;  // null in oracle mode
+  // More critics of the object (config ensemble.critics): refinement minimises the mean of their
+  // estimates and `critic`'s; empty: `critic` alone.
+  std::vector<std::unique_ptr<CriticBackend>> ensemble;
 };
 
 // The symmetric twin of an object for the refiner (SymmetricTwin of its models_info symmetries).
@@ -35,12 +38,18 @@ ObjectModel MakeObjectModel(const ObjectInfo& info);
 std::string CriticCheckpointFor(const std::string& critics, const std::string& fallback, int obj_id);
 
 // Loads the objects `obj_ids` of `dataset`; with `critics` != "oracle" also their critics
-// (CriticCheckpointFor), meshes uploaded to `renderer`.
+// (CriticCheckpointFor; with config.ensemble.critics the ensemble's too, `fallback` applying to it
+// as well), meshes uploaded to `renderer`.
 std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
                                           const std::vector<int>& obj_ids,
                                           const std::string& critics,
                                           const EvalConfig& config,
                                           Renderer* renderer,
                                           const std::string& fallback = "");
+
+// The critic objective of `object` in one observation (rgb referenced, must outlive it): its
+// CriticErrorFunction, or with an ensemble the EnsembleErrorFunction of it and the ensemble's.
+// Precondition: object.critic.
+std::unique_ptr<ErrorFunction> MakeCriticError(const EvalObject& object, const cv::Mat& rgb, const Intrinsics& k);
 
 }  // namespace ppc

@@ -81,7 +81,7 @@ void SweepFrame(const SweepCommandOptions& args,
   }
   std::unique_ptr<ErrorFunction> fn;
   if (object.critic) {
-    fn = std::make_unique<CriticErrorFunction>(object.critic.get(), rgb, k);
+    fn = MakeCriticError(object, rgb, k);
   } else {
     fn = std::make_unique<OracleErrorFunction>(
         k, object.points, object.model.diameter_mm, gt->cam_from_model, std::vector<Rigid3d>{},

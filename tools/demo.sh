@@ -3,12 +3,15 @@
 # (tools/demo_assets), on a fresh Debian machine with 2 cores and no GPU.
 #   1. install missing Debian packages, build ppc_datagen / ppc_train / ppc_eval
 #   2. generate training shards and an occluded BOP test split (different seeds)
-#   3. fine-tune one critic per demo object from the shipped generic critic (configs/critics/generic)
-#      with the CPU profile, rendering the proposal at 128 px (PPC_DEMO_INIT=none trains from
-#      scratch instead, at the profile's 64 px; PPC_DEMO_RENDER_SIZE overrides either size)
+#   3. fine-tune two critics per demo object from the shipped generic critic (configs/critics/generic)
+#      with the CPU profile cut in halves (6 epochs each, seeds 1 and 2: the time of one full
+#      schedule), rendering the proposal at 128 px (PPC_DEMO_INIT=none trains from scratch instead,
+#      at the profile's 64 px; PPC_DEMO_RENDER_SIZE overrides either size; PPC_DEMO_ENSEMBLE=1
+#      trains one critic per object on the full schedule, the demo until session 14)
 #   4. make proposals by perturbing the test ground truth (8 deg, 3 % lateral, 6 % depth)
-#   5. refine them with the generic critic alone (zero-shot), with the per-object critics and with
-#      the oracle (the method's upper bound)
+#   5. refine them with the generic critic alone (zero-shot), with the per-object critics (on the
+#      mean of the two critics' estimates: config ensemble.critics) and with the oracle (the
+#      method's upper bound)
 #   6. score proposals vs zero-shot vs refined vs oracle and print the table; write pictures
 # Rerunning reuses what is already built, generated and trained (PPC_DEMO_FORCE=1 redoes the
 # refinement and scoring). Outputs: PPC_DEMO_OUT (default demo_out/).
@@ -27,6 +30,14 @@ render_size=${PPC_DEMO_RENDER_SIZE:-$([[ $init == none ]] && echo 0 || echo 128)
 # e.g. configs/datagen/demo_wide.yaml; the test split is always configs/datagen/demo.yaml's
 train_datagen=${PPC_DEMO_DATAGEN_CONFIG:-$root/configs/datagen/demo.yaml}
 case $init in none) init_flag=() want_init="" ;; *) init_flag=(--init "$init") want_init=$init ;; esac
+# critics per object: 2 (default) = two half schedules (epochs 6, lr step 3, seeds 1 and 2) whose
+# mean estimate refinement minimises; 1 = one critic on configs/train/demo.yaml's whole schedule
+ensemble=${PPC_DEMO_ENSEMBLE:-2}
+case $ensemble in
+  1) members=(critics) member_seeds=(1) schedule=() want_epochs=12 ;;
+  2) members=(critics critics_2) member_seeds=(1 2) schedule=(--set train.epochs=6 --set train.lr_step_epochs=3) want_epochs=6 ;;
+  *) echo "error: PPC_DEMO_ENSEMBLE '$ensemble': 1 or 2 critics per object" >&2; exit 2 ;;
+esac
 start=$(date +%s)
 
 step() { printf '\n== [%4ds] %s\n' $(( $(date +%s) - start )) "$*"; }
@@ -69,18 +80,24 @@ case $want_init in "") init_file="" ;; generic) init_file=${generic_file:-} ;; *
 init_of() { sed -n "s/^  init: *//p" "$1/resolved_config.yaml" | sed "s/^'\(.*\)'\$/\1/; s/^\"\(.*\)\"\$/\1/"; }
 # model.render_size of a run folder (0 = input/2, also for runs older than the key)
 render_size_of() { local v; v=$(sed -n "s/^  render_size: *//p" "$1/resolved_config.yaml"); echo "${v:-0}"; }
+# train.epochs and train.seed of a run folder
+train_key_of() { sed -n "/^train:/,/^[a-z]/s/^  $2: *//p" "$1/resolved_config.yaml"; }
 # a run that ran its whole schedule (an interrupted one writes summary.json too, with completed false)
 finished() { grep -qs '"completed": *true' "$1/summary.json"; }
-train_flags=(--config "$root/configs/train/demo.yaml" --dataset "$dataset" --shards "$out/shards"
-             "${init_flag[@]}" --set model.render_size="$render_size")
+for m in "${!members[@]}"; do
 for id in ${objects//,/ }; do
-  dir=$out/critics/$(printf 'obj_%06d' "$id")
-  step "critic for object $id -> $dir (init: ${want_init:-none, from scratch}; render size $render_size)"
+  seed=${member_seeds[$m]}
+  train_flags=(--config "$root/configs/train/demo.yaml" --dataset "$dataset" --shards "$out/shards"
+               "${init_flag[@]}" --set model.render_size="$render_size" "${schedule[@]}" --set train.seed="$seed")
+  dir=$out/${members[$m]}/$(printf 'obj_%06d' "$id")
+  step "critic $(( m + 1 )) of ${#members[@]} for object $id -> $dir (init: ${want_init:-none, from scratch}; render size $render_size; $want_epochs epochs, seed $seed)"
   why=""  # a critic that is not what this run would train is moved aside, not reused
   if [[ -f $dir/resolved_config.yaml && $(init_of "$dir") != "$want_init" ]]; then
     why="started from '$(init_of "$dir")', not '$want_init' (PPC_DEMO_INIT)"
   elif [[ -f $dir/resolved_config.yaml && $(render_size_of "$dir") != "$render_size" ]]; then
     why="renders at $(render_size_of "$dir"), not $render_size (PPC_DEMO_RENDER_SIZE)"
+  elif [[ -f $dir/resolved_config.yaml && ( $(train_key_of "$dir" epochs) != "$want_epochs" || $(train_key_of "$dir" seed) != "$seed" ) ]]; then
+    why="has $(train_key_of "$dir" epochs) epochs, seed $(train_key_of "$dir" seed), not $want_epochs, $seed (PPC_DEMO_ENSEMBLE)"
   elif [[ -f $dir/resolved_config.yaml && -n $init_file && -f $init_file && $init_file -nt $dir/resolved_config.yaml ]]; then
     why="was fine-tuned from an older $init_file"
   fi
@@ -105,6 +122,7 @@ for id in ${objects//,/ }; do
     exit 1
   fi
 done
+done
 
 step "proposals: perturbed ground truth (8 deg, 3 % lateral, 6 % depth)"
 # written aside and kept only when it differs, so that a rerun reuses the refinements made from it
@@ -113,7 +131,11 @@ step "proposals: perturbed ground truth (8 deg, 3 % lateral, 6 % depth)"
 if cmp -s "$out/proposals.new.csv" "$out/proposals.csv"; then rm "$out/proposals.new.csv"
 else mv "$out/proposals.new.csv" "$out/proposals.csv"; fi
 
-critic_summaries=("$out"/critics/obj_*/summary.json)
+critic_summaries=()
+for m in "${members[@]}"; do critic_summaries+=("$out/$m"/obj_*/summary.json); done
+# the second critic of each object enters the objective (the mean of both estimates)
+ensemble_set=()
+[[ ${#members[@]} == 2 ]] && ensemble_set=(--set ensemble.critics="$out/${members[1]}")
 # The two refinements run side by side (each is mostly one thread): the zero-shot one in the
 # background with its own log, printed when it is done.
 step "refine with the per-object critics, and beside it with the generic critic alone (zero-shot: no training on these objects)"
@@ -133,7 +155,7 @@ if [[ ${PPC_DEMO_FORCE:-0} != 1 ]] && newer "$out/refined.csv" "$out/proposals.c
   echo "reusing $out/refined.csv"
 else
   "$eval" refine --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
-    --proposals "$out/proposals.csv" --critics "$out/critics" --out "$out/refined.csv" \
+    --proposals "$out/proposals.csv" --critics "$out/critics" "${ensemble_set[@]}" --out "$out/refined.csv" \
     --montage-dir "$out/montages" --montage-count 6 --batch-frames 8
 fi
 if [[ -n $zero_shot_pid ]]; then
@@ -165,7 +187,7 @@ print(",".join(rows))
 PY
 )
 "$eval" sweep --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
-  --critics "$out/critics" --frames "$first_frames" --out "$out/sweeps"
+  --critics "$out/critics" "${ensemble_set[@]}" --frames "$first_frames" --out "$out/sweeps"
 
 step "scores: proposals vs zero-shot generic vs refined (per-object critics) vs oracle"
 "$eval" score --dataset "$dataset" --split test --results "$out/proposals.csv" \
@@ -176,8 +198,8 @@ cat <<TXT
 
 Demo finished in $(( $(date +%s) - start )) s. Outputs under $out:
   scores/scores.{md,json,tex,csv}  the table above (proposals | zero_shot: the generic critic alone |
-                                   refined: per-object critics, init ${want_init:-none} | oracle)
+                                   refined: per-object critics, init ${want_init:-none}, ${#members[@]} per object | oracle)
   montages/                        observed vs rendered patches at start, iteration 10, end
   sweeps/                          estimated vs true error along a rotation (paper fig. 1)
-  critics/obj_*/training_curves.png, summary.json   training curves and validation metrics
+  critics*/obj_*/training_curves.png, summary.json  training curves and validation metrics
 TXT

@@ -4,6 +4,7 @@
 // and CriticErrorFunction (render + zoom-in + the learned critic).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "core/geometry/rigid3.h"
@@ -40,5 +41,23 @@ class ErrorBackend {
 // EvaluateMany call, the others one Evaluate call each.
 std::vector<std::vector<double>> EvaluateJointly(const std::vector<ErrorFunction*>& functions,
                                                  const std::vector<std::vector<Rigid3d>>& poses);
+
+// The mean of several error functions of one observation: J(theta) = (1/M) sum_m J_m(theta), e.g.
+// the object's fine-tuned critic and the shipped generic critic (`ppc_eval refine --ensemble`).
+// Two critics trained apart err apart; their mean is a smoother, less easily fooled objective than
+// either (docs/refine_api.md). Every ensemble shares one backend that evaluates member m of all the
+// functions of a call through EvaluateJointly, so members sharing a backend (one object's critic)
+// are still batched across instances and frames.
+class EnsembleErrorFunction : public ErrorFunction {
+ public:
+  // @param members  at least one error function, all of the same observation and object
+  explicit EnsembleErrorFunction(std::vector<std::unique_ptr<ErrorFunction>> members);
+  std::vector<double> Evaluate(const std::vector<Rigid3d>& cam_from_model) override;
+  ErrorBackend* backend() override;
+  const std::vector<std::unique_ptr<ErrorFunction>>& members() const { return members_; }
+
+ private:
+  std::vector<std::unique_ptr<ErrorFunction>> members_;
+};
 
 }  // namespace ppc
