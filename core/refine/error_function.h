@@ -43,11 +43,12 @@ std::vector<std::vector<double>> EvaluateJointly(const std::vector<ErrorFunction
                                                  const std::vector<std::vector<Rigid3d>>& poses);
 
 // The mean of several error functions of one observation: J(theta) = (1/M) sum_m J_m(theta), e.g.
-// the object's fine-tuned critic and the shipped generic critic (`ppc_eval refine --ensemble`).
-// Two critics trained apart err apart; their mean is a smoother, less easily fooled objective than
-// either (docs/refine_api.md). Every ensemble shares one backend that evaluates member m of all the
-// functions of a call through EvaluateJointly, so members sharing a backend (one object's critic)
-// are still batched across instances and frames.
+// two critics of the object trained with different seeds (ppc_eval's `ensemble.critics`). Critics
+// trained apart err apart, and their mean has fewer of either's small-scale bumps for refinement
+// to follow (docs/training.md, "Two critics in one objective"). Every ensemble shares one backend
+// that evaluates member m of all the functions of a call through EvaluateJointly, so members
+// sharing a backend (one object's critic) are still batched across instances and frames; each
+// member makes its own patches.
 class EnsembleErrorFunction : public ErrorFunction {
  public:
   // @param members  at least one error function, all of the same observation and object
