@@ -17,7 +17,8 @@
 # Without CRITICS only proposals and oracle are compared. Environment:
 # PPC_BUILD_DIR (build), PPC_GAP_DATAGEN_CONFIG (configs/datagen/demo.yaml), PPC_GAP_EVAL_CONFIG
 # (configs/eval/demo.yaml), PPC_GAP_EVAL_SET ("key=value ...", --set of every refinement and sweep,
-# e.g. "second_opinion.critics=generic"), PPC_GAP_TWIN_SEED (1), PPC_GAP_PROPOSAL_SEED (3), PPC_GAP_SWEEPS (3
+# e.g. "second_opinion.critics=generic"; ensemble.* keys, e.g. "ensemble.critics=DIR", are left out
+# of the oracle's), PPC_GAP_TWIN_SEED (1), PPC_GAP_PROPOSAL_SEED (3), PPC_GAP_SWEEPS (3
 # images, 0: none), PPC_GAP_MONTAGES (4).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -38,7 +39,11 @@ build=${PPC_BUILD_DIR:-$root/build}
 datagen_config=${PPC_GAP_DATAGEN_CONFIG:-$root/configs/datagen/demo.yaml}
 eval_config=${PPC_GAP_EVAL_CONFIG:-$root/configs/eval/demo.yaml}
 eval_set=()   # PPC_GAP_EVAL_SET="key=value ...": --set overrides of every refinement and sweep
-for kv in ${PPC_GAP_EVAL_SET:-}; do eval_set+=(--set "$kv"); done
+oracle_set=() # the same without ensemble.* (the oracle is exact: no critic is averaged into it)
+for kv in ${PPC_GAP_EVAL_SET:-}; do
+  eval_set+=(--set "$kv")
+  [[ $kv == ensemble.* ]] || oracle_set+=(--set "$kv")
+done
 twin_seed=${PPC_GAP_TWIN_SEED:-1}
 proposal_seed=${PPC_GAP_PROPOSAL_SEED:-3}
 sweeps=${PPC_GAP_SWEEPS:-3}       # images whose first scored instance gets error-function sweeps
@@ -125,9 +130,9 @@ for s in "$split" "$twin"; do
     m=${methods[$i]} source_dir=oracle
     [[ $m == oracle ]] || source_dir=${critic_sources[$i]}
     step "$s: refine with $m ($source_dir)"
-    montage=()
-    [[ $m == oracle ]] || montage=(--montage-dir "$out/$s/montages_$m" --montage-count "$montages")
-    "$eval" refine --config "$eval_config" "${eval_set[@]}" --dataset "$dataset" --split "$s" --proposals "$out/$s/proposals.csv" \
+    montage=() row_set=("${oracle_set[@]}")
+    [[ $m == oracle ]] || montage=(--montage-dir "$out/$s/montages_$m" --montage-count "$montages") row_set=("${eval_set[@]}")
+    "$eval" refine --config "$eval_config" "${row_set[@]}" --dataset "$dataset" --split "$s" --proposals "$out/$s/proposals.csv" \
       --critics "$source_dir" --out "$out/$s/$m.csv" "${montage[@]}"
     results+=(--results "$out/$s/$m.csv")
     if [[ $m != oracle && -n $sweep_frames ]]; then
