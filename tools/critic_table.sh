@@ -14,6 +14,9 @@
 #   finetuned128    the demo's schedule from the generic critic at render size 128 (tools/demo.sh's default)
 #   finetuned128_wide  the same on shards of the wide randomisation (configs/datagen/demo_wide.yaml,
 #              seed 11; the online frames take the shards' randomisation), validated on the same samples
+#   pair       tools/demo.sh's default: two fine-tunes from generic at render size 128 on half the
+#              demo schedule (epochs 6, lr step 3; seeds 1 and 2: critics/pair, critics/pair_2),
+#              refined on the mean of both estimates (ensemble.critics); no validation row (two critics)
 # 1. objects: tools/make_demo_objects.py --holdout (PPC_TABLE_OBJ 5: the kettle that no setting of
 #    ppc was chosen on), or PPC_TABLE_MODELS, a BOP models/ folder of your own
 # 2. demo shards of the object (configs/datagen/demo.yaml, seed 11) and an occluded BOP split of it
@@ -45,8 +48,8 @@ done
 [[ $obj =~ ^[1-9][0-9]*$ ]] || { echo "error: PPC_TABLE_OBJ '$obj': one object id" >&2; exit 2; }
 [[ ${#rows[@]} -gt 0 ]] || { echo "error: PPC_TABLE_ROWS is empty" >&2; exit 2; }
 for r in "${rows[@]}"; do
-  case $r in generic | finetuned | scratch | long | finetuned_long | finetuned128 | finetuned128_wide) ;;
-    *) echo "error: PPC_TABLE_ROWS: unknown row '$r' (generic, finetuned, scratch, long, finetuned_long, finetuned128, finetuned128_wide)" >&2; exit 2 ;;
+  case $r in generic | finetuned | scratch | long | finetuned_long | finetuned128 | finetuned128_wide | pair) ;;
+    *) echo "error: PPC_TABLE_ROWS: unknown row '$r' (generic, finetuned, scratch, long, finetuned_long, finetuned128, finetuned128_wide, pair)" >&2; exit 2 ;;
   esac
 done
 [[ $generic == generic || -f $generic ]] || { echo "error: PPC_TABLE_GENERIC $generic: 'generic' or a checkpoint file" >&2; exit 1; }
@@ -97,13 +100,17 @@ finished() { grep -qs '"completed": *true' "$1/summary.json"; }
 critic_of() {  # the critic a row refines with, as --critics and --validate take it
   case $1 in generic) echo "$generic" ;; *) echo "$out/critics/$1" ;; esac
 }
+half_schedule=(--set train.epochs=6 --set train.lr_step_epochs=3)
+trained=()  # the critics to train: each row's own, the pair row's two
 for r in "${rows[@]}"; do
-  [[ $r == generic ]] && continue
+  case $r in generic) ;; pair) trained+=(pair pair_2) ;; *) trained+=("$r") ;; esac
+done
+for r in "${trained[@]}"; do
   dir=$out/critics/$r/$(printf 'obj_%06d' "$obj")
   # A fine-tune is stale once the generic critic it started from has moved on (the pretraining
   # continues between sessions).
   stale=0
-  [[ $r == finetuned* && -f $dir/resolved_config.yaml && $generic_file -nt $dir/resolved_config.yaml ]] && stale=1
+  [[ ( $r == finetuned* || $r == pair* ) && -f $dir/resolved_config.yaml && $generic_file -nt $dir/resolved_config.yaml ]] && stale=1
   if finished "$dir" && [[ $stale == 0 && ${PPC_TABLE_FORCE:-0} != 1 ]]; then
     echo "reusing $dir" >&2
     continue
@@ -124,6 +131,8 @@ for r in "${rows[@]}"; do
     finetuned_long) extra=(--init "$generic" "${long_schedule[@]}" --set model.render_size=128) ;;
     finetuned128) extra=(--init "$generic" --set model.render_size=128) ;;
     finetuned128_wide) extra=(--init "$generic" --set model.render_size=128) shards=$out/shards_wide ;;
+    pair) extra=(--init "$generic" --set model.render_size=128 "${half_schedule[@]}" --set train.seed=1) ;;
+    pair_2) extra=(--init "$generic" --set model.render_size=128 "${half_schedule[@]}" --set train.seed=2) ;;
   esac
   step "critic '$r' of object $obj -> $dir"
   rc=0
@@ -138,6 +147,7 @@ for r in "${rows[@]}"; do
 done
 
 for r in "${rows[@]}"; do
+  [[ $r == pair ]] && continue  # two critics: no one critic to validate
   critic=$(critic_of "$r")
   [[ $r == generic ]] || critic=$critic/$(printf 'obj_%06d' "$obj")
   step "validation of '$r' on $val_samples samples"
@@ -151,9 +161,11 @@ results=(--results "$out/refined/proposals.csv")
 for r in "${rows[@]}" oracle; do
   critics=oracle
   [[ $r == oracle ]] || critics=$(critic_of "$r")
-  step "refine with '$r' ($critics)"
+  ensemble=()
+  [[ $r == pair ]] && ensemble=(--set ensemble.critics="$out/critics/pair_2")
+  step "refine with '$r' ($critics${ensemble:+ and the mean with $out/critics/pair_2})"
   "$eval" refine --config "$root/configs/eval/demo.yaml" --dataset "$data" --split test \
-    --proposals "$out/refined/proposals.csv" --critics "$critics" --out "$out/refined/$r.csv" 2>&1 | tail -n 1 >&2
+    --proposals "$out/refined/proposals.csv" --critics "$critics" "${ensemble[@]}" --out "$out/refined/$r.csv" 2>&1 | tail -n 1 >&2
   results+=(--results "$out/refined/$r.csv")
 done
 step "score"
@@ -166,11 +178,11 @@ out, obj, rows = sys.argv[1], sys.argv[2], sys.argv[3:]
 scores = json.load(open(f"{out}/scores.json"))
 metrics = [("add_s_0.1d", "ADD(-S)"), ("reproj_s_5px", "reproj-s-5px"), ("cm5_deg5_s", "5cm/5deg-s"), ("ar", "AR")]
 n = scores["proposals"]["mean"]["instances"]
-val = {r: json.load(open(f"{out}/val/{r}/validation.json")) for r in rows}
-counts = {r: val[r]["count"] for r in rows}
-if len(set(counts.values())) != 1:
+val = {r: json.load(open(f"{out}/val/{r}/validation.json")) for r in rows if r != "pair"}
+counts = {r: v["count"] for r, v in val.items()}
+if len(set(counts.values())) > 1:
     sys.exit(f"error: the rows were validated on different sample counts {counts}")
-print(f"Object {obj}: validation on {counts[rows[0]]} samples, refinement of {n} instances "
+print(f"Object {obj}: validation on {next(iter(counts.values()), 0)} samples, refinement of {n} instances "
       "(occluded split, proposals perturb --seed 3). Lost: passed with the proposals, failed after.\n")
 print("| critic | Spearman | near | near depth | near joint | " + " | ".join(t for _, t in metrics) +
       " | lost ADD(-S) | lost reproj-s-5px |")

@@ -71,4 +71,22 @@ grep -qs '"completed": true' "$scratch/summary.json" || { echo "the resumed run 
 grep -q '^| scratch |' work/t/critic_table.md || { echo "no scratch row"; cat work/t/critic_table.md; exit 1; }
 run_rows 4
 grep -q "reusing $scratch" work/run4.log || { echo "the finished run was not reused"; exit 1; }
-echo "critic_table.sh: errors before work, oracle 100, generic validated, rerun reuses and agrees, interrupted rows resume"
+# The pair row (tools/demo.sh's default): two critics, seeds 1 and 2, refined on their mean: its
+# refinement is that of --critics pair --set ensemble.critics=pair_2, not of pair alone.
+PPC_BUILD_DIR=$build PPC_TABLE_ROWS="pair" PPC_TABLE_FRAMES=3 PPC_TABLE_SHARD_FRAMES=20 PPC_TABLE_VAL_SAMPLES=24 \
+  PPC_TABLE_TRAIN_SET="$short" bash "$source/tools/critic_table.sh" work/t >work/run5.log 2>&1 || { tail -30 work/run5.log; exit 1; }
+for m in pair:1 pair_2:2; do
+  seed=$(sed -n '/^train:/,/^[a-z]/s/^  seed: *//p' "work/t/critics/${m%%:*}/obj_000005/resolved_config.yaml")
+  [[ $seed == "${m#*:}" ]] || { echo "critic ${m%%:*} has seed '$seed', not ${m#*:}"; exit 1; }
+done
+grep -q '^| pair | *| *| *| *|' work/t/critic_table.md || { echo "no pair row without validation:"; cat work/t/critic_table.md; exit 1; }
+refine() {
+  "$build/eval/ppc_eval" refine --config "$source/configs/eval/demo.yaml" --dataset work/t/data --split test \
+    --proposals work/t/refined/proposals.csv --critics work/t/critics/pair "$@" >work/refine.log 2>&1 || { cat work/refine.log; exit 1; }
+}
+poses() { cut -d, -f1-6 "$1"; }  # the time column is measured, the poses are seeded
+refine --set ensemble.critics=work/t/critics/pair_2 --out work/pair_by_hand.csv
+cmp <(poses work/pair_by_hand.csv) <(poses work/t/refined/pair.csv) || { echo "the pair row is not the ensemble's refinement"; exit 1; }
+refine --out work/pair_alone.csv
+if cmp -s <(poses work/pair_alone.csv) <(poses work/t/refined/pair.csv); then echo "the pair row refined as its first critic alone"; exit 1; fi
+echo "critic_table.sh: errors before work, oracle 100, generic validated, rerun reuses and agrees, interrupted rows resume, the pair row is the ensemble"
