@@ -66,8 +66,12 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
     }
     if (!ensemble.empty()) {
       const std::string path = CriticCheckpointFor(ensemble, fallback, id);
-      PPC_LOG_INFO("object {}: ensemble with {}", id, path);
-      o.ensemble.push_back(std::make_unique<CriticBackend>(path, renderer, o.mesh, o.model.diameter_mm, config.critic));
+      // Same patches: one backend averages both critics (the patches made once); else two backends.
+      if (!o.critic->AddEnsembleMember(path)) {
+        PPC_LOG_INFO("object {}: ensemble with {} (another patch geometry: its own patches)", id, path);
+        o.ensemble.push_back(
+            std::make_unique<CriticBackend>(path, renderer, o.mesh, o.model.diameter_mm, config.critic));
+      }
     }
     PPC_LOG_INFO("object {}: {} vertices, diameter {:.1f} mm{}", id, o.mesh.NumVertices(), o.model.diameter_mm,
                  o.model.symmetric_twin ? ", symmetric (twin refined too)" : "");

@@ -21,8 +21,9 @@ struct EvalObject {
   Eigen::Matrix3Xd points;                // mesh vertices, mm (oracle)
   ObjectModel model;                      // diameter + symmetric twin
   std::unique_ptr<CriticBackend> critic;  // null in oracle mode
-  // More critics of the object (config ensemble.critics): refinement minimises the mean of their
-  // estimates and `critic`'s; empty: `critic` alone.
+  // More critics of the object (config ensemble.critics) of another patch geometry than `critic`:
+  // refinement minimises the mean of their estimates and `critic`'s. One of the same geometry is
+  // averaged inside `critic` instead (CriticBackend::AddEnsembleMember: its patches made once).
   std::vector<std::unique_ptr<CriticBackend>> ensemble;
 };
 

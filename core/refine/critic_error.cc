@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 
 struct CriticBackend::Impl {
   Critic critic{nullptr};
+  std::vector<Critic> members;  // AddEnsembleMember's, same patch geometry
   torch::Device device{torch::kCPU};
 };
 
@@ -44,6 +45,7 @@ CriticBackend::CriticBackend(const std::string& checkpoint,
     patch_.render_size = options.render_size;
   }
   patch_.Check();
+  render_size_override_ = options.render_size;
   max_batch_ = options.max_batch;
   pipeline_ = options.pipeline;
   pipeline_min_chunk_ = options.pipeline_min_chunk;
@@ -57,6 +59,20 @@ CriticBackend::~CriticBackend() = default;
 int CriticBackend::input_size() const { return patch_.input_size; }
 
 std::string CriticBackend::device() const { return impl_->device.str(); }
+
+bool CriticBackend::AddEnsembleMember(const std::string& checkpoint) {
+  CriticContract contract;
+  Critic member = LoadCriticForInference(checkpoint, &contract);
+  if (render_size_override_ > 0) contract.patch.render_size = render_size_override_;
+  if (!(contract.patch == patch_)) return false;
+  member->to(impl_->device);
+  member->eval();
+  impl_->members.push_back(member);
+  PPC_LOG_INFO("critic {}: averaged with the first critic on the same patches", checkpoint);
+  return true;
+}
+
+int CriticBackend::ensemble_size() const { return 1 + static_cast<int>(impl_->members.size()); }
 
 std::vector<PatchPair> CriticBackend::Patches(const cv::Mat& rgb,
                                               const Intrinsics& k,
@@ -88,9 +104,23 @@ std::vector<double> CriticBackend::Forward(const std::vector<PatchPair>& pairs) 
     const size_t end = std::min(pairs.size(), begin + static_cast<size_t>(max_batch_));
     const torch::Tensor obs = RgbToTensor(Images(pairs, begin, end, true)).to(impl_->device);
     const torch::Tensor rend = RgbToTensor(Images(pairs, begin, end, false)).to(impl_->device);
-    const torch::Tensor e = impl_->critic->EstimateError(obs, rend).to(torch::kCPU).to(torch::kFloat64).contiguous();
+    const auto estimate = [&](Critic& c) {
+      return c->EstimateError(obs, rend).to(torch::kCPU).to(torch::kFloat64).contiguous();
+    };
+    const torch::Tensor e = estimate(impl_->critic);
     const double* p = e.data_ptr<double>();
-    errors.insert(errors.end(), p, p + e.numel());
+    if (impl_->members.empty()) {
+      errors.insert(errors.end(), p, p + e.numel());
+    } else {  // as EnsembleErrorFunction sums: the first, then the members in order, divided once
+      std::vector<double> sum(p, p + e.numel());
+      for (Critic& m : impl_->members) {
+        const torch::Tensor em = estimate(m);
+        const double* q = em.data_ptr<double>();
+        for (size_t i = 0; i < sum.size(); ++i) sum[i] += q[i];
+      }
+      for (double& v : sum) v /= static_cast<double>(ensemble_size());
+      errors.insert(errors.end(), sum.begin(), sum.end());
+    }
     ++timing_.forwards;
   }
   timing_.poses += static_cast<long long>(pairs.size());

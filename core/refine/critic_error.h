@@ -49,8 +49,17 @@ class CriticBackend : public ErrorBackend {
 
   // The critic's input patches for `poses` in one observation (for montages and tests).
   std::vector<PatchPair> Patches(const cv::Mat& rgb, const Intrinsics& k, const std::vector<Rigid3d>& poses);
-  // Critic estimates for prepared patch pairs, in chunks of max_batch.
+  // Critic estimates for prepared patch pairs, in chunks of max_batch; with ensemble members, the
+  // mean of this critic's and the members' estimates of the same patches.
   std::vector<double> Forward(const std::vector<PatchPair>& pairs);
+
+  // Adds the critic `checkpoint` to this backend's estimates (each estimate becomes the mean of all
+  // its critics', in the order added, summed from 0 and divided once: the same numbers as an
+  // EnsembleErrorFunction of separate backends) when its patch geometry (after critic.render_size)
+  // is this backend's, so that both critics see the same patches, made once. Returns false and
+  // adds nothing when the geometry differs (use an EnsembleErrorFunction of two backends then).
+  bool AddEnsembleMember(const std::string& checkpoint);
+  int ensemble_size() const;  // critics whose estimates are averaged (1 + members)
 
   int input_size() const;
   // The patch geometry of the candidates: the checkpoint's (critic.render_size may override its
@@ -71,6 +80,7 @@ class CriticBackend : public ErrorBackend {
   int mesh_id_;
   double diameter_mm_;
   PatchGeometry patch_;
+  int render_size_override_ = 0;  // options.render_size, applied to members too
   int max_batch_ = 64;
   bool pipeline_ = true;
   int pipeline_min_chunk_ = 8;

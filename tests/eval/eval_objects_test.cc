@@ -85,6 +85,17 @@ TEST_CASE("EvalObjects.EnsembleObjectiveIsTheMeanOfBothCritics", "[eval]") {
   const std::vector<double> mean = MakeCriticError(o, rgb, k)->Evaluate(poses);
   REQUIRE(mean.size() == 2);
   for (size_t i = 0; i < 2; ++i) CHECK(mean[i] == Approx((a[i] + b[i]) / 2).epsilon(1e-6));
+  // A second critic of the same patch geometry is averaged inside the first backend (the patches
+  // made once): the very same numbers as the two backends' ensemble; one of another geometry is
+  // refused there.
+  EvalObject shared;
+  shared.critic = std::make_unique<CriticBackend>(first, &renderer, o.mesh, o.model.diameter_mm, config.critic);
+  REQUIRE(shared.critic->AddEnsembleMember(second));
+  CHECK(shared.critic->ensemble_size() == 2);
+  CHECK(MakeCriticError(shared, rgb, k)->Evaluate(poses) == mean);
+  testing::UntrainedCritic small;  // 64-px input
+  CHECK_FALSE(shared.critic->AddEnsembleMember(testing::WriteUntrainedCritic(dir.File("small.pt"), small)));
+  CHECK(shared.critic->ensemble_size() == 2);
   // The oracle is no member of an ensemble.
   config.ensemble.critics = "oracle";
   CHECK_THROWS_WITH(config.ensemble.Check(), Catch::Contains("ensemble.critics"));
