@@ -10,7 +10,7 @@
 #   long       the 12-minute schedule from scratch (docs/training.md: 28 x 120 batches, lr step 11,
 #              render size 128)
 #   finetuned_long  the 12-minute schedule from the generic critic, at render size 128 like long
-#              (the generic critic was pretrained at 64; a fine-tune may render at another size)
+#              (the generic critic was pretrained at 64, then at 128 in its phase 2; a fine-tune may render at another size)
 #   finetuned128    the demo's schedule from the generic critic at render size 128 (tools/demo.sh's default)
 #   finetuned128_wide  the same on shards of the wide randomisation (configs/datagen/demo_wide.yaml,
 #              seed 11; the online frames take the shards' randomisation), validated on the same samples

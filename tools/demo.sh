@@ -23,7 +23,7 @@ objects=${PPC_DEMO_OBJECTS:-1,2,3,4}
 test_frames=${PPC_DEMO_TEST_FRAMES:-40}
 init=${PPC_DEMO_INIT:-generic}   # what each per-object critic starts from: generic, none, or a critic file
 # the side the proposal is rendered at before the resize to the 128-px input (model.render_size;
-# 0 = the profile's, input/2): a fine-tune may change it, the generic critic was pretrained at 64
+# 0 = the profile's, input/2): a fine-tune may change it, the generic critic was pretrained at 64, then 128
 render_size=${PPC_DEMO_RENDER_SIZE:-$([[ $init == none ]] && echo 0 || echo 128)}
 [[ $render_size =~ ^[0-9]+$ ]] || { echo "error: PPC_DEMO_RENDER_SIZE '$render_size': a size in px (0 = the profile's)" >&2; exit 2; }
 # the randomisation of the training shards (and of the online frames, which take the shards'):
