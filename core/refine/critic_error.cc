@@ -17,6 +17,17 @@
 namespace ppc {
 namespace fs = std::filesystem;
 
+namespace {
+
+// A checkpoint's patch geometry as this backend feeds it: critic.render_size (> 0) replaces the
+// render size it was trained with.
+PatchGeometry RenderedAt(PatchGeometry patch, int render_size) {
+  if (render_size > 0) patch.render_size = render_size;
+  return patch;
+}
+
+}  // namespace
+
 struct CriticBackend::Impl {
   Critic critic{nullptr};
   std::vector<Critic> members;  // AddEnsembleMember's, same patch geometry
@@ -38,11 +49,10 @@ CriticBackend::CriticBackend(const std::string& checkpoint,
   impl_->critic->to(impl_->device);
   impl_->critic->eval();
   mesh_id_ = renderer->AddMesh(mesh);
-  patch_ = contract.patch;
-  if (options.render_size > 0 && options.render_size != patch_.render_size) {
+  patch_ = RenderedAt(contract.patch, options.render_size);
+  if (patch_.render_size != contract.patch.render_size) {
     PPC_LOG_WARN("critic {}: critic.render_size {} replaces the render size {} px it was trained with", checkpoint,
-                 options.render_size, patch_.render_size);
-    patch_.render_size = options.render_size;
+                 options.render_size, contract.patch.render_size);
   }
   patch_.Check();
   render_size_override_ = options.render_size;
@@ -61,10 +71,9 @@ int CriticBackend::input_size() const { return patch_.input_size; }
 std::string CriticBackend::device() const { return impl_->device.str(); }
 
 bool CriticBackend::AddEnsembleMember(const std::string& checkpoint) {
-  CriticContract contract;
-  Critic member = LoadCriticForInference(checkpoint, &contract);
-  if (render_size_override_ > 0) contract.patch.render_size = render_size_override_;
-  if (!(contract.patch == patch_)) return false;
+  // The geometry first (no weights read): a member of other patches is refused before any load.
+  if (!(RenderedAt(ReadCriticContract(checkpoint).patch, render_size_override_) == patch_)) return false;
+  Critic member = LoadCriticForInference(checkpoint);
   member->to(impl_->device);
   member->eval();
   impl_->members.push_back(member);
