@@ -15,9 +15,26 @@ void SecondOpinionOptions::Check() const {
   PPC_CHECK_MSG(tolerance_px >= 0, "second_opinion.tolerance_px: >= 0");
 }
 
+std::vector<std::string> EnsembleOptions::List() const {
+  std::vector<std::string> list;
+  if (critics.empty()) return list;
+  size_t begin = 0;
+  while (true) {
+    const size_t comma = critics.find(',', begin);
+    std::string entry = critics.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    const size_t first = entry.find_first_not_of(" \t");
+    const size_t last = entry.find_last_not_of(" \t");
+    list.push_back(first == std::string::npos ? "" : entry.substr(first, last - first + 1));
+    if (comma == std::string::npos) return list;
+    begin = comma + 1;
+  }
+}
+
 void EnsembleOptions::Check() const {
-  PPC_CHECK_MSG(critics != "oracle",
-                "ensemble.critics: the oracle is exact, not a critic to average with; name a critic");
+  for (const std::string& c : List()) {
+    PPC_CHECK_MSG(!c.empty(), "ensemble.critics '" + critics + "': an empty entry; separate critics by single commas");
+    PPC_CHECK_MSG(c != "oracle", "ensemble.critics: the oracle is exact, not a critic to average with; name a critic");
+  }
 }
 
 void EvalConfig::Check() const {
@@ -27,6 +44,7 @@ void EvalConfig::Check() const {
   oracle.Check();
   edge_check.Check();
   second_opinion.Check();
+  ensemble.Check();
   PPC_CHECK_GT(montage_patch_size, 0);
   PPC_CHECK_LE(montage_patch_size, 4096);
 }

@@ -34,9 +34,13 @@ struct SecondOpinionOptions {
 };
 
 // More critics in the objective (core/refine/error_function.h EnsembleErrorFunction): refinement
-// minimises the mean of the refining critic's estimate and this one's.
+// minimises the mean of the refining critic's estimate and these ones'.
 struct EnsembleOptions {
-  std::string critics;  // "": off; else 'generic', a checkpoint or a folder of obj_XXXXXX/ critics
+  // "": off; else one or more, comma-separated, each 'generic', a checkpoint or a folder of
+  // obj_XXXXXX/ critics
+  std::string critics;
+  // The entries of `critics` in order (none when off). Check() refuses empty entries and 'oracle'.
+  std::vector<std::string> List() const;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {

@@ -49,9 +49,11 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
                                           const EvalConfig& config,
                                           Renderer* renderer,
                                           const std::string& fallback) {
-  const std::string& ensemble = config.ensemble.critics;
-  PPC_CHECK_MSG(ensemble.empty() || critics != "oracle",
-                "ensemble.critics " + ensemble + " with --critics oracle: the oracle is exact, not averaged");
+  config.ensemble.Check();
+  const std::vector<std::string> ensemble = config.ensemble.List();
+  PPC_CHECK_MSG(
+      ensemble.empty() || critics != "oracle",
+      "ensemble.critics " + config.ensemble.critics + " with --critics oracle: the oracle is exact, not averaged");
   std::map<int, EvalObject> objects;
   for (const int id : obj_ids) {
     EvalObject& o = objects[id];
@@ -64,9 +66,9 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
       o.critic = std::make_unique<CriticBackend>(CriticCheckpointFor(critics, fallback, id), renderer, o.mesh,
                                                  o.model.diameter_mm, config.critic);
     }
-    if (!ensemble.empty()) {
-      const std::string path = CriticCheckpointFor(ensemble, fallback, id);
-      // Same patches: one backend averages both critics (the patches made once); else two backends.
+    for (const std::string& member : ensemble) {
+      const std::string path = CriticCheckpointFor(member, fallback, id);
+      // Same patches: one backend averages the critics (the patches made once); else one backend each.
       if (!o.critic->AddEnsembleMember(path)) {
         PPC_LOG_INFO("object {}: ensemble with {} (another patch geometry: its own patches)", id, path);
         o.ensemble.push_back(

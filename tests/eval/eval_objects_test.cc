@@ -8,9 +8,12 @@
 #include <cstdlib>
 
 #include "core/geometry/so3.h"
+#include "core/io/bop/dataset.h"
+#include "core/io/bop/models_info.h"
 #include "core/render/primitive_meshes.h"
 #include "core/util/errors.h"
 #include "core/util/fs.h"
+#include "tests/support/synthetic_bop.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/untrained_critic.h"
 
@@ -99,6 +102,59 @@ TEST_CASE("EvalObjects.EnsembleObjectiveIsTheMeanOfBothCritics", "[eval]") {
   // The oracle is no member of an ensemble.
   config.ensemble.critics = "oracle";
   CHECK_THROWS_WITH(config.ensemble.Check(), Catch::Contains("ensemble.critics"));
+}
+
+// ensemble.critics as a comma-separated list: LoadEvalObjects puts every entry in the objective (here
+// all of one patch geometry, so all inside the object's one backend), whose estimate is the mean of
+// the three critics' own; empty entries and the oracle are refused.
+TEST_CASE("EvalObjects.EnsembleOfThreeCriticsFromAList", "[eval]") {
+  EnsembleOptions list;
+  CHECK(list.List().empty());
+  list.critics = "a.pt, b/ ,generic";
+  CHECK(list.List() == std::vector<std::string>{"a.pt", "b/", "generic"});
+  list.critics = "a.pt,,b.pt";
+  CHECK_THROWS_WITH(list.Check(), Catch::Contains("empty entry"));
+  list.critics = "a.pt,oracle";
+  CHECK_THROWS_WITH(list.Check(), Catch::Contains("oracle"));
+
+  testing::TempDir dir;
+  testing::SyntheticBop bop(dir.File("ds"));
+  ObjectInfo info;
+  info.diameter_mm = 100.0;
+  bop.AddObject(1, MakeGeodesicSphere(8, 50.0f, Eigen::Vector3f(0.8f, 0.3f, 0.2f)), info);
+  bop.Write();
+  std::vector<std::string> files;
+  for (int i = 0; i < 3; ++i) {
+    testing::UntrainedCritic c;
+    c.input_size = 128;
+    c.width = 0.25;
+    c.fc_bias = 0.2f + 0.2f * static_cast<float>(i);
+    c.seed = 5 + i;
+    files.push_back(testing::WriteUntrainedCritic(dir.File("c" + std::to_string(i) + ".pt"), c));
+  }
+  EvalConfig config;
+  config.critic.device = DeviceChoice::kCpu;
+  config.ensemble.critics = files[1] + "," + files[2];
+  Renderer renderer;
+  const BopDataset dataset(dir.File("ds"));
+  std::map<int, EvalObject> objects = LoadEvalObjects(dataset, {1}, files[0], config, &renderer);
+  const EvalObject& o = objects.at(1);
+  CHECK(o.critic->ensemble_size() == 3);
+  CHECK(o.ensemble.empty());
+  const Intrinsics k{572.4, 573.6, 325.3, 242.0};
+  cv::Mat rgb(480, 640, CV_8UC3);
+  cv::randu(rgb, 0, 255);
+  const std::vector<Rigid3d> poses = {Rigid3d(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 600)),
+                                      Rigid3d(ExpSO3(Eigen::Vector3d(0, 0.2, 0.1)), Eigen::Vector3d(-15, 10, 700))};
+  std::vector<double> sum(poses.size(), 0.0);
+  for (const std::string& f : files) {
+    CriticBackend alone(f, &renderer, o.mesh, o.model.diameter_mm, config.critic);
+    const std::vector<double> e = CriticErrorFunction(&alone, rgb, k).Evaluate(poses);
+    for (size_t i = 0; i < poses.size(); ++i) sum[i] += e[i];
+  }
+  const std::vector<double> mean = MakeCriticError(o, rgb, k)->Evaluate(poses);
+  REQUIRE(mean.size() == poses.size());
+  for (size_t i = 0; i < poses.size(); ++i) CHECK(mean[i] == Approx(sum[i] / 3).epsilon(1e-6));
 }
 
 }  // namespace
