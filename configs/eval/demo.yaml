@@ -3,6 +3,13 @@
 refine:
   iterations: 40
   gradient: forward_random_sign
+  # finite-difference steps 3x the paper's (0.01 rad, 1 px, 0.005): the CPU critics see a 128-px
+  # input, where the paper's 1 px of the 512 reference patch is a quarter pixel and a learned
+  # critic's response to it is mostly its own roughness. Chosen on a tuning split of the demo
+  # objects (seeds 2002/5, not the demo's); measured in docs/demo.md.
+  fd_step_rotation: 0.03     # rad
+  fd_step_lateral_px: 3.0    # px of the 512 reference patch
+  fd_step_log_depth: 0.015
   rotation:
     step: 0.13
     beta1: 0.6

@@ -8,3 +8,7 @@ set_tests_properties(tools/format_check_test PROPERTIES ENVIRONMENT "PPC_SOURCE_
 add_test(NAME tools/critic_table_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/critic_table_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# tools/refine_tune.sh (refinement settings on a tuning split of their own) on 2 frames, generic critic.
+add_test(NAME tools/refine_tune_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/refine_tune_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
