@@ -72,6 +72,7 @@ void RefineOptions::Check() const {
   PPC_CHECK_GT(fd_step_rotation, 0.0);
   PPC_CHECK_GT(fd_step_lateral_px, 0.0);
   PPC_CHECK_GT(fd_step_log_depth, 0.0);
+  fd_schedule.Check();
   rotation.Check();
   lateral.Check();
   depth.Check();

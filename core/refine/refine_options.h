@@ -92,6 +92,7 @@ struct RefineOptions {
   double fd_step_rotation = 0.01;                                // rad, theta_r
   double fd_step_lateral_px = 1.0;                               // px of the reference patch, theta_l
   double fd_step_log_depth = 0.005;                              // theta_d (log depth ratio)
+  StepSchedule fd_schedule;  // multiplier of all three fd steps over the iterations (default flat 1)
   AdamOptions rotation = DefaultRotation();
   MomentumSgdOptions lateral;  // step 1 px, momentum 0.5, flat
   AdamOptions depth = DefaultDepth();
@@ -112,6 +113,7 @@ struct RefineOptions {
     v("fd_step_rotation", fd_step_rotation);
     v("fd_step_lateral_px", fd_step_lateral_px);
     v("fd_step_log_depth", fd_step_log_depth);
+    v("fd_schedule", fd_schedule);
     v("rotation", rotation);
     v("lateral", lateral);
     v("depth", depth);

@@ -115,12 +115,13 @@ double Optimise(const RefineOptions& o, const std::vector<RefineProblem>& proble
   const bool central = o.gradient == GradientScheme::kCentral;
   double error_time = 0.0;
   for (int it = 0; it < o.iterations; ++it) {
+    const Vector6d it_steps = steps * o.fd_schedule.At(it);
     std::vector<FdStencil> stencils(runs->size());
     std::vector<std::vector<Rigid3d>> poses(runs->size());
     for (size_t r = 0; r < runs->size(); ++r) {
       Run& run = (*runs)[r];
       if (run.failed) continue;
-      stencils[r] = MakeStencil(run.theta, steps, central, &run.rng);
+      stencils[r] = MakeStencil(run.theta, it_steps, central, &run.rng);
       for (const Vector6d& p : stencils[r].points) poses[r].push_back(run.param.ToPose(PoseParams::FromVector(p)));
     }
     const double t0 = NowSeconds();

@@ -146,6 +146,48 @@ class BrokenError : public ErrorFunction {
   bool throws_;
 };
 
+// An error function that is flat (the gradient is zero, so theta stays at the proposal) and keeps
+// every batch of poses it is asked for.
+class RecordingFlatError : public ErrorFunction {
+ public:
+  std::vector<double> Evaluate(const std::vector<Rigid3d>& poses) override {
+    batches.push_back(poses);
+    return std::vector<double>(poses.size(), 1.0);
+  }
+  std::vector<std::vector<Rigid3d>> batches;
+};
+
+// refine.fd_schedule multiplies the three finite-difference steps per iteration: the stencil's
+// rotation offsets are fd_step_rotation x the multiplier (as an angle), its depth offsets
+// exp(+-fd_step_log_depth x the multiplier) in z.
+TEST_CASE("Refiner.FiniteDifferenceStepsFollowTheirSchedule", "[refine]") {
+  RefineOptions options;
+  options.iterations = 4;
+  options.fd_step_rotation = 0.01;
+  options.fd_step_log_depth = 0.005;
+  options.fd_schedule.iterations = {0, 2};
+  options.fd_schedule.multipliers = {3.0, 1.0};
+  RecordingFlatError flat;
+  const Rigid3d pose(ExpSO3(Eigen::Vector3d(0.2, -0.1, 0.3)), Eigen::Vector3d(20, -10, 800));
+  RefinePose(pose, kLmCam, kWidth, kHeight, ObjectModel{100.0, {}}, flat, options);
+  REQUIRE(flat.batches.size() == 5);                  // 4 iterations + the final iterate
+  const double multipliers[] = {3.0, 2.0, 1.0, 1.0};  // cosine halfway between the knots at 1
+  for (int it = 0; it < 4; ++it) {
+    const std::vector<Rigid3d>& b = flat.batches[it];
+    REQUIRE(b.size() == 7);
+    double max_angle = 0.0, max_log_z = 0.0;
+    for (size_t i = 1; i < b.size(); ++i) {
+      max_angle = std::max(max_angle, RotationAngleDeg(b[i].rotation * b[0].rotation.transpose()));
+      max_log_z = std::max(max_log_z, std::abs(std::log(b[i].translation.z() / b[0].translation.z())));
+    }
+    INFO("iteration " << it);
+    CHECK(max_angle == Approx(0.01 * multipliers[it] * 180.0 / M_PI).epsilon(1e-6));
+    CHECK(max_log_z == Approx(0.005 * multipliers[it]).epsilon(1e-6));
+  }
+  options.fd_schedule.multipliers = {3.0, 0.0};
+  CHECK_THROWS(options.Check());
+}
+
 TEST_CASE("Refiner.FailingErrorFunctionIsReported", "[refine]") {
   const Rigid3d pose(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 800));
   for (const bool throws : {true, false}) {
