@@ -10,8 +10,12 @@ refine:
   fd_step_rotation: 0.03     # rad
   fd_step_lateral_px: 3.0    # px of the 512 reference patch
   fd_step_log_depth: 0.015
+  # Adam's rotation step 0.02 rad, not the paper's 0.13: a noisy critic's gradient walks the
+  # rotation by about the step each iteration, and these critics are noisy (session 15, chosen on
+  # the same tuning split; docs/demo.md). It suits proposals within ~10 degrees, as the demo's are;
+  # larger initial errors need the paper's step (configs/eval/lm.yaml).
   rotation:
-    step: 0.13
+    step: 0.02
     beta1: 0.6
     beta2: 0.9
     schedule: {iterations: [0, 20], multipliers: [1.0, 0.03]}
