@@ -1,5 +1,6 @@
-# CPU profile (2-core machine, llvmpipe): the paper's optimiser, fewer iterations; the critic's
-# input size comes from its checkpoint (the CPU training profile), rendered at half of it.
+# CPU profile (2-core machine, llvmpipe): the paper's optimiser, fewer iterations, larger
+# finite-difference steps and a smaller rotation step for the noisier CPU critics (both chosen on
+# tools/refine_tune.sh's split); the critic's input size and render size come from its checkpoint.
 refine:
   iterations: 40
   gradient: forward_random_sign
