@@ -75,6 +75,12 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
             std::make_unique<CriticBackend>(path, renderer, o.mesh, o.model.diameter_mm, config.critic));
       }
     }
+    // The shared backend's estimate already is a mean: averaged again with other backends its
+    // critics would weigh less than theirs, so a list mixes no patch geometries.
+    PPC_CHECK_MSG(o.ensemble.empty() || o.critic->ensemble_size() == 1,
+                  fmt::format("ensemble.critics {} for object {}: critics of the first critic's patch geometry and of "
+                              "another one; their mean would weigh them unequally: list critics of one patch geometry",
+                              config.ensemble.critics, id));
     PPC_LOG_INFO("object {}: {} vertices, diameter {:.1f} mm{}", id, o.mesh.NumVertices(), o.model.diameter_mm,
                  o.model.symmetric_twin ? ", symmetric (twin refined too)" : "");
   }

@@ -155,6 +155,10 @@ TEST_CASE("EvalObjects.EnsembleOfThreeCriticsFromAList", "[eval]") {
   const std::vector<double> mean = MakeCriticError(o, rgb, k)->Evaluate(poses);
   REQUIRE(mean.size() == poses.size());
   for (size_t i = 0; i < poses.size(); ++i) CHECK(mean[i] == Approx(sum[i] / 3).epsilon(1e-6));
+  // One of the first critic's patch geometry and one of another: refused (unequal weights).
+  testing::UntrainedCritic small;  // 64-px input
+  config.ensemble.critics = files[1] + "," + testing::WriteUntrainedCritic(dir.File("small.pt"), small);
+  CHECK_THROWS_WITH(LoadEvalObjects(dataset, {1}, files[0], config, &renderer), Catch::Contains("one patch geometry"));
 }
 
 }  // namespace
