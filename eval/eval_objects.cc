@@ -49,7 +49,6 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
                                           const EvalConfig& config,
                                           Renderer* renderer,
                                           const std::string& fallback) {
-  config.ensemble.Check();
   const std::vector<std::string> ensemble = config.ensemble.List();
   PPC_CHECK_MSG(
       ensemble.empty() || critics != "oracle",
