@@ -59,6 +59,7 @@ CriticBackend::CriticBackend(const std::string& checkpoint,
   max_batch_ = options.max_batch;
   pipeline_ = options.pipeline;
   pipeline_min_chunk_ = options.pipeline_min_chunk;
+  test_views_ = options.test_views;
   if (impl_->device.is_cpu() && options.intra_op_threads > 0) torch::set_num_threads(options.intra_op_threads);
   PPC_LOG_INFO("critic {}: input {} px, rendered at {} px (x{} supersampled), zoom {}, device {}", checkpoint,
                patch_.input_size, patch_.render_size, patch_.render_supersample, patch_.zoom_scale, device());
@@ -94,6 +95,12 @@ std::vector<PatchPair> CriticBackend::Patches(const cv::Mat& rgb,
 
 namespace {
 
+// View v of NCHW images (critic.test_views): quarter turn v % 4 about the centre, mirrored when v >= 4.
+torch::Tensor TestView(const torch::Tensor& x, int v) {
+  torch::Tensor y = v >= 4 ? torch::flip(x, {3}) : x;
+  return v % 4 == 0 ? y : torch::rot90(y, v % 4, {2, 3});
+}
+
 // Images [begin, end) of the observed or the rendered patches.
 std::vector<cv::Mat> Images(const std::vector<PatchPair>& pairs, size_t begin, size_t end, bool observed) {
   std::vector<cv::Mat> images;
@@ -113,8 +120,17 @@ std::vector<double> CriticBackend::Forward(const std::vector<PatchPair>& pairs) 
     const size_t end = std::min(pairs.size(), begin + static_cast<size_t>(max_batch_));
     const torch::Tensor obs = RgbToTensor(Images(pairs, begin, end, true)).to(impl_->device);
     const torch::Tensor rend = RgbToTensor(Images(pairs, begin, end, false)).to(impl_->device);
+    // The mean over the test views (critic.test_views), all of them in one forward pass.
     const auto estimate = [&](Critic& c) {
-      return c->EstimateError(obs, rend).to(torch::kCPU).to(torch::kFloat64).contiguous();
+      if (test_views_ == 1) return c->EstimateError(obs, rend).to(torch::kCPU).to(torch::kFloat64).contiguous();
+      std::vector<torch::Tensor> o, r;
+      for (int i = 0; i < test_views_; ++i) {
+        const int v = test_views_ == 2 ? 2 * i : i;  // 2 views: as is and turned 180 degrees
+        o.push_back(TestView(obs, v));
+        r.push_back(TestView(rend, v));
+      }
+      const torch::Tensor e = c->EstimateError(torch::cat(o), torch::cat(r)).to(torch::kCPU).to(torch::kFloat64);
+      return e.view({test_views_, obs.size(0)}).mean(0).contiguous();
     };
     const torch::Tensor e = estimate(impl_->critic);
     const double* p = e.data_ptr<double>();

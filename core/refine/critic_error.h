@@ -50,7 +50,8 @@ class CriticBackend : public ErrorBackend {
   // The critic's input patches for `poses` in one observation (for montages and tests).
   std::vector<PatchPair> Patches(const cv::Mat& rgb, const Intrinsics& k, const std::vector<Rigid3d>& poses);
   // Critic estimates for prepared patch pairs, in chunks of max_batch; with ensemble members, the
-  // mean of this critic's and the members' estimates of the same patches.
+  // mean of this critic's and the members' estimates of the same patches; with critic.test_views
+  // > 1, each critic's estimate is its mean over those views.
   std::vector<double> Forward(const std::vector<PatchPair>& pairs);
 
   // Adds the critic `checkpoint` to this backend's estimates (each estimate becomes the mean of all
@@ -84,6 +85,7 @@ class CriticBackend : public ErrorBackend {
   int max_batch_ = 64;
   bool pipeline_ = true;
   int pipeline_min_chunk_ = 8;
+  int test_views_ = 1;  // options.test_views
   CriticTiming timing_;
 };
 

@@ -23,6 +23,12 @@ struct CriticErrorOptions {
   bool pipeline = true;
   int pipeline_min_chunk = 7;
   int intra_op_threads = 1;  // torch CPU threads (0: torch's default); 1 leaves a core to the renderer
+  // Test-time views: each estimate is the mean of the critic's estimates of the same patch pair
+  // turned about its centre (both images alike, which keeps every reprojection distance): 1 = as
+  // is; 2 = and turned 180 degrees; 4 = the four quarter turns; 8 = those and their mirror images.
+  // A turn is another camera roll of the same object (in the training distribution); a mirror
+  // image is another object, for critics trained on many. Costs that many forward passes.
+  int test_views = 1;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -32,6 +38,7 @@ struct CriticErrorOptions {
     v("pipeline", pipeline);
     v("pipeline_min_chunk", pipeline_min_chunk);
     v("intra_op_threads", intra_op_threads);
+    v("test_views", test_views);
   }
 };
 

@@ -98,5 +98,59 @@ TEST_CASE("CriticBackend.PatchesFollowTheCheckpointsContract", "[refine]") {
   CHECK(CriticBackend(checkpoint, &renderer, mesh, 100.0, options).patch().render_size == 48);
 }
 
+// critic.test_views: each estimate is the mean of the plain estimates of the same pair turned by
+// quarter turns (counter-clockwise, as torch::rot90 turns dims {2, 3}) and, for 8, mirrored left
+// to right first; the turned pairs made here by OpenCV, independently of the backend's tensors.
+TEST_CASE("CriticBackend.TestViewsAverageTurnedAndMirroredPatches", "[refine]") {
+  testing::TempDir dir;
+  Rng rng = testing::SeededRng("CriticBackend.TestViewsAverageTurnedAndMirroredPatches");
+  testing::UntrainedCritic tiny;
+  tiny.fc_bias = 0.3f;      // fc ReLUs that pass something ...
+  tiny.weight_gain = 2.0f;  // ... and weights that make the estimate depend on the patches
+  const std::string checkpoint = testing::WriteUntrainedCritic(dir.File("critic.pt"), tiny);
+  Renderer renderer;
+  const Mesh mesh = MakeGeodesicSphere(8, 50.0f, Eigen::Vector3f(0.8f, 0.3f, 0.2f));
+  const Intrinsics k{572.4, 573.6, 325.3, 242.0};
+  cv::Mat image(480, 640, CV_8UC3);
+  cv::randu(image, 0, 255);
+  CriticErrorOptions options;
+  options.device = DeviceChoice::kCpu;
+  CriticBackend plain(checkpoint, &renderer, mesh, 100.0, options);
+  const std::vector<PatchPair> pairs = plain.Patches(image, k, Candidates(rng, 5));
+  const auto view = [](const cv::Mat& m, int v) {
+    cv::Mat out = m.clone();
+    if (v >= 4) cv::flip(m, out, 1);
+    static const int kTurn[] = {0, cv::ROTATE_90_COUNTERCLOCKWISE, cv::ROTATE_180, cv::ROTATE_90_CLOCKWISE};
+    if (v % 4 != 0) cv::rotate(out.clone(), out, kTurn[v % 4]);
+    return out;
+  };
+  const std::vector<double> as_is = plain.Forward(pairs);
+  for (int views : {2, 4, 8}) {
+    CAPTURE(views);
+    std::vector<double> expected(pairs.size(), 0.0);
+    const std::vector<int> which = views == 2   ? std::vector<int>{0, 2}
+                                   : views == 4 ? std::vector<int>{0, 1, 2, 3}
+                                                : std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7};
+    for (int v : which) {
+      std::vector<PatchPair> turned;
+      for (const PatchPair& p : pairs) turned.push_back({view(p.observed, v), view(p.rendered, v)});
+      const std::vector<double> e = plain.Forward(turned);
+      for (size_t i = 0; i < e.size(); ++i) expected[i] += e[i] / views;
+    }
+    CriticErrorOptions with = options;
+    with.test_views = views;
+    CriticBackend backend(checkpoint, &renderer, mesh, 100.0, with);
+    const std::vector<double> got = backend.Forward(pairs);
+    REQUIRE(got.size() == pairs.size());
+    for (size_t i = 0; i < got.size(); ++i) CHECK(got[i] == Approx(expected[i]).epsilon(1e-5));
+    // This critic is not invariant to the turns: the views change the estimates.
+    double differ = 0;
+    for (size_t i = 0; i < got.size(); ++i) differ = std::max(differ, std::abs(got[i] - as_is[i]));
+    CHECK(differ > 1e-4);  // 5e-4 here; 20 times the tolerance of the equalities above
+  }
+  options.test_views = 3;
+  CHECK_THROWS(options.Check());
+}
+
 }  // namespace
 }  // namespace ppc

@@ -20,6 +20,11 @@ std::string WriteUntrainedCritic(const std::string& path, const UntrainedCritic&
       if (p.key().find("fc") != std::string::npos && p.key().find("bias") != std::string::npos)
         p.value().fill_(*c.fc_bias);
   }
+  if (c.weight_gain != 1.0f) {
+    torch::NoGradGuard no_grad;
+    for (auto& p : critic->named_parameters())
+      if (p.key().find("weight") != std::string::npos && p.value().dim() > 1) p.value().mul_(c.weight_gain);
+  }
   CheckpointState state;
   state.patch = o.Patches(c.zoom_scale, 512);
   SaveCheckpoint(path, critic, nullptr, state);

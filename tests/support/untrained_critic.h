@@ -17,6 +17,8 @@ struct UntrainedCritic {
   uint64_t seed = 3;             // torch::manual_seed before the weights are drawn
   std::optional<float> fc_bias;  // set every fc layer's bias to this (an untrained network's
                                  // fc ReLUs can pass nothing, its estimate one constant)
+  float weight_gain = 1.0f;      // multiply every weight (not biases, not batch norm) by this: an
+                                 // untrained network that responds to its input more than a little
 };
 
 // Writes the weights-only checkpoint of `c` to `path` and returns `path`.
