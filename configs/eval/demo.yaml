@@ -1,6 +1,7 @@
 # CPU profile (2-core machine, llvmpipe): the paper's optimiser, fewer iterations, larger
-# finite-difference steps and a smaller rotation step for the noisier CPU critics (both chosen on
-# tools/refine_tune.sh's split); the critic's input size and render size come from its checkpoint.
+# finite-difference steps, a smaller rotation step and the critic averaged over turned views, for
+# the noisier CPU critics (all chosen on tools/refine_tune.sh's split); the critic's input size and
+# render size come from its checkpoint.
 refine:
   iterations: 40
   gradient: forward_random_sign
@@ -33,6 +34,10 @@ critic:
   render_size: 0
   max_batch: 32
   device: cpu
+  # each estimate the mean over the four quarter turns of the patch pair (session 16, chosen on
+  # the tuning split: the CPU critics' noise differs between turns, the true error does not);
+  # 2.1-2.5x the refinement time of one view. docs/demo.md "Test views".
+  test_views: 4
 renderer:
   require_gpu: false
   max_width: 512
