@@ -136,7 +136,7 @@ for m in "${members[@]}"; do critic_summaries+=("$out/$m"/obj_*/summary.json); d
 # the second critic of each object enters the objective (the mean of both estimates), each critic
 # on 2 of configs/eval/demo.yaml's 4 test views (as is, turned 180 degrees): the same 4 forward
 # passes per candidate as every single-critic row, and the demo within 20 minutes (4 views each
-# took 384 s instead of 212 s for both refinements; docs/demo.md "Test views")
+# took 384 s instead of 235 s for both refinements; docs/demo.md "Test views")
 ensemble_set=()
 [[ ${#members[@]} == 2 ]] && ensemble_set=(--set ensemble.critics="$out/${members[1]}" --set critic.test_views=2)
 # The two refinements run side by side (each is mostly one thread): the zero-shot one in the
