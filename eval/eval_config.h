@@ -39,12 +39,16 @@ struct EnsembleOptions {
   // "": off; else one or more, comma-separated, each 'generic', a checkpoint or a folder of
   // obj_XXXXXX/ critics
   std::string critics;
+  // With critics on: every critic's test views (critic.test_views' meaning), so that an ensemble
+  // can spend the forward passes of one critic's views on several critics; 0: critic.test_views.
+  int test_views = 0;
   // The entries of `critics` in order (none when off). Check() refuses empty entries and 'oracle'.
   std::vector<std::string> List() const;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
     v("critics", critics);
+    v("test_views", test_views);
   }
 };
 

@@ -53,6 +53,9 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
   PPC_CHECK_MSG(
       ensemble.empty() || critics != "oracle",
       "ensemble.critics " + config.ensemble.critics + " with --critics oracle: the oracle is exact, not averaged");
+  // An ensemble's critics run on ensemble.test_views views each (0: critic.test_views).
+  CriticErrorOptions critic_options = config.critic;
+  if (!ensemble.empty() && config.ensemble.test_views > 0) critic_options.test_views = config.ensemble.test_views;
   std::map<int, EvalObject> objects;
   for (const int id : obj_ids) {
     EvalObject& o = objects[id];
@@ -63,7 +66,7 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
     o.points = o.mesh.vertices.cast<double>();
     if (critics != "oracle") {
       o.critic = std::make_unique<CriticBackend>(CriticCheckpointFor(critics, fallback, id), renderer, o.mesh,
-                                                 o.model.diameter_mm, config.critic);
+                                                 o.model.diameter_mm, critic_options);
     }
     for (const std::string& member : ensemble) {
       const std::string path = CriticCheckpointFor(member, fallback, id);
@@ -71,7 +74,7 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
       if (!o.critic->AddEnsembleMember(path)) {
         PPC_LOG_INFO("object {}: ensemble with {} (another patch geometry: its own patches)", id, path);
         o.ensemble.push_back(
-            std::make_unique<CriticBackend>(path, renderer, o.mesh, o.model.diameter_mm, config.critic));
+            std::make_unique<CriticBackend>(path, renderer, o.mesh, o.model.diameter_mm, critic_options));
       }
     }
     // The shared backend's estimate already is a mean: averaged again with other backends its

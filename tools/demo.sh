@@ -134,11 +134,10 @@ else mv "$out/proposals.new.csv" "$out/proposals.csv"; fi
 critic_summaries=()
 for m in "${members[@]}"; do critic_summaries+=("$out/$m"/obj_*/summary.json); done
 # the second critic of each object enters the objective (the mean of both estimates), each critic
-# on 2 of configs/eval/demo.yaml's 4 test views (as is, turned 180 degrees): the same 4 forward
-# passes per candidate as every single-critic row, and the demo within 20 minutes (4 views each
-# took 384 s instead of 235 s for both refinements; docs/demo.md "Test views")
+# on configs/eval/demo.yaml's ensemble.test_views (2 of the single critic's 4 views: the same
+# forward passes per candidate, and the demo within 20 minutes; docs/demo.md "Test views")
 ensemble_set=()
-[[ ${#members[@]} == 2 ]] && ensemble_set=(--set ensemble.critics="$out/${members[1]}" --set critic.test_views=2)
+[[ ${#members[@]} == 2 ]] && ensemble_set=(--set ensemble.critics="$out/${members[1]}")
 # The two refinements run side by side (each is mostly one thread): the zero-shot one in the
 # background with its own log, printed when it is done.
 step "refine with the per-object critics, and beside it with the generic critic alone (zero-shot: no training on these objects)"

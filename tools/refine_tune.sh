@@ -7,8 +7,7 @@
 #    kept when present
 # 2. proposals as the demo makes them (ppc_eval perturb: 8 deg, 3 %, 6 %), seed 5 (the demo's is 3)
 # 3. ppc_eval refine with PPC_TUNE_CRITICS (default demo_out/critics) and ensemble.critics
-#    PPC_TUNE_ENSEMBLE (default demo_out/critics_2, "" for none; with critics 'oracle' none; with
-#    an ensemble critic.test_views=2, as tools/demo.sh refines its pair), under
+#    PPC_TUNE_ENSEMBLE (default demo_out/critics_2, "" for none; with critics 'oracle' none), under
 #    the config (row 'config': PPC_TUNE_CONFIG, default configs/eval/demo.yaml, as it is) and under
 #    each NAME's --set overrides on top of it
 # 4. ppc_eval score of all rows; OUT/tune_table.md: ADD(-S), reproj-s-5px, 5cm/5deg-s, AR, the
@@ -59,9 +58,7 @@ fi
 results=(--results "$out/proposals.csv")
 for i in "${!names[@]}"; do
   flags=()
-  # with an ensemble, each critic on 2 test views as tools/demo.sh runs its pair (a NAME's own
-  # critic.test_views comes after and wins)
-  [[ -n $ensemble ]] && flags+=(--set ensemble.critics="$ensemble" --set critic.test_views=2)
+  [[ -n $ensemble ]] && flags+=(--set ensemble.critics="$ensemble")
   read -r -a kvs <<< "${sets[$i]}"  # split on blanks, no globbing ("[0,20,40]" stays a list)
   for kv in "${kvs[@]}"; do flags+=(--set "$kv"); done
   echo "== ${names[$i]}: ${sets[$i]:-(the config as it is)}"

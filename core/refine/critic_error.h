@@ -60,7 +60,8 @@ class CriticBackend : public ErrorBackend {
   // is this backend's, so that both critics see the same patches, made once. Returns false and
   // adds nothing when the geometry differs (use an EnsembleErrorFunction of two backends then).
   bool AddEnsembleMember(const std::string& checkpoint);
-  int ensemble_size() const;  // critics whose estimates are averaged (1 + members)
+  int ensemble_size() const;                      // critics whose estimates are averaged (1 + members)
+  int test_views() const { return test_views_; }  // views each critic's estimate averages
 
   int input_size() const;
   // The patch geometry of the candidates: the checkpoint's (critic.render_size may override its

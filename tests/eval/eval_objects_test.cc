@@ -155,6 +155,21 @@ TEST_CASE("EvalObjects.EnsembleOfThreeCriticsFromAList", "[eval]") {
   const std::vector<double> mean = MakeCriticError(o, rgb, k)->Evaluate(poses);
   REQUIRE(mean.size() == poses.size());
   for (size_t i = 0; i < poses.size(); ++i) CHECK(mean[i] == Approx(sum[i] / 3).epsilon(1e-6));
+  // ensemble.test_views: the views of every critic of an ensemble (0: critic.test_views); a single
+  // critic keeps critic.test_views.
+  config.critic.test_views = 4;
+  config.ensemble.test_views = 2;
+  CHECK(LoadEvalObjects(dataset, {1}, files[0], config, &renderer).at(1).critic->test_views() == 2);
+  config.ensemble.test_views = 0;
+  CHECK(LoadEvalObjects(dataset, {1}, files[0], config, &renderer).at(1).critic->test_views() == 4);
+  config.ensemble.test_views = 2;
+  const std::string ensemble_critics = config.ensemble.critics;
+  config.ensemble.critics = "";
+  CHECK(LoadEvalObjects(dataset, {1}, files[0], config, &renderer).at(1).critic->test_views() == 4);
+  config.ensemble.test_views = 3;
+  CHECK_THROWS_WITH(config.ensemble.Check(), Catch::Contains("ensemble.test_views"));
+  config.ensemble.test_views = 0;
+  config.ensemble.critics = ensemble_critics;
   // One of the first critic's patch geometry and one of another: refused (unequal weights).
   testing::UntrainedCritic small;  // 64-px input
   config.ensemble.critics = files[1] + "," + testing::WriteUntrainedCritic(dir.File("small.pt"), small);
