@@ -35,7 +35,7 @@ void EnsembleOptions::Check() const {
     PPC_CHECK_MSG(!c.empty(), "ensemble.critics '" + critics + "': an empty entry; separate critics by single commas");
     PPC_CHECK_MSG(c != "oracle", "ensemble.critics: the oracle is exact, not a critic to average with; name a critic");
   }
-  PPC_CHECK_MSG(test_views == 0 || test_views == 1 || test_views == 2 || test_views == 4 || test_views == 8,
+  PPC_CHECK_MSG(test_views == 0 || IsTestViewCount(test_views),
                 "ensemble.test_views: 0 (critic.test_views), 1, 2, 4 or 8");
 }
 

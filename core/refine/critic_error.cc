@@ -120,16 +120,21 @@ std::vector<double> CriticBackend::Forward(const std::vector<PatchPair>& pairs) 
     const size_t end = std::min(pairs.size(), begin + static_cast<size_t>(max_batch_));
     const torch::Tensor obs = RgbToTensor(Images(pairs, begin, end, true)).to(impl_->device);
     const torch::Tensor rend = RgbToTensor(Images(pairs, begin, end, false)).to(impl_->device);
-    // The mean over the test views (critic.test_views), all of them in one forward pass.
-    const auto estimate = [&](Critic& c) {
-      if (test_views_ == 1) return c->EstimateError(obs, rend).to(torch::kCPU).to(torch::kFloat64).contiguous();
+    // The test views (critic.test_views) stacked once for every critic: each critic's estimate is
+    // its mean over them, all in one forward pass.
+    torch::Tensor obs_views = obs, rend_views = rend;
+    if (test_views_ > 1) {
       std::vector<torch::Tensor> o, r;
       for (int i = 0; i < test_views_; ++i) {
         const int v = test_views_ == 2 ? 2 * i : i;  // 2 views: as is and turned 180 degrees
         o.push_back(TestView(obs, v));
         r.push_back(TestView(rend, v));
       }
-      const torch::Tensor e = c->EstimateError(torch::cat(o), torch::cat(r)).to(torch::kCPU).to(torch::kFloat64);
+      obs_views = torch::cat(o);
+      rend_views = torch::cat(r);
+    }
+    const auto estimate = [&](Critic& c) {
+      const torch::Tensor e = c->EstimateError(obs_views, rend_views).to(torch::kCPU).to(torch::kFloat64);
       return e.view({test_views_, obs.size(0)}).mean(0).contiguous();
     };
     const torch::Tensor e = estimate(impl_->critic);

@@ -8,6 +8,9 @@
 
 namespace ppc {
 
+// A test-view count critic.test_views accepts: 1, 2, 4 or 8.
+inline bool IsTestViewCount(int views) { return views == 1 || views == 2 || views == 4 || views == 8; }
+
 // How a trained critic is run. What it is fed (zoom, sizes, supersampling) is its checkpoint's
 // contract (core/geometry/patch_geometry.h), not an option here.
 struct CriticErrorOptions {

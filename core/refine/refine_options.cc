@@ -86,8 +86,7 @@ void CriticErrorOptions::Check() const {
   PPC_CHECK_GT(max_batch, 0);
   PPC_CHECK_GT(pipeline_min_chunk, 0);
   PPC_CHECK_GE(intra_op_threads, 0);
-  PPC_CHECK_MSG(test_views == 1 || test_views == 2 || test_views == 4 || test_views == 8,
-                "critic.test_views: 1, 2, 4 or 8");
+  PPC_CHECK_MSG(IsTestViewCount(test_views), "critic.test_views: 1, 2, 4 or 8");
 }
 
 void EdgeCheckOptions::Check() const {

@@ -14,16 +14,14 @@ std::string WriteUntrainedCritic(const std::string& path, const UntrainedCritic&
   o.width = c.width;
   o.fc_hidden = c.fc_hidden;
   Critic critic(o);
-  if (c.fc_bias) {
+  {
     torch::NoGradGuard no_grad;
-    for (auto& p : critic->named_parameters())
-      if (p.key().find("fc") != std::string::npos && p.key().find("bias") != std::string::npos)
-        p.value().fill_(*c.fc_bias);
-  }
-  if (c.weight_gain != 1.0f) {
-    torch::NoGradGuard no_grad;
-    for (auto& p : critic->named_parameters())
-      if (p.key().find("weight") != std::string::npos && p.value().dim() > 1) p.value().mul_(c.weight_gain);
+    for (auto& p : critic->named_parameters()) {
+      const bool bias = p.key().find("bias") != std::string::npos;
+      if (c.fc_bias && bias && p.key().find("fc") != std::string::npos) p.value().fill_(*c.fc_bias);
+      if (c.weight_gain != 1.0f && p.key().find("weight") != std::string::npos && p.value().dim() > 1)
+        p.value().mul_(c.weight_gain);
+    }
   }
   CheckpointState state;
   state.patch = o.Patches(c.zoom_scale, 512);
