@@ -72,6 +72,7 @@ class RefineRun {
   void WriteOutputs(ShardManifest manifest, double t0) const;
   void MaybeWriteMontage(const FrameData& f, size_t row, const RefineResult& r);
   void WriteSummary(double wall_s) const;
+  void AddTrace(const PoseEstimate& proposal, const RefineStats& stats);
   Renderer* renderer() {
     if (!renderer_) renderer_ = std::make_unique<Renderer>(config_.renderer);
     return renderer_.get();
@@ -96,7 +97,24 @@ class RefineRun {
   std::unique_ptr<RefineChecks> checks_;  // config.edge_check, config.second_opinion
   RunTotals totals_;
   int montages_written_ = 0;
+  std::string trace_;  // --trace's lines, in the order the rows were refined
 };
+
+constexpr char kTraceHeader[] = "scene_id,im_id,obj_id,est_line,twin,iteration,estimated_error_px,R,t";
+
+// --trace: one line per iterate of the kept run: iteration 0 is its start (the proposal, or its
+// symmetric twin when twin is 1), the last the pose after the last step; the estimate is the
+// objective's value there (the stencil's centre).
+void RefineRun::AddTrace(const PoseEstimate& p, const RefineStats& stats) {
+  for (size_t i = 0; i < stats.iterates.size(); ++i) {
+    const double e = i < stats.errors.size() ? stats.errors[i] : stats.final_error;
+    const Eigen::Matrix3d& r = stats.iterates[i].rotation;
+    const Eigen::Vector3d& t = stats.iterates[i].translation;
+    trace_ += fmt::format("{},{},{},{},{},{},{},{} {} {} {} {} {} {} {} {},{} {} {}\n", p.scene_id, p.im_id, p.obj_id,
+                          p.line_no, stats.used_twin ? 1 : 0, i, e, r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1),
+                          r(1, 2), r(2, 0), r(2, 1), r(2, 2), t.x(), t.y(), t.z());
+  }
+}
 
 void RefineRun::MaybeWriteMontage(const FrameData& f, size_t row, const RefineResult& r) {
   if (args_.montage_dir.empty() || montages_written_ >= args_.montage_count) return;
@@ -190,6 +208,7 @@ void RefineRun::RefineFrames(std::vector<FrameData>& frames) {
     totals_.final_errors.push_back(r.stats.final_error);
     const FrameData& f = frames[where[i].first];
     const PoseEstimate& p = proposals_[where[i].second];
+    if (!args_.trace.empty()) AddTrace(p, r.stats);
     if (checks_->enabled() && !checks_->Keep(f.rgb, f.camera.k, p.obj_id, p.cam_from_model, out.cam_from_model))
       out.cam_from_model = p.cam_from_model;
     MaybeWriteMontage(frames[where[i].first], where[i].second, r);
@@ -290,6 +309,7 @@ void RefineRun::WriteOutputs(ShardManifest manifest, double t0) const {
   std::vector<PoseEstimate> rows;
   for (const size_t i : rows_) rows.push_back(refined_[i]);
   WriteResultsCsv(rows, args_.out);
+  if (!args_.trace.empty()) WriteFileAtomic(args_.trace, std::string(kTraceHeader) + "\n" + trace_);
   if (args_.num_shards > 0) {
     manifest.csv_hash = ContentHash(ReadFile(args_.out));
     WriteShardManifest(manifest, args_.out);
@@ -381,6 +401,9 @@ void SetupRefine(CLI::App& app) {
                   "run folder (without it such an object is an error)");
   sub->add_option("--out", opt->out, "refined poses, BOP results CSV")->required();
   sub->add_option("--montage-dir", opt->montage_dir, "write iterate montages (PNG) here");
+  sub->add_option("--trace", opt->trace,
+                  "write every iterate of every refinement here (CSV: scene_id, im_id, obj_id, est_line, twin, "
+                  "iteration, estimated_error_px, R, t)");
   sub->add_option("--montage-count", opt->montage_count, "number of montages")->check(IntInRange(0, 100000));
   sub->add_option("--batch-frames", opt->batch_frames, "frames refined jointly (batched)")->check(IntInRange(1, 4096));
   sub->add_option("--num-shards", opt->num_shards,

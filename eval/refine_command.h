@@ -43,6 +43,7 @@ struct RefineCommandOptions {
   std::string fallback;            // critic of the objects DIR has none for ("generic", a checkpoint, a run)
   std::string out;                 // refined BOP results CSV
   std::string montage_dir;         // empty: no montages
+  std::string trace;               // empty: none; else a CSV of every refinement iterate (pose, estimate)
   int montage_count = 4;
   int batch_frames = 1;  // frames refined jointly
   int num_shards = 0;    // > 0: refine shard `shard_index` only (eval/refine_shards.h)

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -152,6 +153,61 @@ TEST_CASE("RefineCommand.TimeIsTheWholeMethodPerImage", "[eval]") {
   const std::vector<PoseEstimate> alone = ReadResultsCsv(o.out);
   CHECK(alone[0].time_s < 0.5);
   CHECK(alone[0].time_s == alone[1].time_s);
+}
+
+TEST_CASE("RefineCommand.TraceHoldsEveryIterateOfEveryRow", "[eval]") {
+  // --trace: per row, the start (the proposal), every iterate and the final pose with the
+  // objective's value; a row outside the image is not refined and has no lines.
+  testing::TempDir tmp;
+  Rng rng = testing::SeededRng("RefineCommand.TraceHoldsEveryIterateOfEveryRow");
+  const std::vector<Rigid3d> gts = MakeDataset(tmp.File("ds"), 3, rng);
+  std::vector<PoseEstimate> proposals;
+  for (int im = 0; im < 3; ++im) {
+    PoseEstimate p{1, im, 1, 1.0, gts[im], -1.0};
+    p.cam_from_model.rotation = ExpSO3(Eigen::Vector3d(0.08, 0.05, -0.06)) * gts[im].rotation;
+    p.cam_from_model.translation *= 1.04;
+    proposals.push_back(p);
+  }
+  proposals[1].cam_from_model.translation = Eigen::Vector3d(9000, 0, 500);  // outside the image
+  WriteResultsCsv(proposals, tmp.File("proposals.csv"));
+  RefineCommandOptions o;
+  o.dataset = tmp.File("ds");
+  o.proposals = tmp.File("proposals.csv");
+  o.out = tmp.File("refined.csv");
+  o.trace = tmp.File("trace.csv");
+  o.overrides = {"refine.iterations=12"};
+  REQUIRE(RunRefine(o) == 0);
+  const std::vector<PoseEstimate> refined = ReadResultsCsv(o.out);
+  std::istringstream in(ReadFile(o.trace));
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "scene_id,im_id,obj_id,est_line,twin,iteration,estimated_error_px,R,t");
+  std::map<int, std::vector<std::pair<double, Rigid3d>>> by_image;  // im_id -> (estimate, pose) per iteration
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    REQUIRE(f.size() == 9u);
+    const int im = std::stoi(f[1]);
+    CHECK(std::stoi(f[3]) == im + 2);  // the proposal's line in its file (header = line 1)
+    CHECK(f[4] == "0");
+    CHECK(std::stoi(f[5]) == static_cast<int>(by_image[im].size()));
+    Rigid3d pose;
+    std::istringstream r(f[7]), t(f[8]);
+    for (int i = 0; i < 9; ++i) r >> pose.rotation(i / 3, i % 3);
+    for (int i = 0; i < 3; ++i) t >> pose.translation(i);
+    by_image[im].emplace_back(std::stod(f[6]), pose);
+  }
+  REQUIRE(by_image.size() == 2u);
+  CHECK(by_image.count(1) == 0);
+  for (const auto& [im, its] : by_image) {
+    INFO("image " << im);
+    REQUIRE(its.size() == 13u);  // the start, 11 more iterates, the pose after the 12th step
+    CHECK((its.front().second.translation - proposals[im].cam_from_model.translation).norm() < 1e-9);
+    CHECK((its.back().second.translation - refined[im].cam_from_model.translation).norm() < 1e-9);
+    CHECK(RotationAngleDeg(its.back().second.rotation * refined[im].cam_from_model.rotation.transpose()) < 1e-6);
+    CHECK(its.back().first < 0.5 * its.front().first);  // the oracle's estimate falls
+  }
 }
 
 TEST_CASE("RefineCommand.BadConfigKeyIsRejected", "[eval]") {
