@@ -15,6 +15,8 @@ void SecondOpinionOptions::Check() const {
   PPC_CHECK_MSG(tolerance_px >= 0, "second_opinion.tolerance_px: >= 0");
 }
 
+void ViewCheckOptions::Check() const { PPC_CHECK_MSG(tolerance_px >= 0, "view_check.tolerance_px: >= 0"); }
+
 std::vector<std::string> EnsembleOptions::List() const {
   std::vector<std::string> list;
   if (critics.empty()) return list;
@@ -39,6 +41,10 @@ void EnsembleOptions::Check() const {
                 "ensemble.test_views: 0 (critic.test_views), 1, 2, 4 or 8");
 }
 
+int EvalConfig::RefiningTestViews() const {
+  return !ensemble.List().empty() && ensemble.test_views > 0 ? ensemble.test_views : critic.test_views;
+}
+
 void EvalConfig::Check() const {
   refine.Check();
   critic.Check();
@@ -47,6 +53,10 @@ void EvalConfig::Check() const {
   edge_check.Check();
   second_opinion.Check();
   ensemble.Check();
+  view_check.Check();
+  PPC_CHECK_MSG(!view_check.enabled || !HeldOutViews(RefiningTestViews()).empty(),
+                "view_check.enabled: the refining critics average all 8 views (critic.test_views or "
+                "ensemble.test_views 8), none is left to check on; use 1, 2 or 4");
   PPC_CHECK_GT(montage_patch_size, 0);
   PPC_CHECK_LE(montage_patch_size, 4096);
 }

@@ -33,6 +33,19 @@ struct SecondOpinionOptions {
   }
 };
 
+// The refining critics' own say on each refined pose, on the views of the patch pair the
+// objective did not average (HeldOutViews of its test views; eval/refine_checks.h).
+struct ViewCheckOptions {
+  bool enabled = false;
+  double tolerance_px = 0.0;  // refined kept when its held-out estimate <= the proposal's + this
+  void Check() const;
+  template <class V>
+  void VisitFields(V& v) {
+    v("enabled", enabled);
+    v("tolerance_px", tolerance_px);
+  }
+};
+
 // More critics in the objective (core/refine/error_function.h EnsembleErrorFunction): refinement
 // minimises the mean of the refining critic's estimate and these ones'.
 struct EnsembleOptions {
@@ -59,8 +72,12 @@ struct EvalConfig {
   OracleConfig oracle;
   EdgeCheckOptions edge_check;          // keep a refined pose only if its contour fits the image's edges
   SecondOpinionOptions second_opinion;  // ... and only if another critic does not estimate it worse
+  ViewCheckOptions view_check;          // ... and only if the refining critics' held-out views do not estimate it worse
   EnsembleOptions ensemble;             // refine on the mean of the critic's and another critic's estimates
   int montage_patch_size = 256;         // patch side of montages in oracle mode (critic mode: its input)
+  // The test views of every refining critic: ensemble.test_views with an ensemble (when set),
+  // else critic.test_views (eval/eval_objects.cc LoadEvalObjects).
+  int RefiningTestViews() const;
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -70,6 +87,7 @@ struct EvalConfig {
     v("oracle", oracle);
     v("edge_check", edge_check);
     v("second_opinion", second_opinion);
+    v("view_check", view_check);
     v("ensemble", ensemble);
     v("montage_patch_size", montage_patch_size);
   }

@@ -55,7 +55,7 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
       "ensemble.critics " + config.ensemble.critics + " with --critics oracle: the oracle is exact, not averaged");
   // An ensemble's critics run on ensemble.test_views views each (0: critic.test_views).
   CriticErrorOptions critic_options = config.critic;
-  if (!ensemble.empty() && config.ensemble.test_views > 0) critic_options.test_views = config.ensemble.test_views;
+  critic_options.test_views = config.RefiningTestViews();
   std::map<int, EvalObject> objects;
   for (const int id : obj_ids) {
     EvalObject& o = objects[id];

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/refine/edge_check.h"
+#include "core/util/check.h"
 #include "core/util/logging.h"
 
 namespace ppc {
@@ -25,6 +26,39 @@ CriticBackend& RefineChecks::SecondCritic(int obj_id) {
     c = std::make_unique<CriticBackend>(path, renderer_(), o.mesh, o.model.diameter_mm, config_.critic);
   }
   return *c;
+}
+
+std::vector<double> RefineChecks::HeldOutEstimates(const cv::Mat& rgb,
+                                                   const Intrinsics& k,
+                                                   int obj_id,
+                                                   const std::vector<Rigid3d>& poses) {
+  const EvalObject& o = objects_.at(obj_id);
+  if (!o.critic) {
+    if (!view_check_skip_noted_) {
+      PPC_LOG_INFO("view_check: object {} is refined without a critic (the oracle): nothing to check", obj_id);
+      view_check_skip_noted_ = true;
+    }
+    return {};
+  }
+  // Every backend of the objective on its held-out views for this one evaluation, then back.
+  std::vector<CriticBackend*> backends{o.critic.get()};
+  for (const auto& e : o.ensemble) backends.push_back(e.get());
+  std::vector<std::vector<int>> saved;
+  for (CriticBackend* b : backends) {
+    saved.push_back(b->views());
+    const std::vector<int> held_out = HeldOutViews(b->test_views());
+    PPC_CHECK_MSG(!held_out.empty(), "view_check: object " << obj_id << "'s critic averages all 8 views");
+    b->set_views(held_out);
+  }
+  std::vector<double> e;
+  try {
+    e = MakeCriticError(o, rgb, k)->Evaluate(poses);
+  } catch (...) {
+    for (size_t i = 0; i < backends.size(); ++i) backends[i]->set_views(saved[i]);
+    throw;
+  }
+  for (size_t i = 0; i < backends.size(); ++i) backends[i]->set_views(saved[i]);
+  return e;
 }
 
 bool RefineChecks::Keep(
@@ -50,6 +84,18 @@ bool RefineChecks::Keep(
       return false;
     }
   }
+  if (config_.view_check.enabled) {
+    const std::vector<double> e = HeldOutEstimates(rgb, k, obj_id, {proposal, refined});
+    if (!e.empty()) {
+      ++view_checked_;
+      view_proposal_sum_ += e[0];
+      view_refined_sum_ += e[1];
+      if (e[1] > e[0] + config_.view_check.tolerance_px) {  // downhill only on the views it optimised
+        ++view_reverted_;
+        return false;
+      }
+    }
+  }
   return true;
 }
 
@@ -64,6 +110,13 @@ void RefineChecks::Summarise(nlohmann::json* j) const {
     const double n = std::max(1, second_checked_);
     (*j)["second_opinion_mean_proposal_px"] = second_proposal_sum_ / n;
     (*j)["second_opinion_mean_refined_px"] = second_refined_sum_ / n;
+  }
+  if (config_.view_check.enabled) {
+    (*j)["view_check_checked"] = view_checked_;
+    (*j)["view_check_reverted"] = view_reverted_;
+    const double n = std::max(1, view_checked_);
+    (*j)["view_check_mean_proposal_px"] = view_proposal_sum_ / n;
+    (*j)["view_check_mean_refined_px"] = view_refined_sum_ / n;
   }
 }
 

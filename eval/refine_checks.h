@@ -5,7 +5,12 @@
 //   - edge_check (core/refine/edge_check.h): its silhouette contour lies farther from the frame's
 //     edges than the proposal's, by more than edge_check.tolerance_px, or
 //   - second_opinion: another critic (for example the generic one, trained on other objects and
-//     other images) estimates it worse than the proposal by more than second_opinion.tolerance_px.
+//     other images) estimates it worse than the proposal by more than second_opinion.tolerance_px, or
+//   - view_check: the refining critics themselves (the whole objective, an ensemble's mean too)
+//     estimate it worse than the proposal by more than view_check.tolerance_px on the views of the
+//     patch pair the objective did not average (HeldOutViews): refinement minimised the estimate on
+//     its own views, noise included, so only views it never saw can say whether it went downhill in
+//     the critic's judgement or only in its noise.
 #pragma once
 
 #include <functional>
@@ -31,18 +36,27 @@ class RefineChecks {
                std::function<int(int)> mesh_of);
   ~RefineChecks();
 
-  bool enabled() const { return config_.edge_check.enabled || !config_.second_opinion.critics.empty(); }
+  bool enabled() const {
+    return config_.edge_check.enabled || !config_.second_opinion.critics.empty() || config_.view_check.enabled;
+  }
 
   // True when `refined` (the refinement of `proposal`, object obj_id, in frame `rgb` with
   // intrinsics k) passes every enabled check; false: give it the proposal back.
   bool Keep(const cv::Mat& rgb, const Intrinsics& k, int obj_id, const Rigid3d& proposal, const Rigid3d& refined);
 
   // What the checks did, for the refine summary: edge_checked / edge_reverted,
-  // second_opinion_checked / second_opinion_reverted and the second critic's mean estimates.
+  // second_opinion_checked / second_opinion_reverted and the second critic's mean estimates,
+  // view_check_checked / view_check_reverted and the held-out views' mean estimates.
   void Summarise(nlohmann::json* j) const;
 
  private:
   CriticBackend& SecondCritic(int obj_id);
+  // The refining objective's estimates of `poses` on its held-out views; empty for an object
+  // without a critic (the oracle's refinement: an info line, once).
+  std::vector<double> HeldOutEstimates(const cv::Mat& rgb,
+                                       const Intrinsics& k,
+                                       int obj_id,
+                                       const std::vector<Rigid3d>& poses);
 
   const EvalConfig& config_;
   const std::map<int, EvalObject>& objects_;
@@ -51,6 +65,9 @@ class RefineChecks {
   std::map<int, std::unique_ptr<CriticBackend>> second_;  // by object, loaded on first use
   int edge_checked_ = 0, edge_reverted_ = 0, second_checked_ = 0, second_reverted_ = 0;
   double second_proposal_sum_ = 0, second_refined_sum_ = 0;
+  int view_checked_ = 0, view_reverted_ = 0;
+  double view_proposal_sum_ = 0, view_refined_sum_ = 0;
+  bool view_check_skip_noted_ = false;
 };
 
 }  // namespace ppc

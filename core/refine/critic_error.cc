@@ -59,7 +59,7 @@ CriticBackend::CriticBackend(const std::string& checkpoint,
   max_batch_ = options.max_batch;
   pipeline_ = options.pipeline;
   pipeline_min_chunk_ = options.pipeline_min_chunk;
-  test_views_ = options.test_views;
+  views_ = TestViews(options.test_views);
   if (impl_->device.is_cpu() && options.intra_op_threads > 0) torch::set_num_threads(options.intra_op_threads);
   PPC_LOG_INFO("critic {}: input {} px, rendered at {} px (x{} supersampled), zoom {}, device {}", checkpoint,
                patch_.input_size, patch_.render_size, patch_.render_supersample, patch_.zoom_scale, device());
@@ -68,6 +68,12 @@ CriticBackend::CriticBackend(const std::string& checkpoint,
 CriticBackend::~CriticBackend() = default;
 
 int CriticBackend::input_size() const { return patch_.input_size; }
+
+void CriticBackend::set_views(const std::vector<int>& views) {
+  PPC_CHECK_MSG(!views.empty(), "a critic's estimate needs at least one view");
+  for (const int v : views) PPC_CHECK_MSG(v >= 0 && v < 8, "test view " << v << " is not in 0-7");
+  views_ = views;
+}
 
 std::string CriticBackend::device() const { return impl_->device.str(); }
 
@@ -95,7 +101,7 @@ std::vector<PatchPair> CriticBackend::Patches(const cv::Mat& rgb,
 
 namespace {
 
-// View v of NCHW images (critic.test_views): quarter turn v % 4 about the centre, mirrored when v >= 4.
+// View v of NCHW images (TestViews): quarter turn v % 4 about the centre, mirrored when v >= 4.
 torch::Tensor TestView(const torch::Tensor& x, int v) {
   torch::Tensor y = v >= 4 ? torch::flip(x, {3}) : x;
   return v % 4 == 0 ? y : torch::rot90(y, v % 4, {2, 3});
@@ -123,10 +129,9 @@ std::vector<double> CriticBackend::Forward(const std::vector<PatchPair>& pairs) 
     // The test views (critic.test_views) stacked once for every critic: each critic's estimate is
     // its mean over them, all in one forward pass.
     torch::Tensor obs_views = obs, rend_views = rend;
-    if (test_views_ > 1) {
+    if (views_.size() > 1 || views_.front() != 0) {
       std::vector<torch::Tensor> o, r;
-      for (int i = 0; i < test_views_; ++i) {
-        const int v = test_views_ == 2 ? 2 * i : i;  // 2 views: as is and turned 180 degrees
+      for (const int v : views_) {
         o.push_back(TestView(obs, v));
         r.push_back(TestView(rend, v));
       }
@@ -135,7 +140,7 @@ std::vector<double> CriticBackend::Forward(const std::vector<PatchPair>& pairs) 
     }
     const auto estimate = [&](Critic& c) {
       const torch::Tensor e = c->EstimateError(obs_views, rend_views).to(torch::kCPU).to(torch::kFloat64);
-      return e.view({test_views_, obs.size(0)}).mean(0).contiguous();
+      return e.view({static_cast<int64_t>(views_.size()), obs.size(0)}).mean(0).contiguous();
     };
     const torch::Tensor e = estimate(impl_->critic);
     const double* p = e.data_ptr<double>();

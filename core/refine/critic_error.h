@@ -60,8 +60,12 @@ class CriticBackend : public ErrorBackend {
   // is this backend's, so that both critics see the same patches, made once. Returns false and
   // adds nothing when the geometry differs (use an EnsembleErrorFunction of two backends then).
   bool AddEnsembleMember(const std::string& checkpoint);
-  int ensemble_size() const;                      // critics whose estimates are averaged (1 + members)
-  int test_views() const { return test_views_; }  // views each critic's estimate averages
+  int ensemble_size() const;  // critics whose estimates are averaged (1 + members)
+  int test_views() const { return static_cast<int>(views_.size()); }  // views each critic's estimate averages
+  // The views (TestViews' numbering) each estimate averages: TestViews(critic.test_views) until
+  // set_views changes them (the view check evaluates on the views refinement did not use).
+  const std::vector<int>& views() const { return views_; }
+  void set_views(const std::vector<int>& views);
 
   int input_size() const;
   // The patch geometry of the candidates: the checkpoint's (critic.render_size may override its
@@ -86,7 +90,7 @@ class CriticBackend : public ErrorBackend {
   int max_batch_ = 64;
   bool pipeline_ = true;
   int pipeline_min_chunk_ = 8;
-  int test_views_ = 1;  // options.test_views
+  std::vector<int> views_{0};  // TestViews(options.test_views), or set_views'
   CriticTiming timing_;
 };
 

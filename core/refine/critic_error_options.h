@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/util/device_choice.h"
 
@@ -10,6 +11,26 @@ namespace ppc {
 
 // A test-view count critic.test_views accepts: 1, 2, 4 or 8.
 inline bool IsTestViewCount(int views) { return views == 1 || views == 2 || views == 4 || views == 8; }
+
+// A view v (0-7) of a patch pair: both images turned by v % 4 quarter turns about the centre,
+// mirrored when v >= 4. The views of critic.test_views = n: 1 {0}; 2 {0, 2} (as is, turned 180
+// degrees); 4 the quarter turns {0, 1, 2, 3}; 8 all.
+inline std::vector<int> TestViews(int n) {
+  if (n == 2) return {0, 2};
+  std::vector<int> v;
+  for (int i = 0; i < n; ++i) v.push_back(i);
+  return v;
+}
+
+// The views an objective of n test views did not average (view_check, eval/refine_checks.h): the
+// other quarter turns; for n = 4, which has them all, their mirror images (another object, so only
+// for critics trained on many); none for n = 8.
+inline std::vector<int> HeldOutViews(int n) {
+  if (n == 1) return {1, 2, 3};
+  if (n == 2) return {1, 3};
+  if (n == 4) return {4, 5, 6, 7};
+  return {};
+}
 
 // How a trained critic is run. What it is fed (zoom, sizes, supersampling) is its checkpoint's
 // contract (core/geometry/patch_geometry.h), not an option here.

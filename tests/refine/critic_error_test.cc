@@ -3,6 +3,8 @@
 // equals one Evaluate per observation.
 #include "core/refine/critic_error.h"
 
+#include <algorithm>
+
 #include <torch/torch.h>
 
 #include "core/geometry/so3.h"
@@ -125,29 +127,56 @@ TEST_CASE("CriticBackend.TestViewsAverageTurnedAndMirroredPatches", "[refine]") 
     return out;
   };
   const std::vector<double> as_is = plain.Forward(pairs);
-  for (int views : {2, 4, 8}) {
-    CAPTURE(views);
+  const auto expected_of = [&](const std::vector<int>& which) {
     std::vector<double> expected(pairs.size(), 0.0);
-    const std::vector<int> which = views == 2   ? std::vector<int>{0, 2}
-                                   : views == 4 ? std::vector<int>{0, 1, 2, 3}
-                                                : std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7};
     for (int v : which) {
       std::vector<PatchPair> turned;
       for (const PatchPair& p : pairs) turned.push_back({view(p.observed, v), view(p.rendered, v)});
       const std::vector<double> e = plain.Forward(turned);
-      for (size_t i = 0; i < e.size(); ++i) expected[i] += e[i] / views;
+      for (size_t i = 0; i < e.size(); ++i) expected[i] += e[i] / static_cast<double>(which.size());
     }
-    CriticErrorOptions with = options;
-    with.test_views = views;
-    CriticBackend backend(checkpoint, &renderer, mesh, 100.0, with);
-    const std::vector<double> got = backend.Forward(pairs);
+    return expected;
+  };
+  const auto check_views = [&](const std::vector<double>& got, const std::vector<double>& expected) {
     REQUIRE(got.size() == pairs.size());
     for (size_t i = 0; i < got.size(); ++i) CHECK(got[i] == Approx(expected[i]).epsilon(1e-5));
     // This critic is not invariant to the turns: the views change the estimates.
     double differ = 0;
     for (size_t i = 0; i < got.size(); ++i) differ = std::max(differ, std::abs(got[i] - as_is[i]));
     CHECK(differ > 1e-4);  // 5e-4 here; 20 times the tolerance of the equalities above
+  };
+  for (int views : {2, 4, 8}) {
+    CAPTURE(views);
+    const std::vector<int> which = views == 2   ? std::vector<int>{0, 2}
+                                   : views == 4 ? std::vector<int>{0, 1, 2, 3}
+                                                : std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7};
+    CHECK(TestViews(views) == which);
+    CriticErrorOptions with = options;
+    with.test_views = views;
+    CriticBackend backend(checkpoint, &renderer, mesh, 100.0, with);
+    CHECK(backend.views() == which);
+    check_views(backend.Forward(pairs), expected_of(which));
   }
+  // The held-out views of the view check: the other turns, then the mirror images; set_views
+  // gives a backend any views and its estimates follow.
+  CHECK(HeldOutViews(1) == std::vector<int>{1, 2, 3});
+  CHECK(HeldOutViews(2) == std::vector<int>{1, 3});
+  CHECK(HeldOutViews(4) == std::vector<int>{4, 5, 6, 7});
+  CHECK(HeldOutViews(8).empty());
+  for (int views : {1, 2, 4}) {
+    CAPTURE(views);
+    const std::vector<int> held_out = HeldOutViews(views);
+    for (const int v : TestViews(views))
+      CHECK(std::find(held_out.begin(), held_out.end(), v) == held_out.end());  // disjoint
+    plain.set_views(held_out);
+    CHECK(plain.test_views() == static_cast<int>(held_out.size()));
+    const std::vector<double> got = plain.Forward(pairs);
+    plain.set_views({0});
+    check_views(got, expected_of(held_out));
+  }
+  CHECK(plain.Forward(pairs) == as_is);  // back on the one view
+  CHECK_THROWS(plain.set_views({}));
+  CHECK_THROWS(plain.set_views({8}));
   options.test_views = 3;
   CHECK_THROWS(options.Check());
 }
