@@ -43,6 +43,12 @@ critic:
 # 4; both on 4 made the demo 21.6 min instead of 19.1 (docs/demo.md "Test views")
 ensemble:
   test_views: 2
+# A refined pose is given the proposal back when its critics, on the views they did not average
+# (the pair: the quarter turns 90 and 270 degrees; a single critic on 4 views: the mirror images),
+# estimate it worse than the proposal (session 17; 1 of 88 / 154 / 120 reverted on the demo, tuning
+# and kettle splits, the demo's one lost ADD(-S) pass among them; docs/demo.md "The view check").
+view_check:
+  enabled: true
 renderer:
   require_gpu: false
   max_width: 512
