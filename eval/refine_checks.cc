@@ -28,6 +28,36 @@ CriticBackend& RefineChecks::SecondCritic(int obj_id) {
   return *c;
 }
 
+namespace {
+
+// Puts critic backends on the views their objective did not average (HeldOutViews) for its
+// lifetime, then gives them their own views back (also when the evaluation throws).
+class ViewsOverride {
+ public:
+  ViewsOverride(const std::vector<CriticBackend*>& backends, int obj_id) : backends_(backends) {
+    std::vector<std::vector<int>> held_out;
+    for (CriticBackend* b : backends_) {
+      held_out.push_back(HeldOutViews(b->test_views()));
+      PPC_CHECK_MSG(!held_out.back().empty(), "view_check: object " << obj_id << "'s critic averages all 8 views");
+    }
+    for (size_t i = 0; i < backends_.size(); ++i) {
+      saved_.push_back(backends_[i]->views());
+      backends_[i]->set_views(held_out[i]);
+    }
+  }
+  ~ViewsOverride() {
+    for (size_t i = 0; i < backends_.size(); ++i) backends_[i]->set_views(saved_[i]);
+  }
+  ViewsOverride(const ViewsOverride&) = delete;
+  ViewsOverride& operator=(const ViewsOverride&) = delete;
+
+ private:
+  std::vector<CriticBackend*> backends_;
+  std::vector<std::vector<int>> saved_;
+};
+
+}  // namespace
+
 std::vector<double> RefineChecks::HeldOutEstimates(const cv::Mat& rgb,
                                                    const Intrinsics& k,
                                                    int obj_id,
@@ -43,22 +73,8 @@ std::vector<double> RefineChecks::HeldOutEstimates(const cv::Mat& rgb,
   // Every backend of the objective on its held-out views for this one evaluation, then back.
   std::vector<CriticBackend*> backends{o.critic.get()};
   for (const auto& e : o.ensemble) backends.push_back(e.get());
-  std::vector<std::vector<int>> saved;
-  for (CriticBackend* b : backends) {
-    saved.push_back(b->views());
-    const std::vector<int> held_out = HeldOutViews(b->test_views());
-    PPC_CHECK_MSG(!held_out.empty(), "view_check: object " << obj_id << "'s critic averages all 8 views");
-    b->set_views(held_out);
-  }
-  std::vector<double> e;
-  try {
-    e = MakeCriticError(o, rgb, k)->Evaluate(poses);
-  } catch (...) {
-    for (size_t i = 0; i < backends.size(); ++i) backends[i]->set_views(saved[i]);
-    throw;
-  }
-  for (size_t i = 0; i < backends.size(); ++i) backends[i]->set_views(saved[i]);
-  return e;
+  const ViewsOverride held_out(backends, obj_id);
+  return MakeCriticError(o, rgb, k)->Evaluate(poses);
 }
 
 bool RefineChecks::Keep(
