@@ -100,9 +100,7 @@ TEST_CASE("RefineChecks.SecondOpinionRevertsWhatTheOtherCriticEstimatesWorse", "
 TEST_CASE("RefineChecks.ViewCheckJudgesOnTheViewsRefinementDidNotAverage", "[eval]") {
   testing::TempDir dir;
   Rng rng = testing::SeededRng("RefineChecks.ViewCheckJudgesOnTheViewsRefinementDidNotAverage");
-  testing::UntrainedCritic tiny;
-  tiny.fc_bias = 0.3f;      // fc ReLUs that pass something ...
-  tiny.weight_gain = 2.0f;  // ... and weights that make the estimate depend on the view
+  const testing::UntrainedCritic tiny = testing::ResponsiveUntrainedCritic();
   const std::string checkpoint = testing::WriteUntrainedCritic(dir.File("critic.pt"), tiny);
   EvalConfig config;
   config.critic.device = DeviceChoice::kCpu;

@@ -40,6 +40,18 @@ std::vector<Rigid3d> MakeDataset(const std::string& root, int frames, Rng& rng) 
   return gts;
 }
 
+// Proposals of image i = the ground truth gts[i] turned by exp(rotvec) and scaled in depth by `scale`.
+std::vector<PoseEstimate> Perturbed(const std::vector<Rigid3d>& gts, const Eigen::Vector3d& rotvec, double scale) {
+  std::vector<PoseEstimate> proposals;
+  for (size_t im = 0; im < gts.size(); ++im) {
+    PoseEstimate p{1, static_cast<int>(im), 1, 1.0, gts[im], -1.0};
+    p.cam_from_model.rotation = ExpSO3(rotvec) * gts[im].rotation;
+    p.cam_from_model.translation *= scale;
+    proposals.push_back(p);
+  }
+  return proposals;
+}
+
 // Reads a sweep CSV: header, then (x, estimated, true) rows.
 std::vector<std::array<double, 3>> ReadSweep(const std::string& path, std::string* header) {
   std::vector<std::array<double, 3>> rows;
@@ -87,13 +99,7 @@ TEST_CASE("RefineCommand.OracleOneRowPerInputRow", "[eval]") {
   testing::TempDir tmp;
   Rng rng = testing::SeededRng("RefineCommand.OracleOneRowPerInputRow");
   const std::vector<Rigid3d> gts = MakeDataset(tmp.File("ds"), 6, rng);
-  std::vector<PoseEstimate> proposals;
-  for (int im = 0; im < 6; ++im) {
-    PoseEstimate p{1, im, 1, 1.0, gts[im], -1.0};
-    p.cam_from_model.rotation = ExpSO3(Eigen::Vector3d(0.1, -0.08, 0.05)) * gts[im].rotation;
-    p.cam_from_model.translation *= 1.05;
-    proposals.push_back(p);
-  }
+  std::vector<PoseEstimate> proposals = Perturbed(gts, Eigen::Vector3d(0.1, -0.08, 0.05), 1.05);
   proposals[2].cam_from_model.translation = Eigen::Vector3d(9000, 0, 500);  // outside the image
   proposals[4].cam_from_model.rotation = Eigen::Vector3d(-1, -1, 1).asDiagonal() * proposals[4].cam_from_model.rotation;
   proposals[4].cam_from_model.translation *= -1.0;  // negative depth
@@ -161,13 +167,7 @@ TEST_CASE("RefineCommand.TraceHoldsEveryIterateOfEveryRow", "[eval]") {
   testing::TempDir tmp;
   Rng rng = testing::SeededRng("RefineCommand.TraceHoldsEveryIterateOfEveryRow");
   const std::vector<Rigid3d> gts = MakeDataset(tmp.File("ds"), 3, rng);
-  std::vector<PoseEstimate> proposals;
-  for (int im = 0; im < 3; ++im) {
-    PoseEstimate p{1, im, 1, 1.0, gts[im], -1.0};
-    p.cam_from_model.rotation = ExpSO3(Eigen::Vector3d(0.08, 0.05, -0.06)) * gts[im].rotation;
-    p.cam_from_model.translation *= 1.04;
-    proposals.push_back(p);
-  }
+  std::vector<PoseEstimate> proposals = Perturbed(gts, Eigen::Vector3d(0.08, 0.05, -0.06), 1.04);
   proposals[1].cam_from_model.translation = Eigen::Vector3d(9000, 0, 500);  // outside the image
   WriteResultsCsv(proposals, tmp.File("proposals.csv"));
   RefineCommandOptions o;

@@ -106,9 +106,7 @@ TEST_CASE("CriticBackend.PatchesFollowTheCheckpointsContract", "[refine]") {
 TEST_CASE("CriticBackend.TestViewsAverageTurnedAndMirroredPatches", "[refine]") {
   testing::TempDir dir;
   Rng rng = testing::SeededRng("CriticBackend.TestViewsAverageTurnedAndMirroredPatches");
-  testing::UntrainedCritic tiny;
-  tiny.fc_bias = 0.3f;      // fc ReLUs that pass something ...
-  tiny.weight_gain = 2.0f;  // ... and weights that make the estimate depend on the patches
+  const testing::UntrainedCritic tiny = testing::ResponsiveUntrainedCritic();
   const std::string checkpoint = testing::WriteUntrainedCritic(dir.File("critic.pt"), tiny);
   Renderer renderer;
   const Mesh mesh = MakeGeodesicSphere(8, 50.0f, Eigen::Vector3f(0.8f, 0.3f, 0.2f));

@@ -21,6 +21,15 @@ struct UntrainedCritic {
                                  // untrained network that responds to its input more than a little
 };
 
+// An untrained critic whose estimate depends on its input enough to tell views and poses apart:
+// fc ReLUs that pass something (fc_bias 0.3) and weights twice their initial size.
+inline UntrainedCritic ResponsiveUntrainedCritic() {
+  UntrainedCritic c;
+  c.fc_bias = 0.3f;
+  c.weight_gain = 2.0f;
+  return c;
+}
+
 // Writes the weights-only checkpoint of `c` to `path` and returns `path`.
 std::string WriteUntrainedCritic(const std::string& path, const UntrainedCritic& c = {});
 
