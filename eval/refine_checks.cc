@@ -77,6 +77,23 @@ std::vector<double> RefineChecks::HeldOutEstimates(const cv::Mat& rgb,
   return MakeCriticError(o, rgb, k)->Evaluate(poses);
 }
 
+bool RefineChecks::EstimateTally::Keep(const std::vector<double>& e, double tolerance_px) {
+  ++checked;
+  proposal_sum += e[0];
+  refined_sum += e[1];
+  if (e[1] <= e[0] + tolerance_px) return true;
+  ++reverted;
+  return false;
+}
+
+void RefineChecks::EstimateTally::Summarise(const std::string& prefix, nlohmann::json* j) const {
+  (*j)[prefix + "_checked"] = checked;
+  (*j)[prefix + "_reverted"] = reverted;
+  const double n = std::max(1, checked);
+  (*j)[prefix + "_mean_proposal_px"] = proposal_sum / n;
+  (*j)[prefix + "_mean_refined_px"] = refined_sum / n;
+}
+
 bool RefineChecks::Keep(
     const cv::Mat& rgb, const Intrinsics& k, int obj_id, const Rigid3d& proposal, const Rigid3d& refined) {
   if (config_.edge_check.enabled) {
@@ -89,28 +106,13 @@ bool RefineChecks::Keep(
       return false;
     }
   }
-  if (!config_.second_opinion.critics.empty()) {
-    CriticErrorFunction second(&SecondCritic(obj_id), rgb, k);
-    const std::vector<double> e = second.Evaluate({proposal, refined});
-    ++second_checked_;
-    second_proposal_sum_ += e[0];
-    second_refined_sum_ += e[1];
-    if (e[1] > e[0] + config_.second_opinion.tolerance_px) {  // the other critic disagrees
-      ++second_reverted_;
-      return false;
-    }
+  if (!config_.second_opinion.critics.empty()) {  // the other critic disagrees
+    const std::vector<double> e = CriticErrorFunction(&SecondCritic(obj_id), rgb, k).Evaluate({proposal, refined});
+    if (!second_tally_.Keep(e, config_.second_opinion.tolerance_px)) return false;
   }
-  if (config_.view_check.enabled) {
+  if (config_.view_check.enabled) {  // downhill only on the views it optimised
     const std::vector<double> e = HeldOutEstimates(rgb, k, obj_id, {proposal, refined});
-    if (!e.empty()) {
-      ++view_checked_;
-      view_proposal_sum_ += e[0];
-      view_refined_sum_ += e[1];
-      if (e[1] > e[0] + config_.view_check.tolerance_px) {  // downhill only on the views it optimised
-        ++view_reverted_;
-        return false;
-      }
-    }
+    if (!e.empty() && !view_tally_.Keep(e, config_.view_check.tolerance_px)) return false;
   }
   return true;
 }
@@ -120,20 +122,8 @@ void RefineChecks::Summarise(nlohmann::json* j) const {
     (*j)["edge_checked"] = edge_checked_;
     (*j)["edge_reverted"] = edge_reverted_;
   }
-  if (!config_.second_opinion.critics.empty()) {
-    (*j)["second_opinion_checked"] = second_checked_;
-    (*j)["second_opinion_reverted"] = second_reverted_;
-    const double n = std::max(1, second_checked_);
-    (*j)["second_opinion_mean_proposal_px"] = second_proposal_sum_ / n;
-    (*j)["second_opinion_mean_refined_px"] = second_refined_sum_ / n;
-  }
-  if (config_.view_check.enabled) {
-    (*j)["view_check_checked"] = view_checked_;
-    (*j)["view_check_reverted"] = view_reverted_;
-    const double n = std::max(1, view_checked_);
-    (*j)["view_check_mean_proposal_px"] = view_proposal_sum_ / n;
-    (*j)["view_check_mean_refined_px"] = view_refined_sum_ / n;
-  }
+  if (!config_.second_opinion.critics.empty()) second_tally_.Summarise("second_opinion", j);
+  if (config_.view_check.enabled) view_tally_.Summarise("view_check", j);
 }
 
 }  // namespace ppc

@@ -18,6 +18,8 @@
 #include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <opencv2/core.hpp>
+#include <string>
+#include <vector>
 
 #include "core/geometry/intrinsics.h"
 #include "core/geometry/rigid3.h"
@@ -62,11 +64,20 @@ class RefineChecks {
   const std::map<int, EvalObject>& objects_;
   std::function<Renderer*()> renderer_;
   std::function<int(int)> mesh_of_;
+  // A check that compares a critic's estimates of the proposal and of the refined pose.
+  struct EstimateTally {
+    int checked = 0, reverted = 0;
+    double proposal_sum = 0, refined_sum = 0;
+    // Counts estimates e = {proposal, refined}; false (give the proposal back) when the refined
+    // pose is estimated worse by more than tolerance_px.
+    bool Keep(const std::vector<double>& e, double tolerance_px);
+    // PREFIX_checked, PREFIX_reverted, PREFIX_mean_proposal_px, PREFIX_mean_refined_px.
+    void Summarise(const std::string& prefix, nlohmann::json* j) const;
+  };
+
   std::map<int, std::unique_ptr<CriticBackend>> second_;  // by object, loaded on first use
-  int edge_checked_ = 0, edge_reverted_ = 0, second_checked_ = 0, second_reverted_ = 0;
-  double second_proposal_sum_ = 0, second_refined_sum_ = 0;
-  int view_checked_ = 0, view_reverted_ = 0;
-  double view_proposal_sum_ = 0, view_refined_sum_ = 0;
+  int edge_checked_ = 0, edge_reverted_ = 0;
+  EstimateTally second_tally_, view_tally_;
   bool view_check_skip_noted_ = false;
 };
 

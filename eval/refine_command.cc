@@ -108,11 +108,8 @@ constexpr char kTraceHeader[] = "scene_id,im_id,obj_id,est_line,twin,iteration,e
 void RefineRun::AddTrace(const PoseEstimate& p, const RefineStats& stats) {
   for (size_t i = 0; i < stats.iterates.size(); ++i) {
     const double e = i < stats.errors.size() ? stats.errors[i] : stats.final_error;
-    const Eigen::Matrix3d& r = stats.iterates[i].rotation;
-    const Eigen::Vector3d& t = stats.iterates[i].translation;
-    trace_ += fmt::format("{},{},{},{},{},{},{},{} {} {} {} {} {} {} {} {},{} {} {}\n", p.scene_id, p.im_id, p.obj_id,
-                          p.line_no, stats.used_twin ? 1 : 0, i, e, r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1),
-                          r(1, 2), r(2, 0), r(2, 1), r(2, 2), t.x(), t.y(), t.z());
+    trace_ += fmt::format("{},{},{},{},{},{},{},{}\n", p.scene_id, p.im_id, p.obj_id, p.line_no,
+                          stats.used_twin ? 1 : 0, i, e, FormatPoseFields(stats.iterates[i]));
   }
 }
 

@@ -52,6 +52,15 @@ std::vector<PoseEstimate> Perturbed(const std::vector<Rigid3d>& gts, const Eigen
   return proposals;
 }
 
+// ppc_eval refine of tmp's dataset ds/ and proposals.csv into `out` (a name in tmp).
+RefineCommandOptions RefineOptions(const testing::TempDir& tmp, const std::string& out) {
+  RefineCommandOptions o;
+  o.dataset = tmp.File("ds");
+  o.proposals = tmp.File("proposals.csv");
+  o.out = tmp.File(out);
+  return o;
+}
+
 // Reads a sweep CSV: header, then (x, estimated, true) rows.
 std::vector<std::array<double, 3>> ReadSweep(const std::string& path, std::string* header) {
   std::vector<std::array<double, 3>> rows;
@@ -105,10 +114,7 @@ TEST_CASE("RefineCommand.OracleOneRowPerInputRow", "[eval]") {
   proposals[4].cam_from_model.translation *= -1.0;  // negative depth
   WriteResultsCsv(proposals, tmp.File("proposals.csv"));
 
-  RefineCommandOptions o;
-  o.dataset = tmp.File("ds");
-  o.proposals = tmp.File("proposals.csv");
-  o.out = tmp.File("out/refined.csv");
+  RefineCommandOptions o = RefineOptions(tmp, "out/refined.csv");
   o.overrides = {"refine.iterations=60"};
   REQUIRE(RunRefine(o) == 0);
   const std::vector<PoseEstimate> refined = ReadResultsCsv(o.out);
@@ -141,12 +147,9 @@ TEST_CASE("RefineCommand.TimeIsTheWholeMethodPerImage", "[eval]") {
                                       PoseEstimate{1, 1, 1, 1.0, gts[1], -1.0}};
   for (PoseEstimate& p : proposals) p.cam_from_model.translation *= 1.03;
   WriteResultsCsv(proposals, tmp.File("proposals.csv"));
-  RefineCommandOptions o;
-  o.dataset = tmp.File("ds");
-  o.proposals = tmp.File("proposals.csv");
+  RefineCommandOptions o = RefineOptions(tmp, "total.csv");
   o.overrides = {"refine.iterations=5"};
   o.batch_frames = 2;
-  o.out = tmp.File("total.csv");
   REQUIRE(RunRefine(o) == 0);
   const std::vector<PoseEstimate> total = ReadResultsCsv(o.out);
   const double refine_s = total[1].time_s;  // no proposal time: the refinement's alone
@@ -170,10 +173,7 @@ TEST_CASE("RefineCommand.TraceHoldsEveryIterateOfEveryRow", "[eval]") {
   std::vector<PoseEstimate> proposals = Perturbed(gts, Eigen::Vector3d(0.08, 0.05, -0.06), 1.04);
   proposals[1].cam_from_model.translation = Eigen::Vector3d(9000, 0, 500);  // outside the image
   WriteResultsCsv(proposals, tmp.File("proposals.csv"));
-  RefineCommandOptions o;
-  o.dataset = tmp.File("ds");
-  o.proposals = tmp.File("proposals.csv");
-  o.out = tmp.File("refined.csv");
+  RefineCommandOptions o = RefineOptions(tmp, "refined.csv");
   o.trace = tmp.File("trace.csv");
   o.overrides = {"refine.iterations=12"};
   REQUIRE(RunRefine(o) == 0);

@@ -122,14 +122,18 @@ std::vector<PoseEstimate> ReadResultsCsv(const std::string& path) {
   return out;
 }
 
+std::string FormatPoseFields(const Rigid3d& pose) {
+  const Eigen::Matrix3d& r = pose.rotation;
+  const Eigen::Vector3d& t = pose.translation;
+  return fmt::format("{} {} {} {} {} {} {} {} {},{} {} {}", r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2),
+                     r(2, 0), r(2, 1), r(2, 2), t.x(), t.y(), t.z());
+}
+
 void WriteResultsCsv(const std::vector<PoseEstimate>& estimates, const std::string& path) {
   std::string text = std::string(kHeader) + "\n";
   for (const PoseEstimate& e : estimates) {
-    const Eigen::Matrix3d& r = e.cam_from_model.rotation;
-    const Eigen::Vector3d& t = e.cam_from_model.translation;
-    text += fmt::format("{},{},{},{},{} {} {} {} {} {} {} {} {},{} {} {},{}\n", e.scene_id, e.im_id, e.obj_id, e.score,
-                        r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2), t.x(), t.y(),
-                        t.z(), e.time_s);
+    text += fmt::format("{},{},{},{},{},{}\n", e.scene_id, e.im_id, e.obj_id, e.score,
+                        FormatPoseFields(e.cam_from_model), e.time_s);
   }
   WriteOutput(path, text);
 }

@@ -26,6 +26,10 @@ struct PoseEstimate {
 // 3 numbers, a non-finite number (NaN, inf), an R that is not a rotation (|R R^T - I| > 1e-3).
 std::vector<PoseEstimate> ReadResultsCsv(const std::string& path);
 
+// The "R,t" fields of a results line for `pose` (nine and three space-separated numbers, round-trip
+// precision): shared by every CSV that lists poses (results, ppc_eval refine --trace).
+std::string FormatPoseFields(const Rigid3d& pose);
+
 // Writes a results file with round-trip precision (atomic).
 void WriteResultsCsv(const std::vector<PoseEstimate>& estimates, const std::string& path);
 
