@@ -211,7 +211,9 @@ Validation ValidateCritic(const TrainOptions& options, const TrainPaths& paths, 
   o.model = contract.model;
   o.sample.zoom_scale = contract.patch.zoom_scale;
   o.sample.reference_patch = contract.patch.reference_size;
-  o.data.online_share = 0;        // validation never observes online frames
+  // A one-object critic is validated on its shards' held-out tail, never on online frames; a pool's
+  // validation set is made of online frames of its held-out objects, so it keeps them.
+  if (paths.objects.empty()) o.data.online_share = 0;
   o.model.mismatch_head = false;  // nor needs the mismatch targets (the critic keeps its head)
   o.train.mismatch_weight = 0;
   o.Check();

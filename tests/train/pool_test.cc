@@ -88,6 +88,15 @@ TEST_CASE("TrainPool.TrainsAndStops", "[train]") {
   CHECK(s.steps_done == 4);
   CHECK(std::filesystem::exists(paths.out + "/critic.pt"));
   CHECK(SummaryLine(s, "pool 1-4").rfind("ppc_train pool 1-4: 2 epochs (complete)", 0) == 0);
+  // --validate of the finished critic scores the run's own validation samples (online frames of the
+  // held-out objects) with the same weights: the figures of its last epoch.
+  TrainPaths check = paths;
+  check.out = dir.File("validate");
+  const Validation v = ValidateCritic(PoolOptions(), check, paths.out);
+  CHECK(v.metrics.count == 8);
+  CHECK(v.metrics.spearman == Approx(s.val_spearman).margin(1e-4));
+  CHECK(v.metrics.mae_px == Approx(s.val_mae_px).epsilon(1e-4));
+  CHECK(std::filesystem::exists(check.out + "/validation.json"));
 }
 
 TEST_CASE("TrainPool.RulesAreEnforced", "[train]") {
