@@ -14,7 +14,9 @@
 #   ppc_train --config configs/train/generic_128.yaml --dataset generic_pool --objects 1-1150 \
 #             --val-objects 1151-1200 --out OUT --validate CRITIC
 # Run by  PPC_GENERIC_CONFIG=configs/train/generic_fine.yaml tools/pretrain_generic.sh MINUTES
-# (its first run with PPC_GENERIC_RESUME_CHANGED=1; the changes are logged).
+# (its first run with PPC_GENERIC_RESUME_CHANGED=1; the changes are logged). Measured in session 18
+# (docs/training.md, "Phase 3"): mixed against the epoch-350 critic (kettle +6 ADD(-S), photoreal
+# -4), so it is not the shipped critic; a completed run of it replaces critic.pt, as phase 2 did.
 model: {backbone: flownets, input_size: 128, width: 0.25, fc_hidden: 256, dropout: 0.3, batch_norm: true, render_size: 128}
 proposals: {rotation_share: 0.3, lateral_share: 0.3, rotation_sigma_deg: 45, lateral_sigma_diam: 0.1, depth_log_sigma: 0.05,
             joint_share: 0.8, joint_rotation_sigma_deg: 10, joint_lateral_sigma_diam: 0.04, joint_depth_log_sigma: 0.06}
