@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   app.add_option("--set", overrides, "config override key.path=value (repeatable)");
   bool incomplete = false;
   const int rc = ppc::RunApp(app, "ppc_train", argc, argv, [&] {
-    if ((paths.obj_id > 0) == !paths.objects.empty())
+    if ((paths.obj_id > 0) == paths.is_pool())
       throw ppc::UsageError("give --obj ID (a per-object critic) or --objects SPEC (a pool), not both or neither");
     if (paths.obj_id > 0 && paths.shards.empty()) throw ppc::UsageError("--obj needs --shards DIR");
     if (paths.resume_changed_config && !paths.resume) throw ppc::UsageError("--resume-changed-config needs --resume");
@@ -84,8 +84,8 @@ int main(int argc, char** argv) {
     }
     ppc::InstallStopSignals();  // SIGINT / SIGTERM: stop cleanly after the epoch in progress
     const ppc::TrainSummary summary = ppc::RunTraining(options, paths);
-    std::cout << ppc::SummaryLine(
-                     summary, paths.objects.empty() ? "obj " + std::to_string(paths.obj_id) : "pool " + paths.objects)
+    std::cout << ppc::SummaryLine(summary,
+                                  paths.is_pool() ? "pool " + paths.objects : "obj " + std::to_string(paths.obj_id))
               << std::endl;
     incomplete = !summary.completed;
   });

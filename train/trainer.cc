@@ -213,7 +213,7 @@ Validation ValidateCritic(const TrainOptions& options, const TrainPaths& paths, 
   o.sample.reference_patch = contract.patch.reference_size;
   // A one-object critic is validated on its shards' held-out tail, never on online frames; a pool's
   // validation set is made of online frames of its held-out objects, so it keeps them.
-  if (paths.objects.empty()) o.data.online_share = 0;
+  if (!paths.is_pool()) o.data.online_share = 0;
   o.model.mismatch_head = false;  // validation needs no mismatch targets (the critic keeps its head)
   o.train.mismatch_weight = 0;
   o.Check();

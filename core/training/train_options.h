@@ -213,6 +213,8 @@ struct TrainPaths {
   // run split over sessions: the checkpoint of that epoch is written, --resume continues).
   double stop_after_minutes = 0;
   bool resume_changed_config = false;  // --resume-changed-config: resume although the config changed
+  // One critic over a pool of objects (--objects), trained and validated on online frames only.
+  bool is_pool() const { return !objects.empty(); }
 };
 
 }  // namespace ppc

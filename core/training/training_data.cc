@@ -40,7 +40,7 @@ void TrainingData::LoadObject(int obj_id) {
 
 TrainingData::TrainingData(const TrainOptions& options, const TrainPaths& paths) : options_(options) {
   dataset_ = std::make_unique<BopDataset>(paths.dataset);
-  pool_ = !paths.objects.empty();
+  pool_ = paths.is_pool();
   if (pool_) {
     if (paths.obj_id != 0) throw UsageError("--obj and --objects exclude each other: one object or a pool");
     if (paths.val_objects.empty())
