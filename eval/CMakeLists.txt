@@ -11,7 +11,7 @@ ppc_add_library(ppc_eval_config
   PUBLIC_LINK_LIBS ppc_refine ppc_render ppc_util)
 ppc_add_library(ppc_eval_lib
   SRCS eval_objects.cc montage.cc refine_checks.cc refine_command.cc refine_rows.cc sweep_command.cc
-       perturb_command.cc upgrade_command.cc
+       perturb_command.cc upgrade_command.cc blend_command.cc
   PUBLIC_LINK_LIBS ppc_eval_config ppc_eval_shards ppc_plot ppc_refine_critic ppc_refine ppc_model ppc_render ppc_io ppc_cli CLI11::CLI11
                    nlohmann_json::nlohmann_json)
 # `score` (IO engineer) is its own torch-free library so its tests need no libtorch; VSD's depth

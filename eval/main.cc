@@ -6,6 +6,7 @@
 #include "core/util/logging.h"
 #include "core/util/memory.h"
 #include "eval/bench_command.h"
+#include "eval/blend_command.h"
 #include "eval/merge_command.h"
 #include "eval/perturb_command.h"
 #include "eval/refine_command.h"
@@ -26,5 +27,6 @@ int main(int argc, char** argv) {
   ppc::SetupScore(app);
   ppc::SetupMerge(app);
   ppc::SetupUpgradeCritic(app);
+  ppc::SetupBlendCritics(app);
   return ppc::RunApp(app, "ppc_eval", argc, argv);
 }

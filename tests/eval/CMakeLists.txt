@@ -6,3 +6,4 @@ ppc_add_test(NAME eval/score_bop_check_test SRCS score_bop_check_test.cc LINK_LI
 ppc_add_test(NAME eval/refine_shards_test SRCS refine_shards_test.cc LINK_LIBS ppc_eval_lib ppc_eval_score ppc_test_bop)
 ppc_add_test(NAME eval/refine_checks_test SRCS refine_checks_test.cc LINK_LIBS ppc_eval_lib ppc_test_critic)
 ppc_add_test(NAME eval/refine_rows_test SRCS refine_rows_test.cc LINK_LIBS ppc_eval_lib)
+ppc_add_test(NAME eval/blend_command_test SRCS blend_command_test.cc LINK_LIBS ppc_eval_lib ppc_test_critic)
