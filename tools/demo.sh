@@ -3,15 +3,15 @@
 # (tools/demo_assets), on a fresh Debian machine with 2 cores and no GPU.
 #   1. install missing Debian packages, build ppc_datagen / ppc_train / ppc_eval
 #   2. generate training shards and an occluded BOP test split (different seeds)
-#   3. fine-tune two critics per demo object from the shipped generic critic (configs/critics/generic)
-#      with the CPU profile cut in halves (6 epochs each, seeds 1 and 2: the time of one full
-#      schedule), rendering the proposal at 128 px (PPC_DEMO_INIT=none trains from scratch instead,
-#      at the profile's 64 px; PPC_DEMO_RENDER_SIZE overrides either size; PPC_DEMO_ENSEMBLE=1
-#      trains one critic per object on the full schedule, the demo until session 14)
+#   3. fine-tune one critic per demo object from the shipped generic critic (configs/critics/generic)
+#      on half the CPU profile's schedule (6 epochs, seed 1), rendering the proposal at 128 px
+#      (PPC_DEMO_INIT=none trains from scratch instead, at the profile's 64 px; PPC_DEMO_RENDER_SIZE
+#      overrides either size; PPC_DEMO_ENSEMBLE=2 trains a second one, seed 2, the demo of sessions
+#      14-18; PPC_DEMO_ENSEMBLE=1 one critic on the full schedule, the demo until session 14)
 #   4. make proposals by perturbing the test ground truth (8 deg, 3 % lateral, 6 % depth)
 #   5. refine them with the generic critic alone (zero-shot), with the per-object critics (on the
-#      mean of the two critics' estimates: config ensemble.critics) and with the oracle (the
-#      method's upper bound)
+#      mean of each fine-tune's estimate and the generic critic's: config ensemble.critics; with
+#      PPC_DEMO_ENSEMBLE=2 of the two fine-tunes') and with the oracle (the method's upper bound)
 #   6. score proposals vs zero-shot vs refined vs oracle and print the table; write pictures
 # Rerunning reuses what is already built, generated and trained (PPC_DEMO_FORCE=1 redoes the
 # refinement and scoring). Outputs: PPC_DEMO_OUT (default demo_out/).
@@ -30,13 +30,17 @@ render_size=${PPC_DEMO_RENDER_SIZE:-$([[ $init == none ]] && echo 0 || echo 128)
 # e.g. configs/datagen/demo_wide.yaml; the test split is always configs/datagen/demo.yaml's
 train_datagen=${PPC_DEMO_DATAGEN_CONFIG:-$root/configs/datagen/demo.yaml}
 case $init in none) init_flag=() want_init="" ;; *) init_flag=(--init "$init") want_init=$init ;; esac
-# critics per object: 2 (default) = two half schedules (epochs 6, lr step 3, seeds 1 and 2) whose
-# mean estimate refinement minimises; 1 = one critic on configs/train/demo.yaml's whole schedule
-ensemble=${PPC_DEMO_ENSEMBLE:-2}
+# critics per object: generic (default) = one half schedule (epochs 6, lr step 3, seed 1), refined
+# on the mean of its estimate and the shipped generic critic's (the generic critic keeps the
+# fine-tune from walking poses away on images unlike its shards: docs/photoreal.md "The fine-tune
+# beside the generic critic"); 2 = two half schedules (seeds 1 and 2) whose mean estimate
+# refinement minimises; 1 = one critic on configs/train/demo.yaml's whole schedule, alone
+ensemble=${PPC_DEMO_ENSEMBLE:-generic}
 case $ensemble in
+  generic) members=(critics) member_seeds=(1) schedule=(--set train.epochs=6 --set train.lr_step_epochs=3) want_epochs=6 ;;
   1) members=(critics) member_seeds=(1) schedule=() want_epochs=12 ;;
   2) members=(critics critics_2) member_seeds=(1 2) schedule=(--set train.epochs=6 --set train.lr_step_epochs=3) want_epochs=6 ;;
-  *) echo "error: PPC_DEMO_ENSEMBLE '$ensemble': 1 or 2 critics per object" >&2; exit 2 ;;
+  *) echo "error: PPC_DEMO_ENSEMBLE '$ensemble': generic, 1 or 2 (critics per object)" >&2; exit 2 ;;
 esac
 start=$(date +%s)
 
@@ -133,11 +137,15 @@ else mv "$out/proposals.new.csv" "$out/proposals.csv"; fi
 
 critic_summaries=()
 for m in "${members[@]}"; do critic_summaries+=("$out/$m"/obj_*/summary.json); done
-# the second critic of each object enters the objective (the mean of both estimates), each critic
-# on configs/eval/demo.yaml's ensemble.test_views (2 of the single critic's 4 views: the same
-# forward passes per candidate, and the demo within 20 minutes; docs/demo.md "Test views")
+# the second critic of each object (the generic one, or the seed-2 fine-tune) enters the objective
+# (the mean of both estimates), each critic on configs/eval/demo.yaml's ensemble.test_views (2 of
+# the single critic's 4 views: the same forward passes per candidate; docs/demo.md "Test views")
 ensemble_set=()
 [[ ${#members[@]} == 2 ]] && ensemble_set=(--set ensemble.critics="$out/${members[1]}")
+if [[ $ensemble == generic ]]; then
+  ensemble_set=(--set ensemble.critics=generic)
+  [[ -n ${generic_file:-} ]] && critic_summaries+=("$generic_file")
+fi
 # The two refinements run side by side (each is mostly one thread): the zero-shot one in the
 # background with its own log, printed when it is done.
 step "refine with the per-object critics, and beside it with the generic critic alone (zero-shot: no training on these objects)"
@@ -200,7 +208,7 @@ cat <<TXT
 
 Demo finished in $(( $(date +%s) - start )) s. Outputs under $out:
   scores/scores.{md,json,tex,csv}  the table above (proposals | zero_shot: the generic critic alone |
-                                   refined: per-object critics, init ${want_init:-none}, ${#members[@]} per object | oracle)
+                                   refined: per-object critics, init ${want_init:-none}, ${#members[@]} per object$([[ $ensemble == generic ]] && echo ', beside the generic one') | oracle)
   montages/                        observed vs rendered patches at start, iteration 10, end
   sweeps/                          estimated vs true error along a rotation (paper fig. 1)
   critics*/obj_*/training_curves.png, summary.json  training curves and validation metrics
