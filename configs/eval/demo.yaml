@@ -38,9 +38,10 @@ critic:
   # the tuning split: the CPU critics' noise differs between turns, the true error does not);
   # 2.1-2.5x the refinement time of one view. docs/demo.md "Test views".
   test_views: 4
-# tools/demo.sh refines on the mean of two critics per object (--set ensemble.critics=...): each
-# on 2 views (as is, turned 180 degrees), the same 4 forward passes per candidate as one critic on
-# 4; both on 4 made the demo 21.6 min instead of 19.1 (docs/demo.md "Test views")
+# tools/demo.sh refines on the mean of two critics per object (--set ensemble.critics=...: the
+# generic critic beside each fine-tune since session 19, or a second fine-tune): each on 2 views
+# (as is, turned 180 degrees), the same 4 forward passes per candidate as one critic on 4; both on
+# 4 made the demo 21.6 min instead of 19.1 (docs/demo.md "Test views")
 ensemble:
   test_views: 2
 # A refined pose is given the proposal back when its critics, on the views they did not average
