@@ -7,7 +7,9 @@
 #    kept when present
 # 2. proposals as the demo makes them (ppc_eval perturb: 8 deg, 3 %, 6 %), seed 5 (the demo's is 3)
 # 3. ppc_eval refine with PPC_TUNE_CRITICS (default demo_out/critics) and ensemble.critics
-#    PPC_TUNE_ENSEMBLE (default demo_out/critics_2, "" for none; with critics 'oracle' none), under
+#    PPC_TUNE_ENSEMBLE (default generic, the demo's second critic since session 19; with
+#    PPC_DEMO_ENSEMBLE=2's pair demo_out/critics_2; "" for none; with critics 'oracle' or
+#    'generic' none unless given), under
 #    the config (row 'config': PPC_TUNE_CONFIG, default configs/eval/demo.yaml, as it is) and under
 #    each NAME's --set overrides on top of it
 # 4. ppc_eval score of all rows; OUT/tune_table.md: ADD(-S), reproj-s-5px, 5cm/5deg-s, AR, the
@@ -25,7 +27,8 @@ frames=${PPC_TUNE_FRAMES:-80}
 models=${PPC_TUNE_MODELS:-$root/tools/demo_assets/models}
 config=${PPC_TUNE_CONFIG:-$root/configs/eval/demo.yaml}
 critics=${PPC_TUNE_CRITICS:-$root/demo_out/critics}
-ensemble=${PPC_TUNE_ENSEMBLE-$root/demo_out/critics_2}
+ensemble=${PPC_TUNE_ENSEMBLE-generic}
+[[ ! -v PPC_TUNE_ENSEMBLE && ( $critics == oracle || $critics == generic ) ]] && ensemble=""
 [[ $critics == oracle ]] && ensemble=""
 datagen=$build/datagen/ppc_datagen
 eval=$build/eval/ppc_eval
