@@ -36,10 +36,11 @@ case $init in none) init_flag=() want_init="" ;; *) init_flag=(--init "$init") w
 # beside the generic critic"); 2 = two half schedules (seeds 1 and 2) whose mean estimate
 # refinement minimises; 1 = one critic on configs/train/demo.yaml's whole schedule, alone
 ensemble=${PPC_DEMO_ENSEMBLE:-generic}
+half=(--set train.epochs=6 --set train.lr_step_epochs=3)
 case $ensemble in
-  generic) members=(critics) member_seeds=(1) schedule=(--set train.epochs=6 --set train.lr_step_epochs=3) want_epochs=6 ;;
+  generic) members=(critics) member_seeds=(1) schedule=("${half[@]}") want_epochs=6 ;;
   1) members=(critics) member_seeds=(1) schedule=() want_epochs=12 ;;
-  2) members=(critics critics_2) member_seeds=(1 2) schedule=(--set train.epochs=6 --set train.lr_step_epochs=3) want_epochs=6 ;;
+  2) members=(critics critics_2) member_seeds=(1 2) schedule=("${half[@]}") want_epochs=6 ;;
   *) echo "error: PPC_DEMO_ENSEMBLE '$ensemble': generic, 1 or 2 (critics per object)" >&2; exit 2 ;;
 esac
 start=$(date +%s)
@@ -161,12 +162,18 @@ else
     > "$out/zero_shot.log" 2>&1 &
   zero_shot_pid=$!
 fi
-if [[ ${PPC_DEMO_FORCE:-0} != 1 ]] && newer "$out/refined.csv" "$out/proposals.csv" "${critic_summaries[@]}"; then
+# refined.csv is reused only when it was made with this objective (refined.objective says which:
+# a demo_out of the pair's default must not pass its table off as this one's)
+objective="--critics $out/critics ${ensemble_set[*]}"
+if [[ ${PPC_DEMO_FORCE:-0} != 1 ]] && newer "$out/refined.csv" "$out/proposals.csv" "${critic_summaries[@]}" &&
+   [[ $(cat "$out/refined.objective" 2>/dev/null) == "$objective" ]]; then
   echo "reusing $out/refined.csv"
 else
+  rm -f "$out/refined.objective"
   "$eval" refine --config "$root/configs/eval/demo.yaml" --dataset "$dataset" --split test \
     --proposals "$out/proposals.csv" --critics "$out/critics" "${ensemble_set[@]}" --out "$out/refined.csv" \
     --montage-dir "$out/montages" --montage-count 6 --batch-frames 8
+  echo "$objective" > "$out/refined.objective"
 fi
 if [[ -n $zero_shot_pid ]]; then
   if ! wait "$zero_shot_pid"; then
