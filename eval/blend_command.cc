@@ -3,29 +3,25 @@
 #include <fmt/format.h>
 #include <torch/torch.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <iostream>
-#include <sstream>
 
 #include "core/cli/cli_app.h"
 #include "core/model/checkpoint.h"
 #include "core/model/critic_files.h"
 #include "core/util/check.h"
+#include "core/util/config.h"
 #include "core/util/errors.h"
 
 namespace ppc {
 namespace {
 
-// The model options as text, field by field, to tell two critics' architectures apart.
-std::string OptionsText(CriticOptions options) {
-  std::ostringstream s;
-  auto field = [&s](const char* name, auto& value) {
-    if constexpr (std::is_enum_v<std::decay_t<decltype(value)>>)
-      s << name << '=' << EnumName(value) << ' ';
-    else
-      s << name << '=' << value << ' ';
-  };
-  options.VisitFields(field);
-  return s.str();
+// The model options on one line (the YAML the checkpoint stores them as, in flow style).
+std::string OptionsLine(const CriticOptions& options) {
+  YAML::Emitter line;
+  line << YAML::Flow << OptionsToYaml(options);
+  return line.c_str();
 }
 
 // `into` = weight * into + (1 - weight) * other, for each floating tensor of the same name.
@@ -55,9 +51,9 @@ int RunBlendCritics(const BlendCommandOptions& options) {
   CriticContract a_contract, b_contract;
   Critic a = LoadCriticForInference(a_path, &a_contract);
   Critic b = LoadCriticForInference(b_path, &b_contract);
-  if (OptionsText(a_contract.model) != OptionsText(b_contract.model))
-    throw IoError(fmt::format("{}: model options ({}) differ from {}'s ({}): only critics of one architecture blend",
-                              b_path, OptionsText(b_contract.model), a_path, OptionsText(a_contract.model)));
+  if (OptionsHash(a_contract.model) != OptionsHash(b_contract.model))
+    throw IoError(fmt::format("{}: model options {} differ from {}'s {}: only critics of one architecture blend",
+                              b_path, OptionsLine(b_contract.model), a_path, OptionsLine(a_contract.model)));
   if (!(a_contract.patch == b_contract.patch))
     throw IoError(
         fmt::format("{}: patch geometry differs from {}'s: the two critics read different patches", b_path, a_path));
@@ -66,7 +62,9 @@ int RunBlendCritics(const BlendCommandOptions& options) {
     Blend(a->named_parameters(), b->named_parameters(), options.weight, "parameter", b_path);
     Blend(a->named_buffers(), b->named_buffers(), options.weight, "buffer", b_path);
   }
-  // A's record (epoch, step, configuration), read without its optimiser.
+  // A's record (epoch, step, configuration), read without its optimiser: a second read of A, since
+  // LoadCriticForInference gives the weights a checkpoint is used with (its moving average when it
+  // has one) but not its state; a one-off command, ~10 MB.
   Critic scratch(a_contract.model);
   CheckpointState state = LoadCheckpoint(a_path, scratch, nullptr);
   state.patch = a_contract.patch;

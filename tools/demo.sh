@@ -141,12 +141,11 @@ for m in "${members[@]}"; do critic_summaries+=("$out/$m"/obj_*/summary.json); d
 # the second critic of each object (the generic one, or the seed-2 fine-tune) enters the objective
 # (the mean of both estimates), each critic on configs/eval/demo.yaml's ensemble.test_views (2 of
 # the single critic's 4 views: the same forward passes per candidate; docs/demo.md "Test views")
-ensemble_set=()
-[[ ${#members[@]} == 2 ]] && ensemble_set=(--set ensemble.critics="$out/${members[1]}")
-if [[ $ensemble == generic ]]; then
-  ensemble_set=(--set ensemble.critics=generic)
-  [[ -n ${generic_file:-} ]] && critic_summaries+=("$generic_file")
-fi
+case $ensemble in
+  2) ensemble_set=(--set ensemble.critics="$out/${members[1]}") ;;
+  generic) ensemble_set=(--set ensemble.critics=generic) && critic_summaries+=(${generic_file:+"$generic_file"}) ;;
+  *) ensemble_set=() ;;
+esac
 # The two refinements run side by side (each is mostly one thread): the zero-shot one in the
 # background with its own log, printed when it is done.
 step "refine with the per-object critics, and beside it with the generic critic alone (zero-shot: no training on these objects)"

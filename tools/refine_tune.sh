@@ -28,7 +28,7 @@ models=${PPC_TUNE_MODELS:-$root/tools/demo_assets/models}
 config=${PPC_TUNE_CONFIG:-$root/configs/eval/demo.yaml}
 critics=${PPC_TUNE_CRITICS:-$root/demo_out/critics}
 ensemble=${PPC_TUNE_ENSEMBLE-generic}
-[[ ! -v PPC_TUNE_ENSEMBLE && ( $critics == oracle || $critics == generic ) ]] && ensemble=""
+[[ ! -v PPC_TUNE_ENSEMBLE && $critics == generic ]] && ensemble=""
 [[ $critics == oracle ]] && ensemble=""
 datagen=$build/datagen/ppc_datagen
 eval=$build/eval/ppc_eval
