@@ -89,8 +89,13 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
   return objects;
 }
 
-std::unique_ptr<ErrorFunction> MakeCriticError(const EvalObject& object, const cv::Mat& rgb, const Intrinsics& k) {
+std::unique_ptr<ErrorFunction> MakeCriticError(const EvalObject& object,
+                                               const cv::Mat& frame,
+                                               const Intrinsics& k,
+                                               const Rigid3d* reference) {
   PPC_CHECK_MSG(object.critic != nullptr, fmt::format("object {} has no critic", object.obj_id));
+  // A mapped frame is a new image that the functions' cv::Mat headers keep alive.
+  const cv::Mat rgb = reference != nullptr ? object.critic->MatchColours(frame, k, *reference) : frame;
   auto single = std::make_unique<CriticErrorFunction>(object.critic.get(), rgb, k);
   if (object.ensemble.empty()) return single;
   std::vector<std::unique_ptr<ErrorFunction>> members;

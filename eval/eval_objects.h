@@ -50,7 +50,12 @@ std::map<int, EvalObject> LoadEvalObjects(const BopDataset& dataset,
 
 // The critic objective of `object` in one observation (rgb referenced, must outlive it): its
 // CriticErrorFunction, or with an ensemble the EnsembleErrorFunction of it and the ensemble's.
+// With `reference` (the proposal) and critic.colour_match on, every critic of the objective sees
+// the frame as CriticBackend::MatchColours maps it at `reference` (the first critic's mapping).
 // Precondition: object.critic.
-std::unique_ptr<ErrorFunction> MakeCriticError(const EvalObject& object, const cv::Mat& rgb, const Intrinsics& k);
+std::unique_ptr<ErrorFunction> MakeCriticError(const EvalObject& object,
+                                               const cv::Mat& rgb,
+                                               const Intrinsics& k,
+                                               const Rigid3d* reference = nullptr);
 
 }  // namespace ppc

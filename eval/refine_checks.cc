@@ -74,7 +74,8 @@ std::vector<double> RefineChecks::HeldOutEstimates(const cv::Mat& rgb,
   std::vector<CriticBackend*> backends{o.critic.get()};
   for (const auto& e : o.ensemble) backends.push_back(e.get());
   const ViewsOverride held_out(backends, obj_id);
-  return MakeCriticError(o, rgb, k)->Evaluate(poses);
+  // poses.front() is the proposal: the objective's own colour mapping (critic.colour_match)
+  return MakeCriticError(o, rgb, k, &poses.front())->Evaluate(poses);
 }
 
 bool RefineChecks::EstimateTally::Keep(const std::vector<double>& e, double tolerance_px) {

@@ -150,7 +150,7 @@ BatchProblems RefineRun::MakeProblems(std::vector<FrameData>& frames) {
       const PoseEstimate& p = proposals_[row];
       const EvalObject& o = objects_.at(p.obj_id);
       if (o.critic) {
-        b.fns.push_back(MakeCriticError(o, f.rgb, f.camera.k));
+        b.fns.push_back(MakeCriticError(o, f.rgb, f.camera.k, &p.cam_from_model));
       } else {
         const int gi = gt_it == scene.gt.end() ? -1 : NearestGt(gt_it->second, p.obj_id, p.cam_from_model);
         if (gi < 0)

@@ -81,7 +81,7 @@ void SweepFrame(const SweepCommandOptions& args,
   }
   std::unique_ptr<ErrorFunction> fn;
   if (object.critic) {
-    fn = MakeCriticError(object, rgb, k);
+    fn = MakeCriticError(object, rgb, k, &gt->cam_from_model);
   } else {
     fn = std::make_unique<OracleErrorFunction>(
         k, object.points, object.model.diameter_mm, gt->cam_from_model, std::vector<Rigid3d>{},

@@ -67,6 +67,12 @@ class CriticBackend : public ErrorBackend {
   const std::vector<int>& views() const { return views_; }
   void set_views(const std::vector<int>& views);
 
+  // critic.colour_match: `rgb` mapped per channel so that inside the rendered silhouette of
+  // `reference` (the proposal) its statistics are the rendering's; `rgb` itself when "off" or when
+  // the silhouette has fewer than 64 pixels in the frame. A new image: `rgb` is not changed.
+  cv::Mat MatchColours(const cv::Mat& rgb, const Intrinsics& k, const Rigid3d& reference);
+  const std::string& colour_match() const { return colour_match_; }
+
   int input_size() const;
   // The patch geometry of the candidates: the checkpoint's (critic.render_size may override its
   // render size).
@@ -91,6 +97,7 @@ class CriticBackend : public ErrorBackend {
   bool pipeline_ = true;
   int pipeline_min_chunk_ = 8;
   std::vector<int> views_{0};  // TestViews(options.test_views), or set_views'
+  std::string colour_match_ = "off";
   CriticTiming timing_;
 };
 

@@ -53,6 +53,14 @@ struct CriticErrorOptions {
   // A turn is another camera roll of the same object (in the training distribution); a mirror
   // image is another object, for critics trained on many. Costs that many forward passes.
   int test_views = 1;
+  // Not in the paper: before refinement, the observed frame's colours are mapped per channel so
+  // that, inside the proposal's rendered silhouette, they have the rendering's statistics (the
+  // mapping is made once, at the proposal, and kept for every candidate, so the objective stays a
+  // function of the pose alone). "off"; "gain": x * mean_r / mean_o (white balance and exposure);
+  // "affine": (x - mean_o) * sd_r / sd_o + mean_r (also a raised black level and contrast). Gains
+  // are clamped to [1/2, 2]. Images unlike the critic's training frames in colour (a tinted room,
+  // another camera's tone curve) are brought nearer to what it saw.
+  std::string colour_match = "off";
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -63,6 +71,7 @@ struct CriticErrorOptions {
     v("pipeline_min_chunk", pipeline_min_chunk);
     v("intra_op_threads", intra_op_threads);
     v("test_views", test_views);
+    v("colour_match", colour_match);
   }
 };
 

@@ -179,5 +179,67 @@ TEST_CASE("CriticBackend.TestViewsAverageTurnedAndMirroredPatches", "[refine]") 
   CHECK_THROWS(options.Check());
 }
 
+// critic.colour_match: a frame whose colours went through a per-channel gain (and, for "affine",
+// a raised black level) is mapped back, inside the proposal's silhouette, to the statistics of the
+// rendering, which here is the frame itself before the change (a Lambertian render of the object
+// in the frame's camera over a grey backdrop); pixels outside the silhouette get the same mapping.
+TEST_CASE("CriticBackend.MatchColoursUndoesAChannelGainInsideTheSilhouette", "[refine]") {
+  testing::TempDir dir;
+  const std::string checkpoint = WriteTinyCritic(dir);
+  Renderer renderer;
+  const Mesh mesh = MakeGeodesicSphere(8, 50.0f, Eigen::Vector3f(0.8f, 0.5f, 0.3f));
+  const Intrinsics k{572.4, 573.6, 325.3, 242.0};
+  const Rigid3d pose(ExpSO3(Eigen::Vector3d(0.1, 0.2, 0.0)), Eigen::Vector3d(15, -10, 600));
+  RenderRequest request;
+  request.items = {RenderItem{renderer.AddMesh(mesh), pose, 1}};
+  request.k = k;
+  request.width = 640;
+  request.height = 480;
+  request.near_mm = 400;
+  request.far_mm = 800;
+  request.want_depth = true;
+  const RenderOutput frame = renderer.Render(request);
+  const cv::Mat silhouette = frame.depth > 0;
+  cv::Mat truth = frame.rgb.clone();
+  truth.setTo(cv::Scalar(90, 90, 90), ~silhouette);
+  const cv::Scalar gain(0.6, 1.5, 1.8), black(0, 10, 20);
+  const auto mean_in = [&](const cv::Mat& m) { return cv::mean(m, silhouette); };
+
+  for (const std::string mode : {"gain", "affine"}) {
+    CAPTURE(mode);
+    cv::Mat tinted;
+    truth.convertTo(tinted, CV_32FC3);
+    tinted = tinted.mul(gain) + (mode == "affine" ? black : cv::Scalar(0, 0, 0));
+    tinted.convertTo(tinted, CV_8UC3);
+    const cv::Mat before = tinted.clone();
+    CriticErrorOptions options;
+    options.device = DeviceChoice::kCpu;
+    options.colour_match = mode;
+    CriticBackend backend(checkpoint, &renderer, mesh, 100.0, options);
+    const cv::Mat mapped = backend.MatchColours(tinted, k, pose);
+    CHECK(cv::norm(tinted, before, cv::NORM_INF) == 0.0);  // the frame itself is not changed
+    const cv::Scalar want = mean_in(truth), got = mean_in(mapped), tint = mean_in(tinted);
+    for (int c = 0; c < 3; ++c) {
+      CAPTURE(c);
+      CHECK(std::abs(got[c] - want[c]) < 6.0);    // the patch render is not the frame: a few levels
+      CHECK(std::abs(tint[c] - want[c]) > 30.0);  // the tint was large: the test can fail
+    }
+    // Outside the silhouette the same per-channel map: the grey backdrop comes back near grey.
+    const cv::Scalar backdrop = cv::mean(mapped, ~silhouette);
+    for (int c = 0; c < 3; ++c) CHECK(std::abs(backdrop[c] - 90.0) < 12.0);
+  }
+  // "off" hands the frame back; a silhouette outside the frame leaves it as it is.
+  CriticErrorOptions off;
+  off.device = DeviceChoice::kCpu;
+  CriticBackend plain(checkpoint, &renderer, mesh, 100.0, off);
+  CHECK(plain.MatchColours(truth, k, pose).data == truth.data);
+  off.colour_match = "affine";
+  CriticBackend away(checkpoint, &renderer, mesh, 100.0, off);
+  const Rigid3d outside(Eigen::Matrix3d::Identity(), Eigen::Vector3d(5000, 0, 600));
+  CHECK(away.MatchColours(truth, k, outside).data == truth.data);
+  off.colour_match = "histogram";
+  CHECK_THROWS(off.Check());
+}
+
 }  // namespace
 }  // namespace ppc
