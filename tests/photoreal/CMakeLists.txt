@@ -19,6 +19,10 @@ add_test(NAME photoreal/score_gt
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/score_gt_test.sh $<TARGET_FILE:ppc_eval>
           ${ppc_photoreal_data} ${ppc_photoreal_tools}
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# tools/photoreal/merge_splits.py: several seeds' splits as one test set.
+add_test(NAME photoreal/merge_splits
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/merge_splits_test.sh ${ppc_photoreal_data} ${ppc_photoreal_tools}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # tools/domain_gap.sh without critics on a copy of the split: its Phong twin (ppc_datagen --like)
 # passes check_split.py, the proposals agree, the oracle reaches 100 on both splits.
 add_test(NAME photoreal/domain_gap
