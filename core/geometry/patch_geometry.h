@@ -9,7 +9,15 @@
 //   target / estimate: eq. (1) in pixels of a reference_size patch of the same window.
 #pragma once
 
+#include <string>
+
 namespace ppc {
+
+// Not in the paper, and not part of PatchGeometry (a critic trained without it can be refined with
+// it): the colour matching of the observed frame, sample.colour_match in training and
+// critic.colour_match in refinement (core/refine/patches.h MatchFrameColours): "off", "gain" or
+// "affine". A checkpoint records its training's (core/model/checkpoint.h CriticContract).
+inline bool IsColourMatchMode(const std::string& mode) { return mode == "off" || mode == "gain" || mode == "affine"; }
 
 struct PatchGeometry {
   double zoom_scale = 1.2;     // window side / projected diameter

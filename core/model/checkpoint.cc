@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/geometry/patch_geometry.h"  // IsColourMatchMode
 #include "core/util/config.h"
 #include "core/util/errors.h"
 #include "core/util/fs.h"
@@ -278,12 +279,36 @@ std::string ReadCheckpointConfig(const std::string& path) {
   return ReadString(root, "config_yaml", path);
 }
 
-CriticContract ReadCriticContract(const std::string& path) {
-  torch::serialize::InputArchive root = OpenArchive(path);
+namespace {
+
+// The contract of a checkpoint: model options, patch geometry and the colour matching it was
+// trained with (sample.colour_match of config_yaml; "off" without one).
+CriticContract ReadContract(torch::serialize::InputArchive& root, const std::string& path) {
   CriticContract contract;
   contract.model = ReadModelOptions(root, path);
   contract.patch = ReadPatch(root, path, contract.model);
+  c10::IValue config;
+  if (root.try_read("config_yaml", config) && config.isString() && !config.toStringRef().empty()) {
+    YAML::Node node;
+    try {
+      node = YAML::Load(config.toStringRef());
+    } catch (const YAML::Exception& e) {
+      throw IoError(path + ": config_yaml: " + e.what());
+    }
+    if (node.IsMap() && node["sample"] && node["sample"]["colour_match"]) {
+      contract.colour_match = node["sample"]["colour_match"].as<std::string>();
+      if (!IsColourMatchMode(contract.colour_match))
+        throw IoError(path + ": config_yaml: sample.colour_match '" + contract.colour_match + "': off, gain or affine");
+    }
+  }
   return contract;
+}
+
+}  // namespace
+
+CriticContract ReadCriticContract(const std::string& path) {
+  torch::serialize::InputArchive root = OpenArchive(path);
+  return ReadContract(root, path);
 }
 
 namespace {
@@ -304,18 +329,14 @@ void LoadUsedWeights(torch::serialize::InputArchive& root, const std::string& pa
 
 CriticContract LoadCriticWeights(const std::string& path, Critic& critic) {
   torch::serialize::InputArchive root = OpenArchive(path);
-  CriticContract contract;
-  contract.model = ReadModelOptions(root, path);
-  contract.patch = ReadPatch(root, path, contract.model);
+  const CriticContract contract = ReadContract(root, path);
   LoadUsedWeights(root, path, critic);
   return contract;
 }
 
 Critic LoadCriticForInference(const std::string& path, CriticContract* contract_out) {
   torch::serialize::InputArchive root = OpenArchive(path);
-  CriticContract contract;
-  contract.model = ReadModelOptions(root, path);
-  contract.patch = ReadPatch(root, path, contract.model);
+  const CriticContract contract = ReadContract(root, path);
   Critic critic(contract.model);
   LoadUsedWeights(root, path, critic);
   critic->eval();

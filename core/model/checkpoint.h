@@ -22,6 +22,9 @@ namespace ppc {
 struct CriticContract {
   CriticOptions model;
   PatchGeometry patch;
+  // sample.colour_match of the run that trained it (its config_yaml): how its observed patches were
+  // mapped, which refinement's critic.colour_match "auto" repeats; "off" when the config has none.
+  std::string colour_match = "off";
 };
 
 struct CheckpointState {

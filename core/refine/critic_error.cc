@@ -3,7 +3,6 @@
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <future>
 
@@ -61,7 +60,10 @@ CriticBackend::CriticBackend(const std::string& checkpoint,
   pipeline_ = options.pipeline;
   pipeline_min_chunk_ = options.pipeline_min_chunk;
   views_ = TestViews(options.test_views);
-  colour_match_ = options.colour_match;
+  colour_match_ = options.colour_match == "auto" ? contract.colour_match : options.colour_match;
+  if (colour_match_ != contract.colour_match)
+    PPC_LOG_INFO("critic {}: trained with sample.colour_match {}, refined with critic.colour_match {}", checkpoint,
+                 contract.colour_match, colour_match_);
   if (impl_->device.is_cpu() && options.intra_op_threads > 0) torch::set_num_threads(options.intra_op_threads);
   PPC_LOG_INFO("critic {}: input {} px, rendered at {} px (x{} supersampled), zoom {}, device {}", checkpoint,
                patch_.input_size, patch_.render_size, patch_.render_supersample, patch_.zoom_scale, device());
@@ -81,7 +83,11 @@ std::string CriticBackend::device() const { return impl_->device.str(); }
 
 bool CriticBackend::AddEnsembleMember(const std::string& checkpoint) {
   // The geometry first (no weights read): a member of other patches is refused before any load.
-  if (!(RenderedAt(ReadCriticContract(checkpoint).patch, render_size_override_) == patch_)) return false;
+  const CriticContract contract = ReadCriticContract(checkpoint);
+  if (!(RenderedAt(contract.patch, render_size_override_) == patch_)) return false;
+  if (contract.colour_match != colour_match_)  // it sees the first critic's frames
+    PPC_LOG_INFO("critic {}: trained with sample.colour_match {}, sees the frames mapped by {}", checkpoint,
+                 contract.colour_match, colour_match_);
   Critic member = LoadCriticForInference(checkpoint);
   member->to(impl_->device);
   member->eval();
@@ -103,41 +109,7 @@ std::vector<PatchPair> CriticBackend::Patches(const cv::Mat& rgb,
 
 cv::Mat CriticBackend::MatchColours(const cv::Mat& rgb, const Intrinsics& k, const Rigid3d& reference) {
   if (colour_match_ == "off") return rgb;
-  const PatchPair pair = Patches(rgb, k, {reference}).front();
-  // The silhouette: rendered pixels brighter than black (the background), observed inside the frame.
-  double sum_o[3] = {0, 0, 0}, sum_r[3] = {0, 0, 0}, sq_o[3] = {0, 0, 0}, sq_r[3] = {0, 0, 0};
-  long long n = 0;
-  for (int y = 0; y < pair.rendered.rows; ++y) {
-    const cv::Vec3b* r = pair.rendered.ptr<cv::Vec3b>(y);
-    const cv::Vec3b* o = pair.observed.ptr<cv::Vec3b>(y);
-    for (int x = 0; x < pair.rendered.cols; ++x) {
-      if (std::max({r[x][0], r[x][1], r[x][2]}) <= 8 || (o[x][0] == 0 && o[x][1] == 0 && o[x][2] == 0)) continue;
-      for (int c = 0; c < 3; ++c) {
-        sum_o[c] += o[x][c], sq_o[c] += double(o[x][c]) * o[x][c];
-        sum_r[c] += r[x][c], sq_r[c] += double(r[x][c]) * r[x][c];
-      }
-      ++n;
-    }
-  }
-  if (n < 64) return rgb;
-  double gain[3], offset[3];
-  for (int c = 0; c < 3; ++c) {
-    const double mo = sum_o[c] / n, mr = sum_r[c] / n;
-    if (colour_match_ == "gain") {
-      gain[c] = std::clamp(mr / std::max(mo, 1.0), 0.5, 2.0);
-      offset[c] = 0.0;
-    } else {
-      const double so = std::sqrt(std::max(0.0, sq_o[c] / n - mo * mo));
-      const double sr = std::sqrt(std::max(0.0, sq_r[c] / n - mr * mr));
-      gain[c] = std::clamp(sr / std::max(so, 1.0), 0.5, 2.0);
-      offset[c] = mr - gain[c] * mo;
-    }
-  }
-  cv::Mat out;
-  rgb.convertTo(out, CV_32FC3);
-  out = out.mul(cv::Scalar(gain[0], gain[1], gain[2])) + cv::Scalar(offset[0], offset[1], offset[2]);
-  out.convertTo(out, CV_8UC3);  // saturating
-  return out;
+  return MatchFrameColours(rgb, Patches(rgb, k, {reference}).front(), colour_match_);
 }
 
 namespace {

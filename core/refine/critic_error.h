@@ -67,9 +67,9 @@ class CriticBackend : public ErrorBackend {
   const std::vector<int>& views() const { return views_; }
   void set_views(const std::vector<int>& views);
 
-  // critic.colour_match: `rgb` mapped per channel so that inside the rendered silhouette of
-  // `reference` (the proposal) its statistics are the rendering's; `rgb` itself when "off" or when
-  // the silhouette has fewer than 64 pixels in the frame. A new image: `rgb` is not changed.
+  // critic.colour_match ("auto": the checkpoint's sample.colour_match): `rgb` mapped per channel so that inside the
+  // rendered silhouette of `reference` (the proposal) its statistics are the rendering's; `rgb` itself when "off" or
+  // when the silhouette has fewer than 64 pixels in the frame. A new image: `rgb` is not changed.
   cv::Mat MatchColours(const cv::Mat& rgb, const Intrinsics& k, const Rigid3d& reference);
   const std::string& colour_match() const { return colour_match_; }
 

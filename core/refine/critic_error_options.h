@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/patch_geometry.h"  // IsColourMatchMode
 #include "core/util/device_choice.h"
 
 namespace ppc {
@@ -58,9 +59,10 @@ struct CriticErrorOptions {
   // mapping is made once, at the proposal, and kept for every candidate, so the objective stays a
   // function of the pose alone). "off"; "gain": x * mean_r / mean_o (white balance and exposure);
   // "affine": (x - mean_o) * sd_r / sd_o + mean_r (also a raised black level and contrast). Gains
-  // are clamped to [1/2, 2]. Images unlike the critic's training frames in colour (a tinted room,
-  // another camera's tone curve) are brought nearer to what it saw.
-  std::string colour_match = "off";
+  // are clamped to [1/2, 2]. "auto": what the critic was trained with (its checkpoint's
+  // sample.colour_match; "off" for a critic trained without). Images unlike the critic's training
+  // frames in colour (a tinted room, another camera's tone curve) are brought nearer to what it saw.
+  std::string colour_match = "auto";
   void Check() const;
   template <class V>
   void VisitFields(V& v) {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "core/geometry/intrinsics.h"
@@ -41,5 +42,13 @@ std::vector<PatchPair> MakePatches(Renderer& renderer,
                                    const Intrinsics& k,
                                    const std::vector<Rigid3d>& poses,
                                    const PatchGeometry& patch);
+
+// The colour matching of critic.colour_match (refinement) and sample.colour_match (training), not
+// in the paper (IsColourMatchMode): `rgb` (the frame `pair.observed` was warped from) mapped per channel so that,
+// inside the silhouette of `pair.rendered` (pixels brighter than the black background, observed inside the frame), the
+// observed colours get the rendering's statistics: "gain" x * mean_r / mean_o (white balance, exposure), "affine" (x -
+// mean_o) * sd_r / sd_o + mean_r (also a raised black level and contrast); gains clamped to [1/2, 2]. `rgb` itself for
+// "off" or a silhouette under 64 pixels; else a new image (`rgb` unchanged).
+cv::Mat MatchFrameColours(const cv::Mat& rgb, const PatchPair& pair, const std::string& mode);
 
 }  // namespace ppc

@@ -87,8 +87,8 @@ void CriticErrorOptions::Check() const {
   PPC_CHECK_GT(pipeline_min_chunk, 0);
   PPC_CHECK_GE(intra_op_threads, 0);
   PPC_CHECK_MSG(IsTestViewCount(test_views), "critic.test_views: 1, 2, 4 or 8");
-  PPC_CHECK_MSG(colour_match == "off" || colour_match == "gain" || colour_match == "affine",
-                "critic.colour_match '" << colour_match << "': off, gain or affine");
+  PPC_CHECK_MSG(colour_match == "auto" || IsColourMatchMode(colour_match),
+                "critic.colour_match '" << colour_match << "': auto, off, gain or affine");
 }
 
 void EdgeCheckOptions::Check() const {

@@ -71,6 +71,8 @@ TrainingSample BuildSample(const Observation& observation,
   s.proposal = proposal;
   PatchPair pair = std::move(
       MakePatches(renderer, object.mesh_id, object.diameter_mm, observation.rgb, observation.k, {est}, patch).front());
+  if (options.colour_match != "off")  // as refinement sees it (critic.colour_match), mapped at the proposal
+    pair.observed = WarpToPatch(MatchFrameColours(observation.rgb, pair, options.colour_match), window, input_size);
   s.obs = std::move(pair.observed);
   s.rend = std::move(pair.rendered);
 

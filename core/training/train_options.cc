@@ -1,5 +1,7 @@
 #include "core/training/train_options.h"
 
+#include "core/geometry/patch_geometry.h"  // IsColourMatchMode
+
 namespace ppc {
 
 void ProposalOptions::Check() const {
@@ -26,6 +28,7 @@ void SampleOptions::Check() const {
   PPC_CHECK_LE(model_points, 10000000);
   PPC_CHECK_LE(reference_patch, 4096);
   PPC_CHECK_GT(symmetry_step_deg, 0.0);
+  PPC_CHECK_MSG(IsColourMatchMode(colour_match), "sample.colour_match '" << colour_match << "': off, gain or affine");
 }
 
 void DataOptions::Check() const {

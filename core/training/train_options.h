@@ -57,6 +57,11 @@ struct SampleOptions {
   // looks the same under all of them, so the plain error gives one image pair several targets.
   bool symmetric_target = false;
   double symmetry_step_deg = 5.0;
+  // Not in the paper: the observed patch of each sample is taken from its frame with the colours
+  // mapped at the sample's proposal as refinement's critic.colour_match maps them (off, gain,
+  // affine; core/refine/patches.h MatchFrameColours), so that a critic refined with that mapping
+  // was trained on what it then sees.
+  std::string colour_match = "off";
   void Check() const;
   template <class V>
   void VisitFields(V& v) {
@@ -66,6 +71,7 @@ struct SampleOptions {
     v("model_points", model_points);
     v("symmetric_target", symmetric_target);
     v("symmetry_step_deg", symmetry_step_deg);
+    v("colour_match", colour_match);
   }
 };
 

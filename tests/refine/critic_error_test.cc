@@ -8,7 +8,9 @@
 #include <torch/torch.h>
 
 #include "core/geometry/so3.h"
+#include "core/model/checkpoint.h"
 #include "core/render/primitive_meshes.h"
+#include "core/util/errors.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/untrained_critic.h"
 
@@ -239,6 +241,21 @@ TEST_CASE("CriticBackend.MatchColoursUndoesAChannelGainInsideTheSilhouette", "[r
   CHECK(away.MatchColours(truth, k, outside).data == truth.data);
   off.colour_match = "histogram";
   CHECK_THROWS(off.Check());
+  // "auto" (the default) maps as the critic was trained: its checkpoint's sample.colour_match.
+  testing::UntrainedCritic trained;
+  trained.config_yaml = "sample: {zoom_scale: 1.2, colour_match: affine}\n";
+  const std::string mapped_critic = testing::WriteUntrainedCritic(dir.File("mapped.pt"), trained);
+  CHECK(ReadCriticContract(mapped_critic).colour_match == "affine");
+  CHECK(ReadCriticContract(checkpoint).colour_match == "off");  // no training config: off
+  CriticErrorOptions defaults;
+  defaults.device = DeviceChoice::kCpu;
+  CHECK(defaults.colour_match == "auto");
+  CHECK(CriticBackend(mapped_critic, &renderer, mesh, 100.0, defaults).colour_match() == "affine");
+  CHECK(CriticBackend(checkpoint, &renderer, mesh, 100.0, defaults).colour_match() == "off");
+  defaults.colour_match = "off";  // an explicit mode wins
+  CHECK(CriticBackend(mapped_critic, &renderer, mesh, 100.0, defaults).colour_match() == "off");
+  trained.config_yaml = "sample: {colour_match: sepia}\n";
+  CHECK_THROWS_AS(ReadCriticContract(testing::WriteUntrainedCritic(dir.File("bad.pt"), trained)), IoError);
 }
 
 }  // namespace

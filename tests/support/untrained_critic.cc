@@ -25,6 +25,7 @@ std::string WriteUntrainedCritic(const std::string& path, const UntrainedCritic&
   }
   CheckpointState state;
   state.patch = o.Patches(c.zoom_scale, 512);
+  state.config_yaml = c.config_yaml;
   SaveCheckpoint(path, critic, nullptr, state);
   return path;
 }

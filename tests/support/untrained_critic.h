@@ -19,6 +19,7 @@ struct UntrainedCritic {
                                  // fc ReLUs can pass nothing, its estimate one constant)
   float weight_gain = 1.0f;      // multiply every weight (not biases, not batch norm) by this: an
                                  // untrained network that responds to its input more than a little
+  std::string config_yaml;       // saved as the checkpoint's training configuration ("": none)
 };
 
 // An untrained critic whose estimate depends on its input enough to tell views and poses apart:

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "core/geometry/so3.h"
@@ -635,6 +636,64 @@ TEST_CASE("TrainPipeline.SymmetryAwareTargetOfTheTwinPose", "[train]") {
   const TrainingSample near_twin = BuildSample(obs, off, object, so, patch, renderer);
   CHECK(near_twin.true_px > 0.0);
   CHECK(near_twin.true_px < plain.true_px);
+}
+
+TEST_CASE("TrainPipeline.ColourMatchedSampleSeesTheRenderingsColours", "[train]") {
+  // sample.colour_match: the observed patch of a tinted frame is taken from the frame mapped at
+  // the proposal, so inside the silhouette its colours come back to the untinted rendering's;
+  // "off" keeps the tint, and the target does not depend on the mapping.
+  BopDataset dataset(DemoRoot());
+  const Mesh mesh = LoadMesh(dataset.ModelPath(2));
+  Renderer renderer;
+  SampleObject object;
+  object.mesh_id = renderer.AddMesh(mesh);
+  object.diameter_mm = dataset.object_info(2).diameter_mm;
+  object.points_in_model = SubsampleVertices(mesh.vertices, 300);
+  Observation obs;
+  obs.k = Intrinsics{300, 300, 160, 120};
+  obs.cam_from_model = Rigid3d(ExpSO3(Eigen::Vector3d(0.4, -0.2, 0.3)), Eigen::Vector3d(0, 0, 600));
+  RenderRequest request;
+  request.items = {RenderItem{object.mesh_id, obs.cam_from_model, 1}};
+  request.k = obs.k;
+  request.width = 320;
+  request.height = 240;
+  request.near_mm = 300;
+  request.far_mm = 900;
+  request.want_depth = true;
+  const RenderOutput frame = renderer.Render(request);
+  cv::Mat truth = frame.rgb.clone();
+  truth.setTo(cv::Scalar(90, 90, 90), ~(frame.depth > 0));
+  cv::Mat tinted;
+  truth.convertTo(tinted, CV_32FC3);
+  tinted = tinted.mul(cv::Scalar(0.6, 1.5, 1.8)) + cv::Scalar(0, 10, 20);
+  tinted.convertTo(obs.rgb, CV_8UC3);
+  obs.mask_visib = frame.depth > 0;
+  Proposal proposal;
+  proposal.cam_from_model = obs.cam_from_model;
+  SampleOptions so;
+  REQUIRE(so.colour_match == "off");
+  PatchGeometry patch;
+  patch.input_size = 64;
+  patch.render_size = 64;
+  patch.zoom_scale = so.zoom_scale;
+  const TrainingSample plain = BuildSample(obs, proposal, object, so, patch, renderer);
+  so.colour_match = "affine";
+  const TrainingSample mapped = BuildSample(obs, proposal, object, so, patch, renderer);
+  cv::Mat grey, inside;
+  cv::cvtColor(plain.rend, grey, cv::COLOR_RGB2GRAY);
+  inside = grey > 8;
+  REQUIRE(cv::countNonZero(inside) > 500);
+  const cv::Scalar want = cv::mean(plain.rend, inside), kept = cv::mean(plain.obs, inside),
+                   got = cv::mean(mapped.obs, inside);
+  for (int c = 0; c < 3; ++c) {
+    CAPTURE(c);
+    CHECK(std::abs(got[c] - want[c]) < 8.0);
+    CHECK(std::abs(kept[c] - want[c]) > 25.0);  // the tint was large: the test can fail
+  }
+  CHECK(mapped.true_px == plain.true_px);
+  CHECK(cv::norm(mapped.rend, plain.rend, cv::NORM_INF) == 0.0);
+  so.colour_match = "sepia";
+  CHECK_THROWS(so.Check());
 }
 
 TEST_CASE("TrainPipeline.SilhouetteMismatchTarget", "[train]") {
