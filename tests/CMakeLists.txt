@@ -11,6 +11,10 @@ ppc_set_warnings(ppc_test_bop)
 add_library(ppc_test_critic STATIC support/untrained_critic.cc)
 target_link_libraries(ppc_test_critic PUBLIC ppc_test_main ppc_model)
 ppc_set_warnings(ppc_test_critic)
+# One object over grey, and a colour cast of it (tests/support/tinted_frame.h).
+add_library(ppc_test_frames STATIC support/tinted_frame.cc)
+target_link_libraries(ppc_test_frames PUBLIC ppc_test_main ppc_render)
+ppc_set_warnings(ppc_test_frames)
 
 
 add_subdirectory(util)

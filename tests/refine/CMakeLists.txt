@@ -2,6 +2,6 @@ ppc_add_test(NAME refine/error_function_test SRCS error_function_test.cc refine_
 ppc_add_test(NAME refine/finite_difference_test SRCS finite_difference_test.cc LINK_LIBS ppc_refine)
 ppc_add_test(NAME refine/proposal_test SRCS proposal_test.cc LINK_LIBS ppc_refine)
 ppc_add_test(NAME refine/refiner_test SRCS refiner_test.cc refine_fixtures.cc LINK_LIBS ppc_refine)
-ppc_add_test(NAME refine/critic_error_test SRCS critic_error_test.cc LINK_LIBS ppc_refine_critic ppc_model ppc_render ppc_test_critic)
+ppc_add_test(NAME refine/critic_error_test SRCS critic_error_test.cc LINK_LIBS ppc_refine_critic ppc_model ppc_render ppc_test_critic ppc_test_frames)
 ppc_add_test(NAME refine/patches_test SRCS patches_test.cc LINK_LIBS ppc_refine_critic ppc_render)
 ppc_add_test(NAME refine/edge_check_test SRCS edge_check_test.cc LINK_LIBS ppc_refine_critic ppc_render)

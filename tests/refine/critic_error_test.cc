@@ -12,6 +12,7 @@
 #include "core/render/primitive_meshes.h"
 #include "core/util/errors.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/tinted_frame.h"
 #include "tests/support/untrained_critic.h"
 
 // glog (pulled in by libtorch) defines CHECK; Catch2's must win in tests.
@@ -192,27 +193,15 @@ TEST_CASE("CriticBackend.MatchColoursUndoesAChannelGainInsideTheSilhouette", "[r
   const Mesh mesh = MakeGeodesicSphere(8, 50.0f, Eigen::Vector3f(0.8f, 0.5f, 0.3f));
   const Intrinsics k{572.4, 573.6, 325.3, 242.0};
   const Rigid3d pose(ExpSO3(Eigen::Vector3d(0.1, 0.2, 0.0)), Eigen::Vector3d(15, -10, 600));
-  RenderRequest request;
-  request.items = {RenderItem{renderer.AddMesh(mesh), pose, 1}};
-  request.k = k;
-  request.width = 640;
-  request.height = 480;
-  request.near_mm = 400;
-  request.far_mm = 800;
-  request.want_depth = true;
-  const RenderOutput frame = renderer.Render(request);
-  const cv::Mat silhouette = frame.depth > 0;
-  cv::Mat truth = frame.rgb.clone();
-  truth.setTo(cv::Scalar(90, 90, 90), ~silhouette);
+  const testing::ObjectFrame frame = testing::RenderOnGrey(renderer, renderer.AddMesh(mesh), pose, k, 640, 480);
+  const cv::Mat& silhouette = frame.silhouette;
+  const cv::Mat& truth = frame.rgb;
   const cv::Scalar gain(0.6, 1.5, 1.8), black(0, 10, 20);
   const auto mean_in = [&](const cv::Mat& m) { return cv::mean(m, silhouette); };
 
   for (const std::string mode : {"gain", "affine"}) {
     CAPTURE(mode);
-    cv::Mat tinted;
-    truth.convertTo(tinted, CV_32FC3);
-    tinted = tinted.mul(gain) + (mode == "affine" ? black : cv::Scalar(0, 0, 0));
-    tinted.convertTo(tinted, CV_8UC3);
+    const cv::Mat tinted = testing::Tint(truth, gain, mode == "affine" ? black : cv::Scalar(0, 0, 0));
     const cv::Mat before = tinted.clone();
     CriticErrorOptions options;
     options.device = DeviceChoice::kCpu;

@@ -26,6 +26,7 @@
 #include "core/util/fs.h"
 #include "tests/support/log_capture.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/tinted_frame.h"
 #include "train/distributed.h"
 #include "train/resume_check.h"
 #include "train/stop_signal.h"
@@ -41,6 +42,17 @@ namespace {
 const char kName[] = "TrainPipeline";
 
 std::string DemoRoot() { return testing::SourceDir() + "/tools/demo_assets"; }
+
+// Demo object `obj_id` added to `renderer`, with its diameter and 300 of its vertices.
+SampleObject DemoSampleObject(int obj_id, Renderer& renderer) {
+  BopDataset dataset(DemoRoot());
+  const Mesh mesh = LoadMesh(dataset.ModelPath(obj_id));
+  SampleObject object;
+  object.mesh_id = renderer.AddMesh(mesh);
+  object.diameter_mm = dataset.object_info(obj_id).diameter_mm;
+  object.points_in_model = SubsampleVertices(mesh.vertices, 300);
+  return object;
+}
 
 // Writes `n` Phong-shaded frames of object 1 at random poses into DIR/shard_00000.h5 + manifest.
 void WriteTinyShard(const std::string& dir, int n) {
@@ -609,10 +621,7 @@ TEST_CASE("TrainPipeline.SymmetryAwareTargetOfTheTwinPose", "[train]") {
   const std::vector<Rigid3d> sym = info.SymmetryTransforms(5.0);
   REQUIRE(sym.size() == 2);
   Renderer renderer;
-  SampleObject object;
-  object.mesh_id = renderer.AddMesh(LoadMesh(dataset.ModelPath(4)));
-  object.diameter_mm = info.diameter_mm;
-  object.points_in_model = SubsampleVertices(LoadMesh(dataset.ModelPath(4)).vertices, 300);
+  SampleObject object = DemoSampleObject(4, renderer);
   Observation obs;
   obs.rgb = cv::Mat(240, 320, CV_8UC3, cv::Scalar(40, 80, 120));
   obs.mask_visib = cv::Mat::zeros(240, 320, CV_8UC1);
@@ -642,32 +651,15 @@ TEST_CASE("TrainPipeline.ColourMatchedSampleSeesTheRenderingsColours", "[train]"
   // sample.colour_match: the observed patch of a tinted frame is taken from the frame mapped at
   // the proposal, so inside the silhouette its colours come back to the untinted rendering's;
   // "off" keeps the tint, and the target does not depend on the mapping.
-  BopDataset dataset(DemoRoot());
-  const Mesh mesh = LoadMesh(dataset.ModelPath(2));
   Renderer renderer;
-  SampleObject object;
-  object.mesh_id = renderer.AddMesh(mesh);
-  object.diameter_mm = dataset.object_info(2).diameter_mm;
-  object.points_in_model = SubsampleVertices(mesh.vertices, 300);
+  const SampleObject object = DemoSampleObject(2, renderer);
   Observation obs;
   obs.k = Intrinsics{300, 300, 160, 120};
   obs.cam_from_model = Rigid3d(ExpSO3(Eigen::Vector3d(0.4, -0.2, 0.3)), Eigen::Vector3d(0, 0, 600));
-  RenderRequest request;
-  request.items = {RenderItem{object.mesh_id, obs.cam_from_model, 1}};
-  request.k = obs.k;
-  request.width = 320;
-  request.height = 240;
-  request.near_mm = 300;
-  request.far_mm = 900;
-  request.want_depth = true;
-  const RenderOutput frame = renderer.Render(request);
-  cv::Mat truth = frame.rgb.clone();
-  truth.setTo(cv::Scalar(90, 90, 90), ~(frame.depth > 0));
-  cv::Mat tinted;
-  truth.convertTo(tinted, CV_32FC3);
-  tinted = tinted.mul(cv::Scalar(0.6, 1.5, 1.8)) + cv::Scalar(0, 10, 20);
-  tinted.convertTo(obs.rgb, CV_8UC3);
-  obs.mask_visib = frame.depth > 0;
+  const testing::ObjectFrame frame =
+      testing::RenderOnGrey(renderer, object.mesh_id, obs.cam_from_model, obs.k, 320, 240);
+  obs.rgb = testing::Tint(frame.rgb, cv::Scalar(0.6, 1.5, 1.8), cv::Scalar(0, 10, 20));
+  obs.mask_visib = frame.silhouette;
   Proposal proposal;
   proposal.cam_from_model = obs.cam_from_model;
   SampleOptions so;
@@ -699,12 +691,8 @@ TEST_CASE("TrainPipeline.ColourMatchedSampleSeesTheRenderingsColours", "[train]"
 TEST_CASE("TrainPipeline.SilhouetteMismatchTarget", "[train]") {
   // The demo box (object 2): no mismatch at the true pose, a band along the edges after a lateral
   // shift, whose area grows with the shift.
-  BopDataset dataset(DemoRoot());
-  const Mesh mesh = LoadMesh(dataset.ModelPath(2));
   Renderer renderer;
-  SampleObject object;
-  object.mesh_id = renderer.AddMesh(mesh);
-  object.diameter_mm = dataset.object_info(2).diameter_mm;
+  const SampleObject object = DemoSampleObject(2, renderer);
   const Intrinsics k{300, 300, 160, 120};
   const Rigid3d gt(ExpSO3(Eigen::Vector3d(0.4, -0.2, 0.3)), Eigen::Vector3d(0, 0, 600));
   const ZoomWindow window = ComputeZoomWindow(k, gt, object.diameter_mm, 1.2);
