@@ -62,6 +62,21 @@ void CheckFits(const PatchGeometry& patch, const CriticOptions& model, const std
   }
 }
 
+// The `sample` section of the checkpoint's config_yaml (its training's SampleOptions): a null node
+// when there is no config or no section; a config that is not YAML gives a null node and, with
+// `parse_error`, the parser's message there.
+YAML::Node ReadConfigSample(torch::serialize::InputArchive& root, std::string* parse_error = nullptr) {
+  c10::IValue config;
+  if (!root.try_read("config_yaml", config) || !config.isString() || config.toStringRef().empty()) return {};
+  try {
+    const YAML::Node node = YAML::Load(config.toStringRef());
+    return node.IsMap() ? node["sample"] : YAML::Node();
+  } catch (const YAML::Exception& e) {
+    if (parse_error != nullptr) *parse_error = e.what();
+    return {};
+  }
+}
+
 // The checkpoint's patch geometry: its record, or for a checkpoint written before the record the
 // geometry its config_yaml trained with (a warning); `zoom_scale` / `reference_size` replace both.
 PatchGeometry ReadPatch(torch::serialize::InputArchive& root,
@@ -75,15 +90,7 @@ PatchGeometry ReadPatch(torch::serialize::InputArchive& root,
     ReadOptions(YAML::Load(record.toStringRef()), path + ": patch_geometry_yaml:", &patch);
     CheckFits(patch, model, path);
   } else {
-    c10::IValue config;
-    YAML::Node sample;
-    if (root.try_read("config_yaml", config) && config.isString()) {
-      try {
-        sample = YAML::Load(config.toStringRef())["sample"];
-      } catch (const YAML::Exception&) {
-        sample = YAML::Node();
-      }
-    }
+    const YAML::Node sample = ReadConfigSample(root);
     const bool from_config = sample && sample.IsMap() && sample["zoom_scale"] && sample["reference_patch"];
     if (!from_config && !(zoom_scale && reference_size)) {
       throw IoError(path +
@@ -287,19 +294,13 @@ CriticContract ReadContract(torch::serialize::InputArchive& root, const std::str
   CriticContract contract;
   contract.model = ReadModelOptions(root, path);
   contract.patch = ReadPatch(root, path, contract.model);
-  c10::IValue config;
-  if (root.try_read("config_yaml", config) && config.isString() && !config.toStringRef().empty()) {
-    YAML::Node node;
-    try {
-      node = YAML::Load(config.toStringRef());
-    } catch (const YAML::Exception& e) {
-      throw IoError(path + ": config_yaml: " + e.what());
-    }
-    if (node.IsMap() && node["sample"] && node["sample"]["colour_match"]) {
-      contract.colour_match = node["sample"]["colour_match"].as<std::string>();
-      if (!IsColourMatchMode(contract.colour_match))
-        throw IoError(path + ": config_yaml: sample.colour_match '" + contract.colour_match + "': off, gain or affine");
-    }
+  std::string parse_error;
+  const YAML::Node sample = ReadConfigSample(root, &parse_error);
+  if (!parse_error.empty()) throw IoError(path + ": config_yaml: " + parse_error);
+  if (sample && sample.IsMap() && sample["colour_match"]) {
+    contract.colour_match = sample["colour_match"].as<std::string>();
+    if (!IsColourMatchMode(contract.colour_match))
+      throw IoError(path + ": config_yaml: sample.colour_match '" + contract.colour_match + "': off, gain or affine");
   }
   return contract;
 }
