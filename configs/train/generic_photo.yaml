@@ -9,9 +9,10 @@
 #   ppc_train --config configs/train/generic_128.yaml --dataset generic_pool --objects 1-1150 \
 #             --val-objects 1151-1200 --out OUT --validate CRITIC
 # Run by  PPC_GENERIC_CONFIG=configs/train/generic_photo.yaml tools/pretrain_generic.sh MINUTES
-# (its first run with PPC_GENERIC_RESUME_CHANGED=1; the changes are logged). configs/critics/generic/
-# checkpoints/last.pt holds its state between sessions; critic.pt stays the epoch-350 critic until a
-# completed run is measured better than it (docs/training.md, "Phase 4").
+# (its first run with PPC_GENERIC_RESUME_CHANGED=1; the changes are logged). Measured in session 22
+# after epoch 394 (docs/training.md, "Phase 4"): level with the epoch-350 critic within the noise
+# (photoreal seeds 12-14 pooled 39.8 / 87.1 / 44.9 against 40.0 / 86.7 / 45.1), so neither its state
+# nor a critic of it is shipped; configs/critics/generic/ stays phase 2's.
 model: {backbone: flownets, input_size: 128, width: 0.25, fc_hidden: 256, dropout: 0.3, batch_norm: true, render_size: 128}
 proposals: {rotation_share: 0.3, lateral_share: 0.3, rotation_sigma_deg: 45, lateral_sigma_diam: 0.1, depth_log_sigma: 0.05,
             joint_share: 0.5, joint_rotation_sigma_deg: 10, joint_lateral_sigma_diam: 0.04, joint_depth_log_sigma: 0.06}
