@@ -62,15 +62,16 @@ void CheckFits(const PatchGeometry& patch, const CriticOptions& model, const std
   }
 }
 
-// The `sample` section of the checkpoint's config_yaml (its training's SampleOptions): a null node
-// when there is no config or no section; a config that is not YAML gives a null node and, with
-// `parse_error`, the parser's message there.
+// The `sample` section of the checkpoint's config_yaml (its training's SampleOptions) when it is a
+// map, else a null node (no config, no section); a config that is not YAML gives a null node and,
+// with `parse_error`, the parser's message there.
 YAML::Node ReadConfigSample(torch::serialize::InputArchive& root, std::string* parse_error = nullptr) {
   c10::IValue config;
   if (!root.try_read("config_yaml", config) || !config.isString() || config.toStringRef().empty()) return {};
   try {
     const YAML::Node node = YAML::Load(config.toStringRef());
-    return node.IsMap() ? node["sample"] : YAML::Node();
+    const YAML::Node sample = node.IsMap() ? node["sample"] : YAML::Node();
+    return sample && sample.IsMap() ? sample : YAML::Node();  // a missing key is an invalid node: test it first
   } catch (const YAML::Exception& e) {
     if (parse_error != nullptr) *parse_error = e.what();
     return {};
@@ -91,7 +92,7 @@ PatchGeometry ReadPatch(torch::serialize::InputArchive& root,
     CheckFits(patch, model, path);
   } else {
     const YAML::Node sample = ReadConfigSample(root);
-    const bool from_config = sample && sample.IsMap() && sample["zoom_scale"] && sample["reference_patch"];
+    const bool from_config = sample && sample["zoom_scale"] && sample["reference_patch"];
     if (!from_config && !(zoom_scale && reference_size)) {
       throw IoError(path +
                     ": checkpoint has no patch geometry record (written before it existed) and its config_yaml "
@@ -297,7 +298,7 @@ CriticContract ReadContract(torch::serialize::InputArchive& root, const std::str
   std::string parse_error;
   const YAML::Node sample = ReadConfigSample(root, &parse_error);
   if (!parse_error.empty()) throw IoError(path + ": config_yaml: " + parse_error);
-  if (sample && sample.IsMap() && sample["colour_match"]) {
+  if (sample && sample["colour_match"]) {
     contract.colour_match = sample["colour_match"].as<std::string>();
     if (!IsColourMatchMode(contract.colour_match))
       throw IoError(path + ": config_yaml: sample.colour_match '" + contract.colour_match + "': off, gain or affine");
